@@ -1,0 +1,189 @@
+//! Inverse position kinematics (paper section 3, eqs. 7-16, corrected per ERRATA items 1, 2, 4).
+
+use crate::error::{Arm, KinematicsError, Limit};
+use crate::geometry::TacGeometry;
+use crate::scalar::{Real, c, to_f64};
+use nalgebra::Vector3;
+
+/// Which of the two solutions of eq. (15) an arm takes.
+///
+/// Defined by the sign of s_i . d_i (eq. 30), which is continuous along any path that avoids
+/// the arm's serial singularity: `KneeOut` has s_i . d_i > 0 (the knee lies on the outer side of
+/// the line from the arm's circle of indented knees to the TCP), `KneeIn` has s_i . d_i < 0.
+/// The TAC runs knees out (paper section 3); the other 7 of the 8 configurations are for analysis.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum Branch {
+    /// Knee pointing outwards (the paper's choice).
+    #[default]
+    KneeOut,
+    /// Knee pointing inwards.
+    KneeIn,
+}
+
+impl<T: Real> TacGeometry<T> {
+    /// Joint angles alpha = IPK(p_c^t) (eq. 16), knees out, inside the joint limits.
+    ///
+    /// `p_c_t` is the TCP in {t}, m; the result is (alpha_1, alpha_2, alpha_3) in rad.
+    /// Fixed work: three closed-form arm solutions, no iteration, no allocation.
+    ///
+    /// ```
+    /// use nalgebra::Vector3;
+    /// use tac_kinematics::TacGeometry;
+    /// let g = TacGeometry::<f64>::table4();
+    /// // With alpha = 0 the indented knees sit 4 m from the axis: x = sqrt(7^2 - 4^2).
+    /// let alpha = g.ipk(&Vector3::new(33f64.sqrt(), 0.0, 0.0)).unwrap();
+    /// assert!(alpha.amax() < 1e-12);
+    /// ```
+    pub fn ipk(&self, p_c_t: &Vector3<T>) -> Result<Vector3<T>, KinematicsError> {
+        self.ipk_with(p_c_t, [Branch::KneeOut; 3])
+    }
+
+    /// IPK with a chosen branch per arm (any of the 8 configurations), inside the joint limits.
+    ///
+    /// An angle within `16 eps pi` of a limit is accepted (round-off at the limit itself).
+    pub fn ipk_with(
+        &self,
+        p_c_t: &Vector3<T>,
+        branches: [Branch; 3],
+    ) -> Result<Vector3<T>, KinematicsError> {
+        let [b1, b2, b3] = branches;
+        // The three quotients first, the three (independent) arctangents next, the checks last:
+        // keeps the slow transcendental calls free to overlap.
+        let q1 = self.half_angle_quotient(Arm::One, p_c_t, b1);
+        let q2 = self.half_angle_quotient(Arm::Two, p_c_t, b2);
+        let q3 = self.half_angle_quotient(Arm::Three, p_c_t, b3);
+        let (q1, q2, q3) = (q1?, q2?, q3?);
+        let alpha = Vector3::new(
+            half_angle_to_alpha(q1),
+            half_angle_to_alpha(q2),
+            half_angle_to_alpha(q3),
+        );
+        let tol = T::default_epsilon() * c(16.0) * T::pi();
+        for arm in Arm::ALL {
+            let a = match arm {
+                Arm::One => alpha.x,
+                Arm::Two => alpha.y,
+                Arm::Three => alpha.z,
+            };
+            if a < self.alpha_min() - tol {
+                return Err(self.limit_error(arm, a, Limit::Min));
+            }
+            if a > self.alpha_max() + tol {
+                return Err(self.limit_error(arm, a, Limit::Max));
+            }
+        }
+        Ok(alpha)
+    }
+
+    /// The angle of one arm that closes its loop (eq. 6) with the TCP at `p_c_t`, in (-pi, pi],
+    /// ignoring the joint limits.
+    ///
+    /// Solves e cos a + f sin a + g = 0 (eq. 11) with, per ERRATA item 2, p^{t_i} = [x, y_i, z_i]:
+    /// e = 2 l_a (y_i - a), f = -2 l_a x, g = x^2 + (y_i - a)^2 + z_i^2 + l_a^2 - l_r^2.
+    /// Departure from eq. (15): the tangent half-angle root is evaluated as
+    /// alpha = 2 atan2(num, den), choosing between the two algebraically equal forms
+    /// (-f + sigma sqrt(D)) / (g - e) and (g + e) / (-f - sigma sqrt(D)) the one without
+    /// cancellation. This needs no division, so g - e -> 0 (ERRATA item 4, alpha -> pi) is exact.
+    /// At a root, dF/dalpha = sigma sqrt(D) = -2 s_i . d_i, so knee out is sigma = -1.
+    pub fn solve_arm(
+        &self,
+        arm: Arm,
+        p_c_t: &Vector3<T>,
+        branch: Branch,
+    ) -> Result<T, KinematicsError> {
+        self.half_angle_quotient(arm, p_c_t, branch)
+            .map(half_angle_to_alpha)
+    }
+
+    /// tan(alpha_i / 2) = num / den for one arm (see [`Self::solve_arm`]).
+    #[inline(always)]
+    fn half_angle_quotient(
+        &self,
+        arm: Arm,
+        p_c_t: &Vector3<T>,
+        branch: Branch,
+    ) -> Result<(T, T), KinematicsError> {
+        let (x, y, z) = (p_c_t.x, p_c_t.y, p_c_t.z);
+        if !(x.is_finite() && y.is_finite() && z.is_finite()) {
+            return Err(KinematicsError::NonFinite { field: "p_c_t" });
+        }
+        let (co, si) = self.arm_cs(arm.index());
+        // p^{t_i} = (R_{t_i}^t)^T p^t (eq. 2).
+        let y_i = co * y + si * z;
+        let z_i = -si * y + co * z;
+        let dy = y_i - self.a();
+        let two_la = c::<T>(2.0) * self.l_a();
+        // eq. (12) as corrected in ERRATA item 2.
+        let e = two_la * dy;
+        let f = -two_la * x;
+        let g = x * x + dy * dy + z_i * z_i + self.l_a() * self.l_a() - self.l_r() * self.l_r();
+        let r2 = e * e + f * f;
+        let scale = self.l_a() * self.l_r();
+        if r2 <= T::default_epsilon() * scale * scale {
+            return Err(KinematicsError::DegenerateArm { arm });
+        }
+        // Discriminant of eq. (14)/(15).
+        let disc = r2 - g * g;
+        // Written to be false for NaN too: a point so far away that g^2 overflows gives
+        // inf - inf (regression test `non_finite_inputs_are_typed_errors`).
+        if !(disc >= T::zero()) {
+            let d = if disc.is_finite() {
+                to_f64(disc)
+            } else {
+                f64::NEG_INFINITY
+            };
+            return Err(KinematicsError::NoRealSolution {
+                arm,
+                discriminant: d,
+            });
+        }
+        let root = disc.sqrt();
+        let sigma = match branch {
+            Branch::KneeOut => -root,
+            Branch::KneeIn => root,
+        };
+        // -f and sigma of the same sign: no cancellation in -f + sigma.
+        Ok(if (-f >= T::zero()) == (sigma >= T::zero()) {
+            (-f + sigma, g - e)
+        } else {
+            (g + e, -f - sigma)
+        })
+    }
+
+    fn limit_error(&self, arm: Arm, alpha: T, limit: Limit) -> KinematicsError {
+        let bound = match limit {
+            Limit::Min => self.alpha_min(),
+            Limit::Max => self.alpha_max(),
+        };
+        KinematicsError::OutsideJointLimits {
+            arm,
+            alpha: to_f64(alpha),
+            limit,
+            bound: to_f64(bound),
+        }
+    }
+}
+
+/// alpha = 2 atan(num / den) in (-pi, pi] (eq. 13 inverted).
+#[inline(always)]
+fn half_angle_to_alpha<T: Real>((num, den): (T, T)) -> T {
+    // Where |alpha| <= pi/2 (all of Table 4's workspace) num/den lies in [-1, 1] and atan is
+    // enough; it is cheaper than atan2 in both libm and glibc.
+    if den > T::zero() && num.abs() <= den {
+        c::<T>(2.0) * (num / den).atan()
+    } else {
+        wrap_pi(c::<T>(2.0) * num.atan2(den))
+    }
+}
+
+/// Wraps an angle from (-2 pi, 2 pi] into (-pi, pi].
+#[inline]
+fn wrap_pi<T: Real>(a: T) -> T {
+    if a > T::pi() {
+        a - T::two_pi()
+    } else if a <= -T::pi() {
+        a + T::two_pi()
+    } else {
+        a
+    }
+}

@@ -1,0 +1,108 @@
+//! Property tests of IPK, FPK and the Jacobian over the whole joint-limit box (Table 4).
+
+mod common;
+
+use common::*;
+use nalgebra::{Matrix3, Vector3};
+use proptest::prelude::*;
+use tac_kinematics::{KinematicsError, TacGeometry};
+
+fn config() -> ProptestConfig {
+    ProptestConfig::with_cases(10_000)
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    /// IPK(FPK(alpha)) = alpha to 1e-9 rad.
+    #[test]
+    fn ipk_inverts_fpk(alpha in alpha_in_box(table4())) {
+        let g = table4();
+        let p = g.fpk(&alpha).unwrap();
+        let back = g.ipk(&p).unwrap();
+        prop_assert!((back - alpha).amax() < 1e-9, "alpha {alpha:?} -> {back:?}");
+    }
+
+    /// Around and beyond the workspace: whatever IPK accepts satisfies eq. (6) for all three arms,
+    /// lies on the knee-out branch, and maps back through FPK to the same point to 1e-9 m; whatever
+    /// it rejects is confirmed unreachable by an independent computation.
+    #[test]
+    fn ipk_decides_correctly(
+        alpha in {
+            let g = table4();
+            let r = g.alpha_min() - 0.3..g.alpha_max() + 0.3;
+            (r.clone(), r.clone(), r).prop_map(|(a, b, c)| Vector3::new(a, b, c))
+        },
+        dp in (-0.5..0.5f64, -0.5..0.5f64, -0.5..0.5f64),
+    ) {
+        let g = table4();
+        let p = g.fpk(&alpha).unwrap() + Vector3::new(dp.0, dp.1, dp.2);
+        check_ipk_decision(&g, &p)?;
+    }
+
+    /// The same decision check over the paper's search cube (eq. 33).
+    #[test]
+    fn ipk_decides_correctly_in_cube(
+        x in 0.0..10.25f64, y in -6.25..6.25f64, z in -6.25..6.25f64,
+    ) {
+        check_ipk_decision(&table4(), &Vector3::new(x, y, z))?;
+    }
+
+    /// J (eq. 32) equals central finite differences of FPK; J^-1 (eq. 56) is its inverse.
+    #[test]
+    fn jacobian_matches_finite_differences(alpha in alpha_in_box(table4())) {
+        let g = table4();
+        let p = g.fpk(&alpha).unwrap();
+        let j = g.jacobian(&p, &alpha).unwrap();
+        let h = 1e-6;
+        let mut fd = Matrix3::zeros();
+        for k in 0..3 {
+            let mut e = Vector3::zeros();
+            e[k] = h;
+            let col = (g.fpk(&(alpha + e)).unwrap() - g.fpk(&(alpha - e)).unwrap()) / (2.0 * h);
+            fd.set_column(k, &col);
+        }
+        prop_assert!((j - fd).amax() < 1e-7 * j.amax().max(1.0), "J {j} vs FD {fd}");
+        let j_inv = g.inverse_jacobian(&p, &alpha).unwrap();
+        prop_assert!((j_inv * j - Matrix3::identity()).amax() < 1e-10);
+    }
+}
+
+fn check_ipk_decision(g: &TacGeometry<f64>, p: &Vector3<f64>) -> Result<(), TestCaseError> {
+    match g.ipk(p) {
+        Ok(alpha) => {
+            let (lo, hi) = (g.alpha_min() - 1e-12, g.alpha_max() + 1e-12);
+            prop_assert!(
+                alpha.iter().all(|a| (lo..=hi).contains(a)),
+                "limits: {alpha:?}"
+            );
+            for i in 0..3 {
+                let residual = loop_residual(g, i, alpha[i], p);
+                prop_assert!(
+                    residual.abs() < 1e-9 * g.l_r(),
+                    "eq. (6) arm {i}: {residual:e}"
+                );
+            }
+            let m = g.velocity_factors(p, &alpha);
+            prop_assert!(m.sd.min() > 0.0, "not knee-out: s.d = {:?}", m.sd);
+            let back = g.fpk(&alpha).unwrap();
+            prop_assert!((back - p).amax() < 1e-9, "p {p:?} -> {back:?}");
+        }
+        Err(KinematicsError::NoRealSolution { arm, .. }) => {
+            let (d_min, d_max) = arm_can_reach(g, arm.index(), p);
+            prop_assert!(
+                g.l_r() < d_min + 1e-12 || g.l_r() > d_max - 1e-12,
+                "{arm} called unreachable, but rod {} in [{d_min}, {d_max}]",
+                g.l_r()
+            );
+        }
+        Err(KinematicsError::OutsideJointLimits { arm, .. }) => {
+            prop_assert!(
+                !scan_finds_knee_out_root(g, arm.index(), p),
+                "{arm} called outside the limits, but a knee-out root lies inside"
+            );
+        }
+        Err(e) => prop_assert!(false, "unexpected error {e} at {p:?}"),
+    }
+    Ok(())
+}

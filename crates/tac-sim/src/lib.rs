@@ -1,0 +1,3 @@
+//! The TAC simulator (std): offline analysis of the crane head now, the closed-loop simulation
+//! of paper sections 9-10 as it is built.
+pub mod report;

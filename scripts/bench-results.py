@@ -1,0 +1,58 @@
+#!/usr/bin/env python3
+"""Print criterion's medians as a Markdown table, with the machine they were measured on.
+
+Usage: cargo bench -p tac-benches --bench kinematics && python3 scripts/bench-results.py
+Reads target/criterion/<group>/<bench>/new/estimates.json (standard library only).
+"""
+import datetime
+import json
+import pathlib
+import platform
+import subprocess
+import sys
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+CRITERION = ROOT / "target" / "criterion"
+
+
+def cpu_model() -> str:
+    try:
+        for line in pathlib.Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
+
+
+def command(*args: str) -> str:
+    try:
+        return subprocess.run(args, capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def main() -> int:
+    rows = []
+    for est in sorted(CRITERION.glob("*/*/new/estimates.json")):
+        data = json.loads(est.read_text())
+        bench = est.parent.parent
+        median = data["median"]
+        rows.append((bench.parent.name, bench.name, median["point_estimate"],
+                     median["confidence_interval"]["lower_bound"],
+                     median["confidence_interval"]["upper_bound"]))
+    if not rows:
+        print("no criterion results under target/criterion: run cargo bench first", file=sys.stderr)
+        return 1
+    print(f"Measured {datetime.date.today().isoformat()} on: {cpu_model()}, "
+          f"{command('nproc')} cores, {command('rustc', '--version')}, {platform.system()} "
+          f"{platform.release()}.\n")
+    print("| group | benchmark | median (ns) | 95% CI of median (ns) |")
+    print("|---|---|---:|---|")
+    for group, name, med, lo, hi in rows:
+        print(f"| {group} | {name} | {med:.1f} | {lo:.1f} .. {hi:.1f} |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Every test of the project: formatting, lints, docs, the Rust test suites, the firmware link
+# check (host no_std binary + thumbv7em-none-eabihf build) and, once the Python module exists,
+# its pytest suite. Run from anywhere; exits non-zero on the first failure.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+step() { printf '\n==> %s\n' "$*"; }
+
+step "cargo fmt --check"
+cargo fmt --all -- --check
+
+step "cargo clippy (all targets, warnings are errors)"
+cargo clippy --workspace --all-targets --locked -- -D warnings
+
+step "cargo doc (warnings are errors)"
+RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked
+
+step "cargo test (workspace)"
+cargo test --workspace --locked
+
+step "firmware link check: #![no_std] #![no_main] binary on the host, no allocator"
+# Links only without std/alloc; with panic-never, only if no panic path survives in the calls.
+cargo build --release --locked --manifest-path tests/firmware-link/Cargo.toml --features panic-never
+tests/firmware-link/target/release/tac-firmware-link
+echo "firmware link check: linked with no panic path, round trip passed (exit 0)"
+
+step "firmware build: thumbv7em-none-eabihf (Cortex-M4F)"
+target=thumbv7em-none-eabihf
+if ! rustup target list --installed 2>/dev/null | grep -qx "$target"; then
+    rustup target add "$target" || true
+fi
+if rustup target list --installed 2>/dev/null | grep -qx "$target"; then
+    cargo build --locked -p tac-kinematics -p tac-control --target "$target"
+    cargo build --locked --release -p tac-kinematics -p tac-control --target "$target"
+else
+    echo "NOTE: the $target target could not be installed on this machine;"
+    echo "      the cross build was NOT run (the host no_std link check above did run)."
+fi
+
+if [ -f bindings/python/pyproject.toml ]; then
+    step "Python module: build, install, pytest"
+    python3 -m pip install --quiet ./bindings/python'[test]'
+    python3 -m pytest bindings/python/tests
+fi
+
+step "all tests passed"
