@@ -48,5 +48,8 @@ fn f32_worst_case_on_a_grid() {
         }
     }
     println!("f32 worst on 61^3 grid: FPK {fpk_worst:.2e} m, IPK {ipk_worst:.2e} rad");
-    assert!(fpk_worst < 5e-6 && ipk_worst < 2e-6, "{fpk_worst:e} {ipk_worst:e}");
+    assert!(
+        fpk_worst < 5e-6 && ipk_worst < 2e-6,
+        "{fpk_worst:e} {ipk_worst:e}"
+    );
 }
