@@ -7,6 +7,9 @@
 //! - [`TacGeometry::jacobian`], [`TacGeometry::inverse_jacobian`]: eqs. (32) and (56), with
 //!   singularity measures and typed near-singular errors.
 //! - [`frames`]: rotations, R_b^n, T(Theta), S(.).
+//! - [`crane`]: DH chains (eqs. 38-41), geometric Jacobian (eqs. 45-48), the paper's crane and
+//!   its inverse kinematics (eqs. 42-44).
+//! - [`vessel`]: the vessel's motion carried to the TAC base (eq. 49).
 //!
 //! `no_std`, no allocation, no panics, fixed work per call; generic over [`Real`] (`f64` by
 //! default, `f32` for single-precision FPUs).
@@ -28,6 +31,7 @@
 #![cfg_attr(not(any(test, feature = "std")), no_std)]
 #![warn(clippy::std_instead_of_core, clippy::alloc_instead_of_core)]
 
+pub mod crane;
 mod error;
 mod fpk;
 pub mod frames;
@@ -35,9 +39,12 @@ mod geometry;
 mod ipk;
 mod jacobian;
 mod scalar;
+mod transform;
+pub mod vessel;
 
 pub use error::{Arm, GeometryError, KinematicsError, Limit, Singularity};
 pub use geometry::TacGeometry;
 pub use ipk::Branch;
 pub use jacobian::{DEFAULT_SINGULARITY_THRESHOLD, SingularityMeasures, VelocityFactors};
 pub use scalar::Real;
+pub use transform::Transform;

@@ -1,10 +1,13 @@
-//! Firmware link check: IPK, FPK and both Jacobians in f64 and f32, on the host, with no std,
-//! no allocator and our own panic handler. Exits 0 when the round trip is right.
+//! Firmware link check: IPK, FPK and both Jacobians in f64 and f32, the crane's FK, Jacobian and
+//! inverse kinematics and the vessel-to-TAC motion, on the host, with no std, no allocator and
+//! our own panic handler. Exits 0 when the round trips are right.
 #![no_std]
 #![no_main]
 
 use core::panic::PanicInfo;
-use nalgebra::Vector3;
+use nalgebra::{Vector3, Vector6};
+use tac_kinematics::crane::{Elbow, ElbowCrane};
+use tac_kinematics::vessel::tac_base_motion;
 use tac_kinematics::{Real, TacGeometry};
 
 unsafe extern "C" {
@@ -39,6 +42,25 @@ fn pass<T: Real>(alpha: Vector3<T>) -> Option<(T, T)> {
     Some(((back - alpha).amax(), identity_err))
 }
 
+/// Crane FK, Jacobian and IK round trip, and the TAC base motion; returns the IK error in m and
+/// a checksum of the motion that must be finite.
+#[inline(never)]
+fn crane_pass<T: Real>(beta: Vector3<T>, nu: Vector6<T>) -> Option<(T, T)> {
+    let crane = ElbowCrane::<T>::table4();
+    let t = crane.forward(&beta).ok()?;
+    let twist = crane.jacobian(&beta).ok()? * Vector3::repeat(T::one());
+    let back = crane.inverse(&t.o, Elbow::Down).ok()?;
+    let tip = crane.forward(&back).ok()?.o;
+    let m = tac_base_motion(
+        &nu,
+        &nu,
+        &t,
+        &twist.fixed_rows::<3>(0).into_owned(),
+        &twist.fixed_rows::<3>(3).into_owned(),
+    );
+    Some(((tip - t.o).amax(), m.v_t_n.amax() + m.w_t_n.amax() + m.o_t_n.amax()))
+}
+
 /// Reads the inputs through a volatile load so the optimiser cannot fold the whole check.
 fn opaque(x: f64) -> f64 {
     let cell = x;
@@ -50,6 +72,9 @@ pub extern "C" fn main(_argc: i32, _argv: *const *const u8) -> i32 {
     let a = Vector3::new(opaque(0.2), opaque(-0.1), opaque(0.5));
     let ok64 = matches!(pass(a), Some((e, i)) if e < 1e-12 && i < 1e-12);
     let ok32 = matches!(pass(a.map(|x| x as f32)), Some((e, i)) if e < 1e-4 && i < 1e-4);
-    let code = if ok64 && ok32 { 0 } else { 1 };
+    let beta = ElbowCrane::<f64>::eq60_pose().map(opaque);
+    let nu = Vector6::repeat(opaque(0.01));
+    let ok_crane = matches!(crane_pass(beta, nu), Some((e, m)) if e < 1e-9 && m.is_finite());
+    let code = if ok64 && ok32 && ok_crane { 0 } else { 1 };
     unsafe { exit(code) }
 }

@@ -3,6 +3,7 @@
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 use tac_kinematics::TacGeometry;
+use tac_kinematics::crane::ElbowCrane;
 use tac_sim::report::GeometryReport;
 
 /// Control software for a three-axis motion-compensated crane head (a Delta robot at a crane's
@@ -26,7 +27,20 @@ fn main() -> ExitCode {
         Command::Paper => match GeometryReport::new(TacGeometry::table4()) {
             Ok(report) => {
                 print!("{report}");
-                ExitCode::SUCCESS
+                match ElbowCrane::<f64>::table4().forward(&ElbowCrane::eq60_pose()) {
+                    Ok(t) => {
+                        let (o, x) = (t.o, t.r.column(0));
+                        println!(
+                            "crane at eq. (60):      o_t^b = [{:.3}, {:.3}, {:.3}] m, x_t^b = [{:.3}, {:.3}, {:.3}] (z_b down)",
+                            o.x, o.y, o.z, x.x, x.y, x.z
+                        );
+                        ExitCode::SUCCESS
+                    }
+                    Err(e) => {
+                        eprintln!("tac paper: {e}");
+                        ExitCode::FAILURE
+                    }
+                }
             }
             Err(e) => {
                 eprintln!("tac paper: {e}");
