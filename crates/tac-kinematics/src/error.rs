@@ -145,6 +145,10 @@ pub enum KinematicsError {
         /// The arm concerned.
         arm: Arm,
     },
+    /// IPK: every arm closes its loop inside its limits, but the TCP is the mirror intersection
+    /// of the rod spheres, below the plane of the indented knees: the top plate would have to
+    /// pass through them (the TAC's FPK returns the other intersection).
+    LowerAssembly,
     /// FPK: the three rod spheres (eq. 6) do not intersect.
     SpheresDoNotMeet {
         /// l_r^2 minus the squared circumradius of the indented knees, m^2; negative.
@@ -200,6 +204,10 @@ impl fmt::Display for KinematicsError {
             KinematicsError::DegenerateArm { arm } => {
                 write!(f, "{arm}: the point lies on the axis of its knee circle")
             }
+            KinematicsError::LowerAssembly => write!(
+                f,
+                "the point is the mirror intersection of the rod spheres, below the knees: not reachable by the TAC"
+            ),
             KinematicsError::SpheresDoNotMeet { deficit } => write!(
                 f,
                 "the rod spheres do not intersect (l_r^2 - circumradius^2 = {deficit:e} m^2 < 0)"

@@ -21,10 +21,13 @@ pub enum Branch {
 }
 
 impl<T: Real> TacGeometry<T> {
-    /// Joint angles alpha = IPK(p_c^t) (eq. 16), knees out, inside the joint limits.
+    /// Joint angles alpha = IPK(p_c^t) (eq. 16), knees out, inside the joint limits, for a TCP
+    /// in the TAC's assembly mode (above the plane of the indented knees, the FPK's solution).
     ///
     /// `p_c_t` is the TCP in {t}, m; the result is (alpha_1, alpha_2, alpha_3) in rad.
     /// Fixed work: three closed-form arm solutions, no iteration, no allocation.
+    /// This is the exact reachability test: `ipk(p).is_ok()` if and only if the TAC can put its
+    /// TCP at p.
     ///
     /// ```
     /// use nalgebra::Vector3;
@@ -38,7 +41,8 @@ impl<T: Real> TacGeometry<T> {
         self.ipk_with(p_c_t, [Branch::KneeOut; 3])
     }
 
-    /// IPK with a chosen branch per arm (any of the 8 configurations), inside the joint limits.
+    /// IPK with a chosen branch per arm (any of the 8 configurations), inside the joint limits,
+    /// in the TAC's assembly mode.
     ///
     /// An angle within `16 eps pi` of a limit is accepted (round-off at the limit itself).
     pub fn ipk_with(
@@ -46,7 +50,49 @@ impl<T: Real> TacGeometry<T> {
         p_c_t: &Vector3<T>,
         branches: [Branch; 3],
     ) -> Result<Vector3<T>, KinematicsError> {
-        let [b1, b2, b3] = branches;
+        let ([q1, q2, q3], alpha) = self.solve_limited(p_c_t, branches)?;
+        // Assembly mode. Three spheres meet in two points: the TAC's (above the plane of c_i,
+        // x_c > x_i, paper section 4) and its mirror image, which eq. (16) alone does not
+        // exclude (regression test `lower_assembly_point_is_unreachable`). c_i from
+        // tan(alpha_i / 2) = num / den without trigonometry: cos = (den^2 - num^2) / r,
+        // sin = 2 num den / r, r = den^2 + num^2.
+        let c = |i: usize, (num, den): (T, T)| {
+            let r = num * num + den * den;
+            let (s, cs) = (c::<T>(2.0) * num * den / r, (den * den - num * num) / r);
+            let (co, si) = self.arm_cs(i);
+            let rho = self.a() - self.l_a() * cs;
+            Vector3::new(self.l_a() * s, co * rho, si * rho)
+        };
+        let (c1, c2, c3) = (c(0, q1), c(1, q2), c(2, q3));
+        let w = (c1 - c3).cross(&(c2 - c3));
+        let side = (p_c_t - c3).dot(&w);
+        let upper = if w.x >= T::zero() {
+            side >= T::zero()
+        } else {
+            side <= T::zero()
+        };
+        if !upper {
+            return Err(KinematicsError::LowerAssembly);
+        }
+        Ok(alpha)
+    }
+
+    /// The paper's criterion (section 6) alone: a real knee-out IPK inside the joint limits,
+    /// without the assembly-mode check of [`Self::ipk`]. It also accepts points of the mirror
+    /// assembly, below the knees, which the TAC cannot reach; kept to reproduce the paper's
+    /// workspace method.
+    pub fn ipk_paper_criterion(&self, p_c_t: &Vector3<T>) -> Result<Vector3<T>, KinematicsError> {
+        self.solve_limited(p_c_t, [Branch::KneeOut; 3])
+            .map(|(_, alpha)| alpha)
+    }
+
+    /// The three half-angle quotients and angles, inside the joint limits.
+    #[inline(always)]
+    fn solve_limited(
+        &self,
+        p_c_t: &Vector3<T>,
+        [b1, b2, b3]: [Branch; 3],
+    ) -> Result<Solved<T>, KinematicsError> {
         // The three quotients first, the three (independent) arctangents next, the checks last:
         // keeps the slow transcendental calls free to overlap.
         let q1 = self.half_angle_quotient(Arm::One, p_c_t, b1);
@@ -59,12 +105,11 @@ impl<T: Real> TacGeometry<T> {
             half_angle_to_alpha(q3),
         );
         let tol = T::default_epsilon() * c(16.0) * T::pi();
-        for arm in Arm::ALL {
-            let a = match arm {
-                Arm::One => alpha.x,
-                Arm::Two => alpha.y,
-                Arm::Three => alpha.z,
-            };
+        for (arm, a) in [
+            (Arm::One, alpha.x),
+            (Arm::Two, alpha.y),
+            (Arm::Three, alpha.z),
+        ] {
             if a < self.alpha_min() - tol {
                 return Err(self.limit_error(arm, a, Limit::Min));
             }
@@ -72,7 +117,7 @@ impl<T: Real> TacGeometry<T> {
                 return Err(self.limit_error(arm, a, Limit::Max));
             }
         }
-        Ok(alpha)
+        Ok(([q1, q2, q3], alpha))
     }
 
     /// The angle of one arm that closes its loop (eq. 6) with the TCP at `p_c_t`, in (-pi, pi],
@@ -82,8 +127,8 @@ impl<T: Real> TacGeometry<T> {
     /// e = 2 l_a (y_i - a), f = -2 l_a x, g = x^2 + (y_i - a)^2 + z_i^2 + l_a^2 - l_r^2.
     /// Departure from eq. (15): the tangent half-angle root is evaluated as
     /// alpha = 2 atan2(num, den), choosing between the two algebraically equal forms
-    /// (-f + sigma sqrt(D)) / (g - e) and (g + e) / (-f - sigma sqrt(D)) the one without
-    /// cancellation. This needs no division, so g - e -> 0 (ERRATA item 4, alpha -> pi) is exact.
+    /// (-f + sigma sqrt(D)) / (g - e) and (g + e) / (-f - sigma sqrt(D)) the longer vector
+    /// (num, den). This needs no division, so g - e -> 0 (ERRATA item 4, alpha -> pi) is exact.
     /// At a root, dF/dalpha = sigma sqrt(D) = -2 s_i . d_i, so knee out is sigma = -1.
     pub fn solve_arm(
         &self,
@@ -142,11 +187,15 @@ impl<T: Real> TacGeometry<T> {
             Branch::KneeOut => -root,
             Branch::KneeIn => root,
         };
-        // -f and sigma of the same sign: no cancellation in -f + sigma.
-        Ok(if (-f >= T::zero()) == (sigma >= T::zero()) {
-            (-f + sigma, g - e)
+        // The two forms are parallel vectors (num, den): (-f + sigma)(-f - sigma) = f^2 - D =
+        // (g - e)(g + e). The longer one carries the smaller relative error, and at a double
+        // root with f = 0 the other is (0, 0) (regression test `tangent_root_with_f_zero`).
+        let (n1, d1) = (-f + sigma, g - e);
+        let (n2, d2) = (g + e, -f - sigma);
+        Ok(if n1.abs() + d1.abs() >= n2.abs() + d2.abs() {
+            (n1, d1)
         } else {
-            (g + e, -f - sigma)
+            (n2, d2)
         })
     }
 
@@ -163,6 +212,9 @@ impl<T: Real> TacGeometry<T> {
         }
     }
 }
+
+/// The half-angle quotients (num, den) of the three arms and the angles they give.
+type Solved<T> = ([(T, T); 3], Vector3<T>);
 
 /// alpha = 2 atan(num / den) in (-pi, pi] (eq. 13 inverted).
 #[inline(always)]

@@ -41,6 +41,7 @@ mod jacobian;
 mod scalar;
 mod transform;
 pub mod vessel;
+pub mod workspace;
 
 pub use error::{Arm, GeometryError, KinematicsError, Limit, Singularity};
 pub use geometry::TacGeometry;

@@ -305,3 +305,41 @@ fn knee_positions() {
         assert!((up - Vector3::new(g.l_a(), 0.0, 0.0)).amax() < 1e-12);
     }
 }
+
+/// Found by the paper's grid method at h = 0.05 m: at (0, 0, 4.5) arm 2 has f = 0 and a double
+/// root (D = 0) at alpha = pi; the quotient chosen was (0, 0), and IPK returned alpha_2 = 0,
+/// which does not close the loop (residual -48.75 m^2), as a reachable point.
+#[test]
+fn tangent_root_with_f_zero() {
+    let g = table4();
+    let p = Vector3::new(0.0, 0.0, 4.5);
+    for branch in [Branch::KneeOut, Branch::KneeIn] {
+        let a = g.solve_arm(Arm::Two, &p, branch).unwrap();
+        assert!((a.abs() - std::f64::consts::PI).abs() < 1e-12, "{a}");
+        assert!(loop_residual(&g, 1, a, &p).abs() < 1e-9);
+    }
+    assert!(matches!(
+        g.ipk(&p),
+        Err(KinematicsError::OutsideJointLimits { arm: Arm::Two, .. })
+    ));
+    assert!(g.ipk_paper_criterion(&p).is_err());
+}
+
+/// The assembly-mode check of `ipk`: in this geometry (found by a random search over
+/// geometries) the mirror intersection of the rod spheres, below the base plate, has the same
+/// knee-out angles inside the limits, so the paper's criterion accepts it. Table 4 never gets
+/// there (the mirror-point property test), but firmware for another geometry must not.
+#[test]
+fn mirror_assembly_is_rejected_for_other_geometries() {
+    let g = TacGeometry::new(1.607, 1.502, 2.449, 0.589, -1.153, 1.377).unwrap();
+    let alpha = Vector3::new(0.927847329842368, 0.6085285057649217, 0.8462646150306352);
+    let upper = g.fpk(&alpha).unwrap();
+    let c = |i: usize| c_i(&g, i, alpha[i]);
+    let n = (c(0) - c(2)).cross(&(c(1) - c(2))).normalize();
+    let mirror = upper - n * (2.0 * (upper - c(2)).dot(&n));
+    assert!(mirror.x < 0.0, "below the base plate: {mirror}");
+    let paper = g.ipk_paper_criterion(&mirror).unwrap();
+    assert!((paper - alpha).amax() < 1e-9);
+    assert_eq!(g.ipk(&mirror), Err(KinematicsError::LowerAssembly));
+    assert!((g.ipk(&upper).unwrap() - alpha).amax() < 1e-9);
+}

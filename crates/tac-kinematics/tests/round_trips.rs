@@ -40,6 +40,21 @@ proptest! {
         check_ipk_decision(&g, &p)?;
     }
 
+    /// Mirror points: FPK(alpha) reflected through the plane of the indented knees closes every
+    /// loop with the same angles; IPK must tell them apart.
+    #[test]
+    fn ipk_decides_mirror_points(alpha in alpha_in_box(table4())) {
+        let g = table4();
+        let p = g.fpk(&alpha).unwrap();
+        let (c1, c2, c3) = (c_i(&g, 0, alpha[0]), c_i(&g, 1, alpha[1]), c_i(&g, 2, alpha[2]));
+        let n = (c1 - c3).cross(&(c2 - c3)).normalize();
+        let mirror = p - n * (2.0 * (p - c3).dot(&n));
+        for i in 0..3 {
+            prop_assert!(loop_residual(&g, i, alpha[i], &mirror).abs() < 1e-9);
+        }
+        check_ipk_decision(&g, &mirror)?;
+    }
+
     /// The same decision check over the paper's search cube (eq. 33).
     #[test]
     fn ipk_decides_correctly_in_cube(
@@ -100,6 +115,21 @@ fn check_ipk_decision(g: &TacGeometry<f64>, p: &Vector3<f64>) -> Result<(), Test
             prop_assert!(
                 !scan_finds_knee_out_root(g, arm.index(), p),
                 "{arm} called outside the limits, but a knee-out root lies inside"
+            );
+        }
+        Err(KinematicsError::LowerAssembly) => {
+            // The paper's criterion holds, the loops close, but FPK of those angles is the other
+            // sphere intersection, higher up.
+            let alpha = g.ipk_paper_criterion(p).unwrap();
+            for i in 0..3 {
+                prop_assert!(loop_residual(g, i, alpha[i], p).abs() < 1e-9 * g.l_r());
+            }
+            let upper = g.fpk(&alpha).unwrap();
+            prop_assert!((upper - p).norm() > 1e-9, "mirror point {p:?} equals FPK");
+            let knees = (c_i(g, 0, alpha[0]) + c_i(g, 1, alpha[1]) + c_i(g, 2, alpha[2])) / 3.0;
+            prop_assert!(
+                (upper - knees).x > (p - knees).x,
+                "{p:?} is not below {upper:?}"
             );
         }
         Err(e) => prop_assert!(false, "unexpected error {e} at {p:?}"),

@@ -1,6 +1,7 @@
 //! Firmware link check: IPK, FPK and both Jacobians in f64 and f32, the crane's FK, Jacobian and
-//! inverse kinematics and the vessel-to-TAC motion, on the host, with no std, no allocator and
-//! our own panic handler. Exits 0 when the round trips are right.
+//! inverse kinematics, the vessel-to-TAC motion and the runtime workspace hull (membership and
+//! projection, f64 and f32), on the host, with no std, no allocator and our own panic handler.
+//! Exits 0 when the round trips are right.
 #![no_std]
 #![no_main]
 
@@ -8,6 +9,7 @@ use core::panic::PanicInfo;
 use nalgebra::{Vector3, Vector6};
 use tac_kinematics::crane::{Elbow, ElbowCrane};
 use tac_kinematics::vessel::tac_base_motion;
+use tac_kinematics::workspace::table4;
 use tac_kinematics::{Real, TacGeometry};
 
 unsafe extern "C" {
@@ -61,6 +63,19 @@ fn crane_pass<T: Real>(beta: Vector3<T>, nu: Vector6<T>) -> Option<(T, T)> {
     Some(((tip - t.o).amax(), m.v_t_n.amax() + m.w_t_n.amax() + m.o_t_n.amax()))
 }
 
+/// The committed hull: a point 30 m out projects onto the hull, the home is inside.
+#[inline(never)]
+fn hull_pass(far: Vector3<f64>, home: Vector3<f64>) -> bool {
+    let (h, h32) = (table4::hull(), table4::hull_f32());
+    let q = h.project(&far);
+    let q32 = h32.project(&far.map(|x| x as f32));
+    h.contains(&home)
+        && h32.contains(&home.map(|x| x as f32))
+        && h.plane_distance(&q.point) < 1e-9
+        && q.distance > 20.0
+        && h32.plane_distance(&q32.point) < 1e-4
+}
+
 /// Reads the inputs through a volatile load so the optimiser cannot fold the whole check.
 fn opaque(x: f64) -> f64 {
     let cell = x;
@@ -75,6 +90,7 @@ pub extern "C" fn main(_argc: i32, _argv: *const *const u8) -> i32 {
     let beta = ElbowCrane::<f64>::eq60_pose().map(opaque);
     let nu = Vector6::repeat(opaque(0.01));
     let ok_crane = matches!(crane_pass(beta, nu), Some((e, m)) if e < 1e-9 && m.is_finite());
-    let code = if ok64 && ok32 && ok_crane { 0 } else { 1 };
+    let ok_hull = hull_pass(Vector3::new(opaque(30.0), 0.0, 0.0), Vector3::new(opaque(table4::X_D), 0.0, 0.0));
+    let code = if ok64 && ok32 && ok_crane && ok_hull { 0 } else { 1 };
     unsafe { exit(code) }
 }

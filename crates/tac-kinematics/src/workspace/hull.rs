@@ -1,0 +1,363 @@
+//! A convex polytope for the control loop: membership, signed distance and projection in
+//! bounded time, over borrowed tables (no allocation).
+
+use crate::scalar::{Real, c};
+use core::fmt;
+use nalgebra::Vector3;
+
+/// Why hull tables were refused by [`ConvexHull::new`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum HullError {
+    /// Fewer than 4 planes, plane columns of unequal length, or
+    /// `face_start.len() != planes + 1`.
+    Shape,
+    /// A number in the named table is NaN or infinite.
+    NonFinite {
+        /// `planes` or `vertices`.
+        table: &'static str,
+        /// Row index.
+        row: usize,
+    },
+    /// A plane normal is not of unit length (to 1e-6).
+    NotUnit {
+        /// Plane index.
+        plane: usize,
+    },
+    /// `face_start` decreases, overruns `face_vertices`, or a face has fewer than 3 vertices.
+    FaceRange {
+        /// Face (plane) index.
+        face: usize,
+    },
+    /// A face names a vertex that does not exist.
+    VertexIndex {
+        /// Face (plane) index.
+        face: usize,
+    },
+}
+
+impl fmt::Display for HullError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            HullError::Shape => write!(
+                f,
+                "hull tables: need >= 4 planes and face_start.len() = planes.len() + 1"
+            ),
+            HullError::NonFinite { table, row } => write!(f, "hull {table}[{row}] is not finite"),
+            HullError::NotUnit { plane } => write!(f, "hull planes[{plane}] normal is not unit"),
+            HullError::FaceRange { face } => {
+                write!(
+                    f,
+                    "hull face {face}: bad face_start range (need >= 3 vertices)"
+                )
+            }
+            HullError::VertexIndex { face } => {
+                write!(f, "hull face {face}: vertex index out of range")
+            }
+        }
+    }
+}
+
+impl core::error::Error for HullError {}
+
+/// The face planes of a polytope, as four columns (struct of arrays, so that the membership
+/// loop vectorises): face k is {p : `n_x[k] p_x + n_y[k] p_y + n_z[k] p_z <= d[k]`}, with a
+/// unit outward normal.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Planes<'a, T: Real = f64> {
+    /// x components of the unit outward normals.
+    pub n_x: &'a [T],
+    /// y components.
+    pub n_y: &'a [T],
+    /// z components.
+    pub n_z: &'a [T],
+    /// Offsets, m.
+    pub d: &'a [T],
+}
+
+impl<T: Real> Planes<'_, T> {
+    /// Number of planes (of the shortest column).
+    pub fn len(&self) -> usize {
+        self.n_x
+            .len()
+            .min(self.n_y.len())
+            .min(self.n_z.len())
+            .min(self.d.len())
+    }
+
+    /// Whether there are no planes.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Plane k as (normal, offset).
+    pub fn get(&self, k: usize) -> Option<(Vector3<T>, T)> {
+        Some((
+            Vector3::new(*self.n_x.get(k)?, *self.n_y.get(k)?, *self.n_z.get(k)?),
+            *self.d.get(k)?,
+        ))
+    }
+}
+
+/// A convex polytope {p : n_k . p <= d_k for all k} in {t}, m, with its faces.
+///
+/// - `planes`: unit outward normal and offset of each face.
+/// - `vertices`: the polytope's corners.
+/// - face k's corners are `face_vertices[face_start[k]..face_start[k + 1]]`, ordered
+///   counter-clockwise seen from outside (about n_k).
+///
+/// Work per call is bounded by the table sizes: [`Self::contains`] is one dot product per
+/// plane, [`Self::project`] at most one polygon search per face. Every index is read with a
+/// checked `get`, so a malformed table cannot panic (tables are validated once by [`Self::new`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ConvexHull<'a, T: Real = f64> {
+    planes: Planes<'a, T>,
+    vertices: &'a [[T; 3]],
+    face_start: &'a [u16],
+    face_vertices: &'a [u16],
+}
+
+/// Where a point was moved by [`ConvexHull::project`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Projection<T: Real = f64> {
+    /// The nearest point of the polytope, m (the input itself when inside).
+    pub point: Vector3<T>,
+    /// Distance moved, m (0 when inside).
+    pub distance: T,
+}
+
+impl<'a, T: Real> ConvexHull<'a, T> {
+    /// Validates the tables (see the type's docs).
+    pub fn new(
+        planes: Planes<'a, T>,
+        vertices: &'a [[T; 3]],
+        face_start: &'a [u16],
+        face_vertices: &'a [u16],
+    ) -> Result<Self, HullError> {
+        let n = planes.n_x.len();
+        let columns_agree = [planes.n_y.len(), planes.n_z.len(), planes.d.len()]
+            .iter()
+            .all(|&l| l == n);
+        if n < 4 || !columns_agree || face_start.len() != n + 1 {
+            return Err(HullError::Shape);
+        }
+        for row in 0..n {
+            let Some((normal, d)) = planes.get(row) else {
+                return Err(HullError::Shape);
+            };
+            if !(normal.iter().all(|v| v.is_finite()) && d.is_finite()) {
+                return Err(HullError::NonFinite {
+                    table: "planes",
+                    row,
+                });
+            }
+            if (normal.norm_squared() - T::one()).abs() > c(2e-6) {
+                return Err(HullError::NotUnit { plane: row });
+            }
+        }
+        for (row, v) in vertices.iter().enumerate() {
+            if !v.iter().all(|x| x.is_finite()) {
+                return Err(HullError::NonFinite {
+                    table: "vertices",
+                    row,
+                });
+            }
+        }
+        for (face, w) in face_start.windows(2).enumerate() {
+            let &[s, e] = w else {
+                return Err(HullError::Shape);
+            };
+            let (s, e) = (usize::from(s), usize::from(e));
+            let Some(corners) = face_vertices.get(s..e).filter(|f| f.len() >= 3) else {
+                return Err(HullError::FaceRange { face });
+            };
+            if corners.iter().any(|&i| usize::from(i) >= vertices.len()) {
+                return Err(HullError::VertexIndex { face });
+            }
+        }
+        Ok(Self {
+            planes,
+            vertices,
+            face_start,
+            face_vertices,
+        })
+    }
+
+    /// Tables known to be valid (generated ones, checked by a test calling [`Self::new`]).
+    pub(crate) const fn from_tables_unchecked(
+        planes: Planes<'a, T>,
+        vertices: &'a [[T; 3]],
+        face_start: &'a [u16],
+        face_vertices: &'a [u16],
+    ) -> Self {
+        Self {
+            planes,
+            vertices,
+            face_start,
+            face_vertices,
+        }
+    }
+
+    /// The face planes.
+    pub fn planes(&self) -> Planes<'a, T> {
+        self.planes
+    }
+
+    /// The vertex table, m.
+    pub fn vertices(&self) -> &'a [[T; 3]] {
+        self.vertices
+    }
+
+    /// The vertex indices of face k, counter-clockwise about its outward normal (empty for a
+    /// face index out of range).
+    pub fn face(&self, k: usize) -> &'a [u16] {
+        let range = self.face_start.get(k).zip(self.face_start.get(k + 1));
+        range
+            .and_then(|(&s, &e)| self.face_vertices.get(usize::from(s)..usize::from(e)))
+            .unwrap_or(&[])
+    }
+
+    /// max_k (n_k . p - d_k), m: <= 0 inside. Outside it is a lower bound of the distance to
+    /// the polytope; inside, minus the exact distance to the boundary. 1-Lipschitz in p.
+    /// A non-finite p is infinitely far outside (+inf).
+    #[inline]
+    pub fn plane_distance(&self, p: &Vector3<T>) -> T {
+        let inf = T::one() / T::zero();
+        if !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()) {
+            return inf;
+        }
+        let n = self.planes.len();
+        let column = |c: &'a [T]| c.get(..n).unwrap_or(&[]).as_chunks::<4>();
+        let ((x4, xr), (y4, yr), (z4, zr), (d4, dr)) = (
+            column(self.planes.n_x),
+            column(self.planes.n_y),
+            column(self.planes.n_z),
+            column(self.planes.d),
+        );
+        // Four running maxima over fixed-size chunks of the columns: one chain through every
+        // plane would be bound by the latency of each comparison, and four lanes vectorise.
+        let max = |a: T, b: T| if b > a { b } else { a };
+        let mut acc = [-inf; 4];
+        for (((x, y), z), d) in x4.iter().zip(y4).zip(z4).zip(d4) {
+            for l in 0..4 {
+                acc[l] = max(acc[l], x[l] * p.x + y[l] * p.y + z[l] * p.z - d[l]);
+            }
+        }
+        let mut worst = max(max(acc[0], acc[1]), max(acc[2], acc[3]));
+        for (((x, y), z), d) in xr.iter().zip(yr).zip(zr).zip(dr) {
+            worst = max(worst, *x * p.x + *y * p.y + *z * p.z - *d);
+        }
+        worst
+    }
+
+    /// Whether `p` (m, {t}) is inside or on the polytope. NaN is outside.
+    #[inline]
+    pub fn contains(&self, p: &Vector3<T>) -> bool {
+        self.plane_distance(p) <= T::zero()
+    }
+
+    /// Signed distance to the boundary, m: negative inside (minus the margin), positive
+    /// outside (the exact Euclidean distance, through [`Self::project`]).
+    pub fn signed_distance(&self, p: &Vector3<T>) -> T {
+        let g = self.plane_distance(p);
+        if g <= T::zero() {
+            g
+        } else {
+            self.project(p).distance
+        }
+    }
+
+    /// The nearest point of the polytope to `p` (saturation, paper section 6), exact.
+    ///
+    /// The nearest point lies on a face whose plane `p` violates (n_k . p > d_k). If the foot
+    /// of the perpendicular on such a plane lies inside its face, it is the answer: then
+    /// (p - q) . (y - q) = g (n_k . y - d_k) <= 0 for every y of the polytope, the optimality
+    /// condition. Otherwise the answer is on an edge of a violated face, and those edges are
+    /// searched. A non-finite `p` is returned as the polytope's first vertex at infinite
+    /// distance.
+    pub fn project(&self, p: &Vector3<T>) -> Projection<T> {
+        let inf = T::one() / T::zero();
+        if !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()) {
+            return Projection {
+                point: self.corner(0),
+                distance: inf,
+            };
+        }
+        if self.contains(p) {
+            return Projection {
+                point: *p,
+                distance: T::zero(),
+            };
+        }
+        // The interior case first: the cheap exit.
+        for k in 0..self.planes.len() {
+            let Some((n, d)) = self.planes.get(k) else {
+                continue;
+            };
+            let g = n.dot(p) - d;
+            if g > T::zero() {
+                let q = p - n * g;
+                if self.inside_face(k, &n, &q) {
+                    return Projection {
+                        point: q,
+                        distance: g,
+                    };
+                }
+            }
+        }
+        let mut best = *p;
+        let mut best_d2 = inf;
+        for k in 0..self.planes.len() {
+            let Some((n, d)) = self.planes.get(k) else {
+                continue;
+            };
+            if n.dot(p) - d <= T::zero() {
+                continue;
+            }
+            for (a, b) in self.face_edges(k) {
+                let ab = b - a;
+                let len2 = ab.norm_squared();
+                let t = if len2 > T::zero() {
+                    ((p - a).dot(&ab) / len2).max(T::zero()).min(T::one())
+                } else {
+                    T::zero()
+                };
+                let s = a + ab * t;
+                let d2 = (s - p).norm_squared();
+                if d2 < best_d2 {
+                    best_d2 = d2;
+                    best = s;
+                }
+            }
+        }
+        Projection {
+            point: best,
+            distance: best_d2.sqrt(),
+        }
+    }
+
+    /// Vertex i, or the origin for an index out of range (impossible for validated tables).
+    #[inline]
+    fn corner(&self, i: u16) -> Vector3<T> {
+        self.vertices
+            .get(usize::from(i))
+            .map_or(Vector3::zeros(), |&[x, y, z]| Vector3::new(x, y, z))
+    }
+
+    /// The edges (a, b) of face k, counter-clockwise about its outward normal.
+    fn face_edges(&self, k: usize) -> impl Iterator<Item = (Vector3<T>, Vector3<T>)> + '_ {
+        let face = self.face(k);
+        let count = face.len().max(1);
+        face.iter().enumerate().map(move |(j, &ia)| {
+            let ib = face.get((j + 1) % count).copied().unwrap_or(ia);
+            (self.corner(ia), self.corner(ib))
+        })
+    }
+
+    /// Whether `q`, on the plane of face k (normal `n`), lies inside the face polygon: on the
+    /// inner side of every edge.
+    fn inside_face(&self, k: usize, n: &Vector3<T>, q: &Vector3<T>) -> bool {
+        self.face_edges(k)
+            .all(|(a, b)| n.dot(&(b - a).cross(&(q - a))) >= T::zero())
+    }
+}

@@ -1,0 +1,25 @@
+//! Offline workspace analysis (paper section 6): the paper's grid-and-hull method, the exact
+//! reachability test, Monte Carlo volumes, a conservative runtime hull, the home point x_d and
+//! the hull's Rust tables.
+
+mod analysis;
+mod boundary;
+mod codegen;
+mod conservative;
+mod error;
+mod grid;
+mod home;
+mod montecarlo;
+mod polytope;
+
+pub use analysis::{Analysis, AnalysisOptions, HullRow, analyse};
+pub use boundary::{BoundarySamples, boundary_samples, check_bijective};
+pub use codegen::rust_tables;
+pub use conservative::{
+    ConservativeHull, ConservativeParams, conservative_hull, grow, ring_directions,
+};
+pub use error::WorkspaceError;
+pub use grid::{GridHull, grid_hull, search_cube};
+pub use home::{Home, home_on_axis};
+pub use montecarlo::{Estimate, box_volume, fraction, reachable_volume, unreachable_inside};
+pub use polytope::Polytope;
