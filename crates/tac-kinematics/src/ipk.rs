@@ -53,25 +53,30 @@ impl<T: Real> TacGeometry<T> {
         let ([q1, q2, q3], alpha) = self.solve_limited(p_c_t, branches)?;
         // Assembly mode. Three spheres meet in two points: the TAC's (above the plane of c_i,
         // x_c > x_i, paper section 4) and its mirror image, which eq. (16) alone does not
-        // exclude (regression test `lower_assembly_point_is_unreachable`). c_i from
-        // tan(alpha_i / 2) = num / den without trigonometry: cos = (den^2 - num^2) / r,
-        // sin = 2 num den / r, r = den^2 + num^2.
-        let c = |i: usize, (num, den): (T, T)| {
-            let r = num * num + den * den;
-            let (s, cs) = (c::<T>(2.0) * num * den / r, (den * den - num * num) / r);
+        // exclude (regression test `mirror_assembly_is_rejected_for_other_geometries`). The
+        // TAC's point has det[s_1 s_2 s_3] = (p - c_3) . w of the sign of w_x, with
+        // w = (c_1 - c_3) x (c_2 - c_3), as the FPK chooses it. Both signs are taken without
+        // division, in homogeneous coordinates: with tan(alpha_i / 2) = num / den and
+        // W = num^2 + den^2 > 0, W c_i = X_i is polynomial, det(X_i - W_i p) = -W_1 W_2 W_3 det A
+        // and det[Y_i Z_i W_i] = W_1 W_2 W_3 w_x.
+        let hom = |i: usize, (num, den): (T, T)| {
+            let w = num * num + den * den;
             let (co, si) = self.arm_cs(i);
-            let rho = self.a() - self.l_a() * cs;
-            Vector3::new(self.l_a() * s, co * rho, si * rho)
+            let rho = self.a() * w - self.l_a() * (den * den - num * num);
+            (
+                Vector3::new(c::<T>(2.0) * self.l_a() * num * den, co * rho, si * rho),
+                w,
+            )
         };
-        let (c1, c2, c3) = (c(0, q1), c(1, q2), c(2, q3));
-        let w = (c1 - c3).cross(&(c2 - c3));
-        let side = (p_c_t - c3).dot(&w);
-        let upper = if w.x >= T::zero() {
-            side >= T::zero()
-        } else {
-            side <= T::zero()
-        };
-        if !upper {
+        let ((x1, w1), (x2, w2), (x3, w3)) = (hom(0, q1), hom(1, q2), hom(2, q3));
+        let det = |a: Vector3<T>, b: Vector3<T>, c: Vector3<T>| a.dot(&b.cross(&c));
+        let d = det(x1 - p_c_t * w1, x2 - p_c_t * w2, x3 - p_c_t * w3);
+        let e = det(
+            Vector3::new(x1.y, x1.z, w1),
+            Vector3::new(x2.y, x2.z, w2),
+            Vector3::new(x3.y, x3.z, w3),
+        );
+        if d * e > T::zero() {
             return Err(KinematicsError::LowerAssembly);
         }
         Ok(alpha)
@@ -188,14 +193,24 @@ impl<T: Real> TacGeometry<T> {
             Branch::KneeIn => root,
         };
         // The two forms are parallel vectors (num, den): (-f + sigma)(-f - sigma) = f^2 - D =
-        // (g - e)(g + e). The longer one carries the smaller relative error, and at a double
-        // root with f = 0 the other is (0, 0) (regression test `tangent_root_with_f_zero`).
+        // (g - e)(g + e). Take the one whose (f, sigma) entry has no cancellation (-f and sigma
+        // of one sign); that one can only be short when f and sigma both vanish, a double root
+        // with f = 0, where it is (0, 0) and the other form is exact (regression test
+        // `tangent_root_with_f_zero`). The first test is data-independent in the workspace, so
+        // its branch predicts well.
         let (n1, d1) = (-f + sigma, g - e);
         let (n2, d2) = (g + e, -f - sigma);
-        Ok(if n1.abs() + d1.abs() >= n2.abs() + d2.abs() {
-            (n1, d1)
+        let first = (-f >= T::zero()) == (sigma >= T::zero());
+        let (na, da, nb, db) = if first {
+            (n1, d1, n2, d2)
         } else {
-            (n2, d2)
+            (n2, d2, n1, d1)
+        };
+        let tiny = T::default_epsilon() * scale;
+        Ok(if na.abs() + da.abs() > tiny {
+            (na, da)
+        } else {
+            (nb, db)
         })
     }
 

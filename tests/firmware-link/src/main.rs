@@ -1,6 +1,6 @@
 //! Firmware link check: IPK, FPK and both Jacobians in f64 and f32, the crane's FK, Jacobian and
 //! inverse kinematics, the vessel-to-TAC motion and the runtime workspace hull (membership and
-//! projection, f64 and f32), on the host, with no std, no allocator and our own panic handler.
+//! projection, f64 and f32) and the controller's step, on the host, with no std, no allocator and our own panic handler.
 //! Exits 0 when the round trips are right.
 #![no_std]
 #![no_main]
@@ -9,6 +9,7 @@ use core::panic::PanicInfo;
 use nalgebra::{Vector3, Vector6};
 use tac_kinematics::crane::{Elbow, ElbowCrane};
 use tac_kinematics::vessel::tac_base_motion;
+use tac_control::{Command, Controller, ControllerConfig, Inputs};
 use tac_kinematics::workspace::table4;
 use tac_kinematics::{Real, TacGeometry};
 
@@ -76,6 +77,32 @@ fn hull_pass(far: Vector3<f64>, home: Vector3<f64>) -> bool {
         && h32.plane_distance(&q32.point) < 1e-4
 }
 
+/// 100 control steps with the vessel rolling; the outputs must be finite.
+#[inline(never)]
+fn control_pass(roll: f64) -> bool {
+    let cfg = ControllerConfig::table4(0.001, table4::hull());
+    let home = Vector3::new(table4::X_D, 0.0, 0.0);
+    let Ok(alpha) = cfg.geometry.ipk(&home) else { return false };
+    let Ok(mut ctl) = Controller::new(cfg, alpha.into()) else { return false };
+    let beta = ElbowCrane::<f64>::eq60_pose();
+    let mut ok = true;
+    for i in 0..100u32 {
+        let inp = Inputs {
+            eta: [0.0, 0.0, 0.0, roll * f64::from(i) * 1e-3, 0.0, 0.0],
+            nu: [0.0, 0.0, 0.0, roll, 0.0, 0.0],
+            mru_sequence: i,
+            beta: beta.into(),
+            beta_dot: [0.0; 3],
+            alpha: alpha.into(),
+            encoder_sequence: i,
+            command: Command::HoldHere,
+        };
+        let out = ctl.step(&inp);
+        ok &= out.u_alpha.iter().chain(&out.p_ref_t).all(|x| x.is_finite());
+    }
+    ok
+}
+
 /// Reads the inputs through a volatile load so the optimiser cannot fold the whole check.
 fn opaque(x: f64) -> f64 {
     let cell = x;
@@ -91,6 +118,7 @@ pub extern "C" fn main(_argc: i32, _argv: *const *const u8) -> i32 {
     let nu = Vector6::repeat(opaque(0.01));
     let ok_crane = matches!(crane_pass(beta, nu), Some((e, m)) if e < 1e-9 && m.is_finite());
     let ok_hull = hull_pass(Vector3::new(opaque(30.0), 0.0, 0.0), Vector3::new(opaque(table4::X_D), 0.0, 0.0));
-    let code = if ok64 && ok32 && ok_crane && ok_hull { 0 } else { 1 };
+    let ok_control = control_pass(opaque(0.01));
+    let code = if ok64 && ok32 && ok_crane && ok_hull && ok_control { 0 } else { 1 };
     unsafe { exit(code) }
 }

@@ -227,8 +227,16 @@ impl<T: Real, const N: usize, const M: usize> DhChain<T, N, M> {
     /// z_{j-1}: revolute [z_{j-1} x (o_N - o_{j-1}); z_{j-1}] (eq. 47), prismatic [z_{j-1}; 0].
     /// Fixed links have no column (the paper skips its link 1 this way, eq. 48).
     pub fn jacobian(&self, q: &SVector<T, M>) -> Result<SMatrix<T, 6, M>, CraneError> {
+        Ok(self.forward_and_jacobian(q)?.1)
+    }
+
+    /// T_N^0 and J_beta from one pass over the frames.
+    pub fn forward_and_jacobian(
+        &self,
+        q: &SVector<T, M>,
+    ) -> Result<(Transform<T>, SMatrix<T, 6, M>), CraneError> {
         let frames = self.frames(q)?;
-        let o_n = frames.last().map(|f| f.o).unwrap_or_else(Vector3::zeros);
+        let end = frames.last().copied().unwrap_or_else(Transform::identity);
         let mut jac = SMatrix::<T, 6, M>::zeros();
         let mut prev = Transform::identity();
         let mut columns = jac.column_iter_mut();
@@ -239,14 +247,14 @@ impl<T: Real, const N: usize, const M: usize> DhChain<T, N, M> {
                 let z = prev.r.column(2).into_owned();
                 let (v, w) = match link.kind {
                     JointKind::Prismatic => (z, Vector3::zeros()),
-                    _ => (z.cross(&(o_n - prev.o)), z),
+                    _ => (z.cross(&(end.o - prev.o)), z),
                 };
                 col.fixed_rows_mut::<3>(0).copy_from(&v);
                 col.fixed_rows_mut::<3>(3).copy_from(&w);
             }
             prev = *frame;
         }
-        Ok(jac)
+        Ok((end, jac))
     }
 
     /// Checks every joint variable against its limits.

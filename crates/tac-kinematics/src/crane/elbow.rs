@@ -150,6 +150,14 @@ impl<T: Real> ElbowCrane<T> {
         self.chain.forward(beta)
     }
 
+    /// T_t^b and J_beta together (one pass over the frames).
+    pub fn forward_and_jacobian(
+        &self,
+        beta: &Vector3<T>,
+    ) -> Result<(Transform<T>, SMatrix<T, 6, 3>), CraneError> {
+        self.chain.forward_and_jacobian(beta)
+    }
+
     /// J_beta (eqs. 45-48) in {b}: [v_t^b; omega_t^b] = J_beta beta_dot.
     pub fn jacobian(&self, beta: &Vector3<T>) -> Result<SMatrix<T, 6, 3>, CraneError> {
         self.chain.jacobian(beta)

@@ -1,0 +1,216 @@
+//! Validated controller configuration.
+
+use crate::error::ConfigError;
+use nalgebra::{Vector3, convert};
+use tac_kinematics::crane::ElbowCrane;
+use tac_kinematics::workspace::ConvexHull;
+use tac_kinematics::{Real, TacGeometry};
+
+/// PID gains per joint (eq. 57 with diagonal K_p, K_i, K_d).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PidGains<T: Real = f64> {
+    /// Proportional gain, (rad of command) / rad.
+    pub kp: T,
+    /// Integral gain, 1/s.
+    pub ki: T,
+    /// Derivative gain, s.
+    pub kd: T,
+}
+
+/// The motor model of eq. (58), alpha / u = K_DC / (T_DC s + 1), for feed-forward.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MotorModel<T: Real = f64> {
+    /// Static gain K_DC.
+    pub k_dc: T,
+    /// Time constant T_DC, s.
+    pub t_dc: T,
+}
+
+/// Limits on the motor command u_alpha (a position command, rad).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CommandLimits<T: Real = f64> {
+    /// Smallest command, rad.
+    pub u_min: T,
+    /// Largest command, rad.
+    pub u_max: T,
+    /// Largest change of the command, rad/s.
+    pub rate: T,
+}
+
+/// When sensor data count as faulty.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FaultLimits<T: Real = f64> {
+    /// A sensor whose sequence number has not changed for more ticks than this is stale.
+    pub stale_ticks: u32,
+    /// Largest credible change of a measured joint angle in one tick, rad.
+    pub max_alpha_step: T,
+    /// Largest credible |roll| and |pitch|, rad.
+    pub max_roll_pitch: T,
+    /// Largest credible |x|, |y|, |z| of the vessel position eta, m.
+    pub max_position: T,
+    /// Largest credible |u|, |v|, |w|, m/s.
+    pub max_linear_rate: T,
+    /// Largest credible |p|, |q|, |r|, rad/s.
+    pub max_angular_rate: T,
+    /// Consecutive good ticks needed before leaving a fault hold.
+    pub recover_ticks: u32,
+}
+
+/// Everything the controller needs, checked by [`ControllerConfig::validate`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ControllerConfig<'a, T: Real = f64> {
+    /// The TAC's dimensions.
+    pub geometry: TacGeometry<T>,
+    /// The crane carrying it.
+    pub crane: ElbowCrane<T>,
+    /// The runtime workspace (a conservative hull: every point inside is reachable).
+    pub hull: ConvexHull<'a, T>,
+    /// Control period, s.
+    pub dt: T,
+    /// PID gains (the same for the three joints).
+    pub gains: PidGains<T>,
+    /// Model feed-forward u_ff = (alpha_ref + T_DC alpha_dot_ref) / K_DC, or none (the paper).
+    pub feedforward: Option<MotorModel<T>>,
+    /// Command limits.
+    pub limits: CommandLimits<T>,
+    /// Bound on |K_i * integral| per joint, rad (anti-windup backstop).
+    pub integral_limit: T,
+    /// Time constant of the low-pass on the measured joint rate, s.
+    pub rate_filter: T,
+    /// Duration of the smooth blends (engage, disengage, recovery), s.
+    pub ramp_time: T,
+    /// Sensor fault thresholds.
+    pub faults: FaultLimits<T>,
+    /// Threshold on the normalised singularity measures of J.
+    pub singularity_threshold: T,
+}
+
+impl<'a, T: Real> ControllerConfig<'a, T> {
+    /// The paper's setting (Table 4): TAC and crane of Table 4, PID K_p 10, K_i 60, K_d 1, no
+    /// feed-forward, commands within the joint limits, slew 3 rad/s; sample period `dt`, the
+    /// given hull (e.g. `tac_kinematics::workspace::table4::hull()`).
+    pub fn table4(dt: T, hull: ConvexHull<'a, T>) -> Self {
+        let geometry = TacGeometry::<T>::table4();
+        Self {
+            geometry,
+            crane: ElbowCrane::table4(),
+            hull,
+            dt,
+            gains: PidGains {
+                kp: convert(10.0),
+                ki: convert(60.0),
+                kd: convert(1.0),
+            },
+            feedforward: None,
+            limits: CommandLimits {
+                u_min: geometry.alpha_min(),
+                u_max: geometry.alpha_max(),
+                rate: convert(3.0),
+            },
+            integral_limit: convert(2.0),
+            rate_filter: convert(0.01),
+            ramp_time: convert(2.0),
+            faults: FaultLimits {
+                stale_ticks: 50,
+                max_alpha_step: convert(0.05),
+                max_roll_pitch: convert(0.6),
+                max_position: convert(1.0e4),
+                max_linear_rate: convert(20.0),
+                max_angular_rate: convert(2.0),
+                recover_ticks: 20,
+            },
+            singularity_threshold: convert(1e-3),
+        }
+    }
+
+    /// Checks every field; the error names the first bad one.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        let range = |field: &'static str, v: T, min: f64, max: f64| -> Result<(), ConfigError> {
+            let f = v.to_subset().unwrap_or(f64::NAN);
+            if !f.is_finite() {
+                Err(ConfigError::NonFinite { field })
+            } else if f < min || f > max {
+                Err(ConfigError::OutOfRange {
+                    field,
+                    value: f,
+                    min,
+                    max,
+                })
+            } else {
+                Ok(())
+            }
+        };
+        range("dt", self.dt, 1e-5, 0.1)?;
+        range("gains.kp", self.gains.kp, 0.0, 1e4)?;
+        range("gains.ki", self.gains.ki, 0.0, 1e5)?;
+        range("gains.kd", self.gains.kd, 0.0, 1e3)?;
+        if let Some(m) = self.feedforward {
+            range("feedforward.k_dc", m.k_dc, 1e-3, 1e3)?;
+            range("feedforward.t_dc", m.t_dc, 0.0, 1e2)?;
+        }
+        let pi = core::f64::consts::PI;
+        range("limits.u_min", self.limits.u_min, -pi, pi)?;
+        let u_min = self.limits.u_min.to_subset().unwrap_or(-pi);
+        range("limits.u_max", self.limits.u_max, u_min + 1e-6, pi)?;
+        range("limits.rate", self.limits.rate, 1e-6, 1e3)?;
+        range("integral_limit", self.integral_limit, 0.0, 10.0)?;
+        range("rate_filter", self.rate_filter, 0.0, 10.0)?;
+        range("ramp_time", self.ramp_time, 0.0, 600.0)?;
+        range(
+            "faults.max_alpha_step",
+            self.faults.max_alpha_step,
+            1e-6,
+            pi,
+        )?;
+        range(
+            "faults.max_roll_pitch",
+            self.faults.max_roll_pitch,
+            1e-3,
+            1.5,
+        )?;
+        range("faults.max_position", self.faults.max_position, 1e-3, 1e8)?;
+        range(
+            "faults.max_linear_rate",
+            self.faults.max_linear_rate,
+            1e-3,
+            1e3,
+        )?;
+        range(
+            "faults.max_angular_rate",
+            self.faults.max_angular_rate,
+            1e-3,
+            1e2,
+        )?;
+        range(
+            "faults.stale_ticks",
+            convert(f64::from(self.faults.stale_ticks)),
+            1.0,
+            1e6,
+        )?;
+        range(
+            "faults.recover_ticks",
+            convert(f64::from(self.faults.recover_ticks)),
+            1.0,
+            1e6,
+        )?;
+        range(
+            "singularity_threshold",
+            self.singularity_threshold,
+            0.0,
+            1.0,
+        )?;
+        Ok(())
+    }
+
+    /// The home point p_d^t = [x_d, 0, 0], m, for a given x_d, checked against the hull.
+    pub fn home(&self, x_d: T) -> Result<Vector3<T>, ConfigError> {
+        let p = Vector3::new(x_d, T::zero(), T::zero());
+        if self.hull.contains(&p) {
+            Ok(p)
+        } else {
+            Err(ConfigError::HomeOutsideHull {
+                x_d: x_d.to_subset().unwrap_or(f64::NAN),
+            })
+        }
+    }
+}

@@ -1,0 +1,139 @@
+//! What goes into and comes out of one control step.
+
+/// What the operator asks for.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Command<T> {
+    /// No compensation: the joints hold where they were when compensation ended (or, at start,
+    /// where they are).
+    Off,
+    /// Compensate, keeping the TCP where it was in {n} when this command began ("hold where
+    /// you are now").
+    HoldHere,
+    /// Compensate, keeping the TCP at p_d^n (m, NED).
+    Track([T; 3]),
+}
+
+/// One tick's sensor data and command. Units SI, angles rad.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Inputs<T> {
+    /// Vessel eta = [x y z phi theta psi] in {n} (paper eq. 35), m and rad.
+    pub eta: [T; 6],
+    /// Vessel nu = [u v w p q r] in {b}, m/s and rad/s.
+    pub nu: [T; 6],
+    /// Motion-sensor sample counter: a value unchanged for `stale_ticks` ticks means stale.
+    pub mru_sequence: u32,
+    /// Crane joint angles beta, rad.
+    pub beta: [T; 3],
+    /// Crane joint rates beta_dot, rad/s.
+    pub beta_dot: [T; 3],
+    /// Measured TAC joint angles alpha, rad.
+    pub alpha: [T; 3],
+    /// Encoder sample counter.
+    pub encoder_sequence: u32,
+    /// What to do.
+    pub command: Command<T>,
+}
+
+/// The controller's mode after a step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Mode {
+    /// Not compensating; commands hold the joints.
+    Idle,
+    /// Blending from the held joints into compensation.
+    Engaging,
+    /// Compensating.
+    Compensating,
+    /// Blending out of compensation to held joints.
+    Disengaging,
+    /// A sensor fault: the last good joint reference is held.
+    FaultHold,
+    /// Sensors good again: blending from the held reference back into compensation.
+    Recovering,
+}
+
+/// Sensor and computation faults seen this tick (bit set).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub struct Faults(pub u16);
+
+impl Faults {
+    /// Vessel data NaN or infinite.
+    pub const MRU_NON_FINITE: u16 = 1;
+    /// Vessel data outside credible ranges.
+    pub const MRU_RANGE: u16 = 1 << 1;
+    /// Vessel data not updated.
+    pub const MRU_STALE: u16 = 1 << 2;
+    /// Joint angles NaN or infinite.
+    pub const ENCODER_NON_FINITE: u16 = 1 << 3;
+    /// Joint angles not updated.
+    pub const ENCODER_STALE: u16 = 1 << 4;
+    /// A joint angle jumped more than `max_alpha_step` in one tick, or left the joint range.
+    pub const ALPHA_JUMP: u16 = 1 << 5;
+    /// Crane angles or rates NaN, infinite or outside the crane's limits.
+    pub const CRANE: u16 = 1 << 6;
+    /// Tracking target NaN or infinite.
+    pub const TARGET: u16 = 1 << 7;
+    /// The TCP reference was not reachable after saturation, or J near singular.
+    pub const KINEMATICS: u16 = 1 << 8;
+
+    /// Whether any fault is set.
+    pub fn any(self) -> bool {
+        self.0 != 0
+    }
+
+    /// Whether the given fault bit is set.
+    pub fn has(self, bit: u16) -> bool {
+        self.0 & bit != 0
+    }
+
+    /// Faults that stop compensation (all but the kinematics flag, which is handled by holding
+    /// the last reference).
+    pub fn blocks_compensation(self) -> bool {
+        self.0 & !Self::KINEMATICS != 0
+    }
+}
+
+/// One joint's PID contributions (eq. 57), rad of command.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PidTerms<T> {
+    /// K_p (alpha_ref - alpha).
+    pub p: T,
+    /// K_i integral of (alpha_ref - alpha).
+    pub i: T,
+    /// K_d (alpha_dot_ref - alpha_dot).
+    pub d: T,
+    /// Model feed-forward.
+    pub ff: T,
+}
+
+/// Why and how much the step limited its outputs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Status<T> {
+    /// Mode after this step.
+    pub mode: Mode,
+    /// Faults seen this step.
+    pub faults: Faults,
+    /// Signed distance of the unsaturated reference to the hull boundary, m (negative inside:
+    /// minus the margin left).
+    pub workspace_distance: T,
+    /// How far the reference was moved back into the workspace, m (0 if not saturated).
+    pub saturated_by: T,
+    /// Per joint: how much the command was clipped by u_min/u_max or the rate limit, rad.
+    pub command_clipped: [T; 3],
+    /// Per joint PID contributions.
+    pub pid: [PidTerms<T>; 3],
+}
+
+/// One tick's outputs; every number is finite.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Outputs<T> {
+    /// Motor commands u_alpha, rad, within the command limits.
+    pub u_alpha: [T; 3],
+    /// Joint reference alpha_ref = IPK(p_ref^t) (eq. 51), rad.
+    pub alpha_ref: [T; 3],
+    /// Joint-rate reference alpha_dot_ref = J^-1 v_ref^t (eq. 56), rad/s.
+    pub alpha_dot_ref: [T; 3],
+    /// TCP reference p_ref^t after saturation, m in {t}: always inside the hull.
+    pub p_ref_t: [T; 3],
+    /// Mode, faults, limits, PID terms.
+    pub status: Status<T>,
+}

@@ -1,0 +1,116 @@
+//! The joint PID of eq. (57), with explicit sample period, output limits and anti-windup.
+//!
+//! The derivative term is K_d (alpha_dot_ref - alpha_dot): alpha_dot_ref comes from the
+//! analytic velocity reference (eq. 56), not from differencing alpha_ref, so a jump of the set
+//! point does not kick the derivative; alpha_dot is the measured angle differenced and low-pass
+//! filtered. Anti-windup by conditional integration: the integral does not grow while the
+//! command is clipped in the direction the error pushes it, and is bounded in any case.
+
+use crate::io::PidTerms;
+use tac_kinematics::Real;
+
+/// The per-joint state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct JointPid<T: Real> {
+    /// K_i times the integral of the error, rad.
+    pub integral: T,
+    /// Filtered measured rate, rad/s.
+    pub rate: T,
+    /// Previous measured angle, rad.
+    pub last_alpha: T,
+}
+
+/// One joint's inputs to [`JointPid::update`].
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct PidInput<T> {
+    pub alpha_ref: T,
+    pub alpha_dot_ref: T,
+    pub alpha: T,
+    pub ff: T,
+}
+
+/// Fixed parameters of one update.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct PidParams<T> {
+    pub kp: T,
+    pub ki: T,
+    pub kd: T,
+    pub dt: T,
+    /// Low-pass coefficient dt / (tau + dt).
+    pub rate_alpha: T,
+    pub integral_limit: T,
+    pub u_min: T,
+    pub u_max: T,
+    /// Largest command change this tick, rad.
+    pub du_max: T,
+}
+
+impl<T: Real> JointPid<T> {
+    pub fn new(alpha: T) -> Self {
+        Self {
+            integral: T::zero(),
+            rate: T::zero(),
+            last_alpha: alpha,
+        }
+    }
+
+    /// Resets the state so that the next command continues from `u_prev` without a step
+    /// (bumpless transfer): the integral takes whatever the other terms do not supply.
+    pub fn reset_bumpless(&mut self, alpha: T, u_prev: T, input: &PidInput<T>, p: &PidParams<T>) {
+        self.last_alpha = alpha;
+        self.rate = T::zero();
+        let others = p.kp * (input.alpha_ref - alpha) + p.kd * input.alpha_dot_ref + input.ff;
+        self.integral = clamp(u_prev - others, -p.integral_limit, p.integral_limit);
+    }
+
+    /// Returns the clipped command, how much it was clipped, and the terms.
+    pub fn update(
+        &mut self,
+        input: &PidInput<T>,
+        u_prev: T,
+        p: &PidParams<T>,
+    ) -> (T, T, PidTerms<T>) {
+        let raw_rate = (input.alpha - self.last_alpha) / p.dt;
+        self.rate += p.rate_alpha * (raw_rate - self.rate);
+        self.last_alpha = input.alpha;
+        let e = input.alpha_ref - input.alpha;
+        let pt = p.kp * e;
+        let dt_term = p.kd * (input.alpha_dot_ref - self.rate);
+        let candidate = clamp(
+            self.integral + p.ki * e * p.dt,
+            -p.integral_limit,
+            p.integral_limit,
+        );
+        let u_with = pt + candidate + dt_term + input.ff;
+        let lo = p.u_min.max(u_prev - p.du_max);
+        let hi = p.u_max.min(u_prev + p.du_max);
+        // Conditional integration: keep the new integral unless it pushes further into a clip.
+        let pushes_out = (u_with > hi && e > T::zero()) || (u_with < lo && e < T::zero());
+        if !pushes_out {
+            self.integral = candidate;
+        }
+        let u_raw = pt + self.integral + dt_term + input.ff;
+        let u = clamp(u_raw, lo, hi);
+        (
+            u,
+            u_raw - u,
+            PidTerms {
+                p: pt,
+                i: self.integral,
+                d: dt_term,
+                ff: input.ff,
+            },
+        )
+    }
+}
+
+/// Clamp that maps NaN to `lo` (never returns NaN for finite bounds).
+pub(crate) fn clamp<T: Real>(x: T, lo: T, hi: T) -> T {
+    if x > hi {
+        hi
+    } else if x >= lo {
+        x
+    } else {
+        lo
+    }
+}
