@@ -41,12 +41,30 @@ pub struct Controller<'a, T: Real = f64> {
     last_alpha_ref: Vector3<T>,
     last_u: [T; 3],
     last_alpha: Vector3<T>,
-    mru_seq: u32,
-    mru_same: u32,
-    enc_seq: u32,
-    enc_same: u32,
+    mru: Staleness,
+    encoder: Staleness,
     good_ticks: u32,
     encoder_was_bad: bool,
+}
+
+/// A sensor's sample counter and how many ticks it has not changed.
+#[derive(Debug, Clone, Copy, Default)]
+struct Staleness {
+    sequence: u32,
+    unchanged: u32,
+}
+
+impl Staleness {
+    /// Records this tick's counter; true when it has not changed for more than `limit` ticks.
+    fn update(&mut self, sequence: u32, limit: u32) -> bool {
+        self.unchanged = if sequence == self.sequence {
+            self.unchanged.saturating_add(1)
+        } else {
+            0
+        };
+        self.sequence = sequence;
+        self.unchanged > limit
+    }
 }
 
 fn finite<T: Real>(xs: &[T]) -> bool {
@@ -120,10 +138,8 @@ impl<'a, T: Real> Controller<'a, T> {
             last_alpha_ref: alpha,
             last_u: u0,
             last_alpha: alpha,
-            mru_seq: 0,
-            mru_same: 0,
-            enc_seq: 0,
-            enc_same: 0,
+            mru: Staleness::default(),
+            encoder: Staleness::default(),
             good_ticks: 0,
             encoder_was_bad: false,
         })
@@ -171,22 +187,10 @@ impl<'a, T: Real> Controller<'a, T> {
                 bits |= Faults::MRU_RANGE;
             }
         }
-        self.mru_same = if inp.mru_sequence == self.mru_seq {
-            self.mru_same.saturating_add(1)
-        } else {
-            0
-        };
-        self.mru_seq = inp.mru_sequence;
-        if self.mru_same > f.stale_ticks {
+        if self.mru.update(inp.mru_sequence, f.stale_ticks) {
             bits |= Faults::MRU_STALE;
         }
-        self.enc_same = if inp.encoder_sequence == self.enc_seq {
-            self.enc_same.saturating_add(1)
-        } else {
-            0
-        };
-        self.enc_seq = inp.encoder_sequence;
-        if self.enc_same > f.stale_ticks {
+        if self.encoder.update(inp.encoder_sequence, f.stale_ticks) {
             bits |= Faults::ENCODER_STALE;
         }
         if !finite(&inp.alpha) {
@@ -339,28 +343,25 @@ impl<'a, T: Real> Controller<'a, T> {
         let zero = Vector3::zeros();
         let (p_ref, v_ref) = match (self.mode, live) {
             (Mode::Compensating, Some(l)) => l,
-            (Mode::Engaging | Mode::Recovering, Some((p, v))) => {
+            (Mode::Engaging | Mode::Recovering | Mode::Disengaging, Some((p, v))) => {
+                // p_hold + w (live - p_hold): the live reference's weight w rises from 0 to 1
+                // when blending in and falls from 1 to 0 when blending out.
                 self.blend = clamp(self.blend + ramp_step, T::zero(), T::one());
                 let (s, ds) = smoothstep(self.blend);
                 let rate = ds * ramp_step / self.cfg.dt;
-                let pr = self.p_hold_t + (p - self.p_hold_t) * s;
-                let vr = v * s + (p - self.p_hold_t) * rate;
+                let out = self.mode == Mode::Disengaging;
+                let (w, w_dot) = if out {
+                    (T::one() - s, -rate)
+                } else {
+                    (s, rate)
+                };
                 if self.blend >= T::one() {
-                    self.mode = Mode::Compensating;
+                    self.mode = if out { Mode::Idle } else { Mode::Compensating };
                 }
-                (pr, vr)
-            }
-            (Mode::Disengaging, Some((p, v))) => {
-                // Blend from the live reference into the frozen point.
-                self.blend = clamp(self.blend + ramp_step, T::zero(), T::one());
-                let (s, ds) = smoothstep(self.blend);
-                let rate = ds * ramp_step / self.cfg.dt;
-                let pr = p + (self.p_hold_t - p) * s;
-                let vr = v * (T::one() - s) + (self.p_hold_t - p) * rate;
-                if self.blend >= T::one() {
-                    self.mode = Mode::Idle;
-                }
-                (pr, vr)
+                (
+                    self.p_hold_t + (p - self.p_hold_t) * w,
+                    v * w + (p - self.p_hold_t) * w_dot,
+                )
             }
             _ => (self.p_hold_t, zero),
         };

@@ -5,7 +5,7 @@ use proptest::prelude::*;
 use tac_control::*;
 use tac_kinematics::crane::ElbowCrane;
 use tac_kinematics::frames::{euler_rate_matrix, r_b_n};
-use tac_kinematics::vessel::tac_base_motion;
+use tac_kinematics::vessel::{TacBaseMotion, tac_base_motion};
 use tac_kinematics::workspace::table4;
 
 const DT: f64 = 0.001;
@@ -51,6 +51,22 @@ fn inputs(t: f64, amp: f64, alpha: [f64; 3], tick: u32, command: Command<f64>) -
         encoder_sequence: tick,
         command,
     }
+}
+
+/// The TAC base's motion with the crane parked in the eq. (60) pose.
+fn parked_base(cfg: &ControllerConfig<'static, f64>, t: f64, amp: f64) -> TacBaseMotion<f64> {
+    let (eta, nu) = vessel(t, amp);
+    let (t_t_b, _) = cfg
+        .crane
+        .forward_and_jacobian(&ElbowCrane::<f64>::eq60_pose())
+        .unwrap();
+    tac_base_motion(
+        &Vector6::from(eta),
+        &Vector6::from(nu),
+        &t_t_b,
+        &Vector3::zeros(),
+        &Vector3::zeros(),
+    )
 }
 
 /// ERRATA item 8: v_ref^t is the time derivative of p_ref^t, along a moving vessel and crane.
@@ -101,18 +117,7 @@ fn tcp_error_n(
     alpha: &[f64; 3],
     target: &Vector3<f64>,
 ) -> f64 {
-    let (eta, nu) = vessel(t, amp);
-    let (t_t_b, _) = cfg
-        .crane
-        .forward_and_jacobian(&ElbowCrane::<f64>::eq60_pose())
-        .unwrap();
-    let base = tac_base_motion(
-        &Vector6::from(eta),
-        &Vector6::from(nu),
-        &t_t_b,
-        &Vector3::zeros(),
-        &Vector3::zeros(),
-    );
+    let base = parked_base(&cfg, t, amp);
     let p = cfg.geometry.fpk(&Vector3::from(*alpha)).unwrap();
     (tcp_in_n(&p, &base) - target).norm()
 }
@@ -135,18 +140,7 @@ fn closed_loop_holds_the_tcp_still() {
     let mut ctl = Controller::new(cfg, alpha).unwrap();
     let amp = 1.0;
     // Start still at the home, then compensate "where you are now".
-    let (eta0, nu0) = vessel(0.0, amp);
-    let (t_t_b, _) = cfg
-        .crane
-        .forward_and_jacobian(&ElbowCrane::<f64>::eq60_pose())
-        .unwrap();
-    let base0 = tac_base_motion(
-        &Vector6::from(eta0),
-        &Vector6::from(nu0),
-        &t_t_b,
-        &Vector3::zeros(),
-        &Vector3::zeros(),
-    );
+    let base0 = parked_base(&cfg, 0.0, amp);
     let target = tcp_in_n(&home, &base0);
     let (mut late_max, mut uncompensated_max) = (0.0f64, 0.0f64);
     let ticks = 60_000;
@@ -193,18 +187,7 @@ fn paper_pid_compensates() {
         let out = ctl.step(&inputs(t, 1.0, alpha, i, Command::HoldHere));
         plant(&mut alpha, &out.u_alpha, DT);
         if i == 0 {
-            let (eta, nu) = vessel(0.0, 1.0);
-            let (t_t_b, _) = cfg
-                .crane
-                .forward_and_jacobian(&ElbowCrane::<f64>::eq60_pose())
-                .unwrap();
-            let b = tac_base_motion(
-                &Vector6::from(eta),
-                &Vector6::from(nu),
-                &t_t_b,
-                &Vector3::zeros(),
-                &Vector3::zeros(),
-            );
+            let b = parked_base(&cfg, 0.0, 1.0);
             target = Some(tcp_in_n(
                 &cfg.geometry.fpk(&Vector3::from(alpha0)).unwrap(),
                 &b,
@@ -447,18 +430,7 @@ fn saturation_is_reported() {
     let alpha: [f64; 3] = cfg.geometry.ipk(&home).unwrap().into();
     let mut ctl = Controller::new(cfg, alpha).unwrap();
     // A target 5 m below the TCP in {n}: far outside the TAC's reach.
-    let (eta, nu) = vessel(0.0, 0.0);
-    let (t_t_b, _) = cfg
-        .crane
-        .forward_and_jacobian(&ElbowCrane::<f64>::eq60_pose())
-        .unwrap();
-    let b = tac_base_motion(
-        &Vector6::from(eta),
-        &Vector6::from(nu),
-        &t_t_b,
-        &Vector3::zeros(),
-        &Vector3::zeros(),
-    );
+    let b = parked_base(&cfg, 0.0, 0.0);
     let target = tcp_in_n(&home, &b) + Vector3::new(0.0, 0.0, 5.0);
     let mut last = None;
     for i in 0..5_000u32 {

@@ -22,8 +22,9 @@ impl<T: Real> TacGeometry<T> {
     /// use nalgebra::Vector3;
     /// use tac_kinematics::TacGeometry;
     /// let g = TacGeometry::<f64>::table4();
-    /// let p = g.fpk(&Vector3::zeros()).unwrap();
+    /// let p = g.fpk(&Vector3::zeros())?;
     /// assert!((p - Vector3::new(33f64.sqrt(), 0.0, 0.0)).norm() < 1e-14);
+    /// # Ok::<(), Box<dyn core::error::Error>>(())
     /// ```
     pub fn fpk(&self, alpha: &Vector3<T>) -> Result<Vector3<T>, KinematicsError> {
         if !(alpha.x.is_finite() && alpha.y.is_finite() && alpha.z.is_finite()) {

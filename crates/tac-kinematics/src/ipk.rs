@@ -34,8 +34,9 @@ impl<T: Real> TacGeometry<T> {
     /// use tac_kinematics::TacGeometry;
     /// let g = TacGeometry::<f64>::table4();
     /// // With alpha = 0 the indented knees sit 4 m from the axis: x = sqrt(7^2 - 4^2).
-    /// let alpha = g.ipk(&Vector3::new(33f64.sqrt(), 0.0, 0.0)).unwrap();
+    /// let alpha = g.ipk(&Vector3::new(33f64.sqrt(), 0.0, 0.0))?;
     /// assert!(alpha.amax() < 1e-12);
+    /// # Ok::<(), Box<dyn core::error::Error>>(())
     /// ```
     pub fn ipk(&self, p_c_t: &Vector3<T>) -> Result<Vector3<T>, KinematicsError> {
         self.ipk_with(p_c_t, [Branch::KneeOut; 3])

@@ -134,10 +134,11 @@ impl<T: Real> TacGeometry<T> {
     /// use tac_kinematics::TacGeometry;
     /// let g = TacGeometry::<f64>::table4();
     /// let alpha = Vector3::new(0.1, 0.2, 0.3);
-    /// let p = g.fpk(&alpha).unwrap();
-    /// let j = g.jacobian(&p, &alpha).unwrap();
-    /// let j_inv = g.inverse_jacobian(&p, &alpha).unwrap();
+    /// let p = g.fpk(&alpha)?;
+    /// let j = g.jacobian(&p, &alpha)?;
+    /// let j_inv = g.inverse_jacobian(&p, &alpha)?;
     /// assert!((j * j_inv - nalgebra::Matrix3::identity()).amax() < 1e-12);
+    /// # Ok::<(), Box<dyn core::error::Error>>(())
     /// ```
     pub fn jacobian(
         &self,

@@ -1,5 +1,6 @@
 //! Key figures of a TAC geometry: reach along the x_t axis, the joint angles and Jacobian
-//! condition at mid-reach. Offline analysis (std); every figure comes from the kinematics crate.
+//! condition at the home point. Offline analysis (std); every figure comes from the kinematics
+//! crate.
 
 use core::fmt;
 use nalgebra::Vector3;
@@ -99,36 +100,35 @@ pub struct GeometryReport {
     pub geometry: TacGeometry<f64>,
     /// Reachable interval of the x_t axis, m.
     pub axis_reach: (f64, f64),
-    /// Mid-reach point on the x_t axis, m.
-    pub x_mid: f64,
-    /// Joint angles at [x_mid, 0, 0], rad (equal by symmetry).
-    pub alpha_mid: Vector3<f64>,
-    /// 2-norm condition number of J at mid-reach (ratio of extreme singular values).
+    /// The home x_d on the x_t axis, m.
+    pub x_d: f64,
+    /// Joint angles at [x_d, 0, 0], rad (equal by symmetry).
+    pub alpha_home: Vector3<f64>,
+    /// 2-norm condition number of J at the home (ratio of extreme singular values).
     pub cond_2: f64,
-    /// Frobenius condition number ||J||_F ||J^-1||_F at mid-reach.
+    /// Frobenius condition number ||J||_F ||J^-1||_F at the home.
     pub cond_frobenius: f64,
-    /// |det A| / l_r^3 at mid-reach (1 best, 0 parallel singularity).
+    /// |det A| / l_r^3 at the home (1 best, 0 parallel singularity).
     pub parallel_measure: f64,
-    /// min_i |s_i . d_i| / (l_r l_a) at mid-reach (1 best, 0 serial singularity).
+    /// min_i |s_i . d_i| / (l_r l_a) at the home (1 best, 0 serial singularity).
     pub serial_measure: f64,
 }
 
 impl GeometryReport {
-    /// Computes the report (axis scanned with 10^5 steps).
-    pub fn new(geometry: TacGeometry<f64>) -> Result<Self, ReportError> {
+    /// Computes the report for the home [x_d, 0, 0] (axis scanned with 10^5 steps).
+    pub fn new(geometry: TacGeometry<f64>, x_d: f64) -> Result<Self, ReportError> {
         let axis_reach = axis_reach(&geometry, 100_000)?;
-        let x_mid = 0.5 * (axis_reach.0 + axis_reach.1);
-        let p = Vector3::new(x_mid, 0.0, 0.0);
-        let alpha_mid = geometry.ipk(&p)?;
-        let factors = geometry.velocity_factors(&p, &alpha_mid);
+        let p = Vector3::new(x_d, 0.0, 0.0);
+        let alpha_home = geometry.ipk(&p)?;
+        let factors = geometry.velocity_factors(&p, &alpha_home);
         let j = factors.jacobian(tac_kinematics::DEFAULT_SINGULARITY_THRESHOLD)?;
         let sv = j.singular_values();
         let measures = factors.measures();
         Ok(Self {
             geometry,
             axis_reach,
-            x_mid,
-            alpha_mid,
+            x_d,
+            alpha_home,
             cond_2: sv.max() / sv.min(),
             cond_frobenius: factors
                 .condition_frobenius(tac_kinematics::DEFAULT_SINGULARITY_THRESHOLD)?,
@@ -160,13 +160,13 @@ impl fmt::Display for GeometryReport {
         )?;
         writeln!(
             f,
-            "mid-reach point:        p_t = [{:.4}, 0, 0] m",
-            self.x_mid
+            "home (x_d):             p_d^t = [{:.4}, 0, 0] m, the x_t-axis point farthest from the workspace boundary",
+            self.x_d
         )?;
         writeln!(
             f,
             "joint angles there:     alpha = {:.4} deg (all three arms)",
-            self.alpha_mid.x.to_degrees()
+            self.alpha_home.x.to_degrees()
         )?;
         writeln!(
             f,
@@ -205,9 +205,9 @@ mod tests {
 
     #[test]
     fn report_is_consistent() {
-        let r = GeometryReport::new(TacGeometry::table4()).unwrap();
-        assert!((r.alpha_mid.x - r.alpha_mid.y).abs() < 1e-12);
-        assert!((r.alpha_mid.x - r.alpha_mid.z).abs() < 1e-12);
+        let r = GeometryReport::new(TacGeometry::table4(), 6.99).unwrap();
+        assert!((r.alpha_home.x - r.alpha_home.y).abs() < 1e-12);
+        assert!((r.alpha_home.x - r.alpha_home.z).abs() < 1e-12);
         assert!(r.cond_2 >= 1.0 && r.cond_frobenius >= 3.0);
         assert!(r.to_string().contains("reach along x_t"));
     }

@@ -4,6 +4,7 @@ use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 use tac_kinematics::TacGeometry;
 use tac_kinematics::crane::ElbowCrane;
+use tac_kinematics::workspace::table4;
 use tac_sim::plot::workspace_figure;
 use tac_sim::report::GeometryReport;
 use tac_sim::workspace::{
@@ -21,7 +22,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// The paper's case (Table 4): prints the key figures of the TAC geometry.
+    /// The paper's case (Table 4): prints the key figures of the TAC geometry at the home point
+    /// and the crane in the eq. (60) pose.
     Paper,
     /// Workspace analysis of the Table 4 TAC (paper section 6): the paper's grid-and-hull
     /// method for each step, the exact reachable volume, the conservative runtime hull, the home
@@ -131,7 +133,7 @@ fn main() -> ExitCode {
                 ExitCode::FAILURE
             }
         },
-        Command::Paper => match GeometryReport::new(TacGeometry::table4()) {
+        Command::Paper => match GeometryReport::new(TacGeometry::table4(), table4::X_D) {
             Ok(report) => {
                 print!("{report}");
                 match ElbowCrane::<f64>::table4().forward(&ElbowCrane::eq60_pose()) {

@@ -21,5 +21,7 @@ pub use conservative::{
 pub use error::WorkspaceError;
 pub use grid::{GridHull, grid_hull, search_cube};
 pub use home::{Home, home_on_axis};
-pub use montecarlo::{Estimate, box_volume, fraction, reachable_volume, unreachable_inside};
+pub use montecarlo::{
+    Estimate, box_volume, fraction, reachable_volume, samples, unreachable_inside,
+};
 pub use polytope::Polytope;

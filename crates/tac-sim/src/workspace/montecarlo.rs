@@ -14,8 +14,33 @@ pub struct Estimate {
     pub std_error: f64,
 }
 
-/// Fraction of `n` uniform samples in the box [lo, hi] for which `hit` holds, with the samples
-/// drawn from ChaCha8 seeded with `seed`.
+/// `n` uniform samples of the box [lo, hi], from ChaCha8 seeded with `seed`.
+pub fn samples(
+    lo: [f64; 3],
+    hi: [f64; 3],
+    n: usize,
+    seed: u64,
+) -> impl Iterator<Item = Vector3<f64>> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    (0..n).map(move |_| {
+        Vector3::new(
+            rng.random_range(lo[0]..hi[0]),
+            rng.random_range(lo[1]..hi[1]),
+            rng.random_range(lo[2]..hi[2]),
+        )
+    })
+}
+
+/// A binomial proportion `hits / n` and its standard error.
+fn proportion(hits: usize, n: usize) -> Estimate {
+    let f = hits as f64 / n.max(1) as f64;
+    Estimate {
+        value: f,
+        std_error: (f * (1.0 - f) / n.max(1) as f64).sqrt(),
+    }
+}
+
+/// Fraction of `n` uniform samples in the box [lo, hi] for which `hit` holds ([`samples`]).
 pub fn fraction(
     lo: [f64; 3],
     hi: [f64; 3],
@@ -23,23 +48,7 @@ pub fn fraction(
     seed: u64,
     mut hit: impl FnMut(&Vector3<f64>) -> bool,
 ) -> Estimate {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let mut count = 0usize;
-    for _ in 0..n {
-        let p = Vector3::new(
-            rng.random_range(lo[0]..hi[0]),
-            rng.random_range(lo[1]..hi[1]),
-            rng.random_range(lo[2]..hi[2]),
-        );
-        if hit(&p) {
-            count += 1;
-        }
-    }
-    let f = count as f64 / n.max(1) as f64;
-    Estimate {
-        value: f,
-        std_error: (f * (1.0 - f) / n.max(1) as f64).sqrt(),
-    }
+    proportion(samples(lo, hi, n, seed).filter(|p| hit(p)).count(), n)
 }
 
 /// Volume of the box [lo, hi], m^3.
@@ -73,28 +82,10 @@ pub fn unreachable_inside(
     seed: u64,
     inside: impl Fn(&Vector3<f64>) -> bool,
 ) -> (Estimate, usize) {
-    let mut accepted = 0usize;
-    let mut bad = 0usize;
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    for _ in 0..n {
-        let p = Vector3::new(
-            rng.random_range(lo[0]..hi[0]),
-            rng.random_range(lo[1]..hi[1]),
-            rng.random_range(lo[2]..hi[2]),
-        );
-        if inside(&p) {
-            accepted += 1;
-            if g.ipk(&p).is_err() {
-                bad += 1;
-            }
-        }
+    let (mut accepted, mut bad) = (0usize, 0usize);
+    for p in samples(lo, hi, n, seed).filter(|p| inside(p)) {
+        accepted += 1;
+        bad += usize::from(g.ipk(&p).is_err());
     }
-    let f = bad as f64 / accepted.max(1) as f64;
-    (
-        Estimate {
-            value: f,
-            std_error: (f * (1.0 - f) / accepted.max(1) as f64).sqrt(),
-        },
-        accepted,
-    )
+    (proportion(bad, accepted), accepted)
 }
