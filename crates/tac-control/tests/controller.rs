@@ -117,7 +117,7 @@ fn tcp_error_n(
     alpha: &[f64; 3],
     target: &Vector3<f64>,
 ) -> f64 {
-    let base = parked_base(&cfg, t, amp);
+    let base = parked_base(cfg, t, amp);
     let p = cfg.geometry.fpk(&Vector3::from(*alpha)).unwrap();
     (tcp_in_n(&p, &base) - target).norm()
 }
