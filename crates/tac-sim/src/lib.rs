@@ -2,4 +2,5 @@
 //! of paper sections 9-10 as it is built.
 pub mod plot;
 pub mod report;
+pub mod sea;
 pub mod workspace;
