@@ -1,0 +1,184 @@
+//! RAO importers on the real ShipX/VERES and WAMIT files in ../shared/data/rao (skipped, with a
+//! message, when that folder is absent), checked against wave kinematics.
+
+use std::f64::consts::PI;
+use std::path::PathBuf;
+use tac_sim::sea::*;
+
+fn data(rel: &str) -> Option<String> {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../../shared/data/rao")
+        .join(rel);
+    match std::fs::read_to_string(&path) {
+        Ok(text) => Some(text),
+        Err(_) => {
+            eprintln!(
+                "SKIPPED: {} not found (the RAO test data live beside the repository)",
+                path.display()
+            );
+            None
+        }
+    }
+}
+
+fn close(a: C64, b: C64, tol: f64) -> bool {
+    (a - b).norm() < tol
+}
+
+#[test]
+fn veres_supply_vessel() {
+    let Some(text) = data("mss-supply/input.re1") else {
+        return;
+    };
+    let (p, tables) = parse_re1("input.re1", &text).unwrap();
+    assert!(
+        (p.lpp - 82.8).abs() < 1e-4
+            && (p.breadth - 19.2).abs() < 1e-4
+            && (p.draught - 6.0).abs() < 1e-4
+    );
+    assert_eq!(tables.len(), 1);
+    let t = &tables[0];
+    assert_eq!(
+        t.headings().len(),
+        36,
+        "19 headings mirrored to the full circle"
+    );
+    let w0 = t.omega()[0];
+    let k0 = w0 * w0 / 9.81;
+    // Long waves: the vessel follows the surface; z is down, so rising with the crest is -1
+    // (magnitude 1, in phase with the elevation in VERES's z-up terms).
+    for (h, &beta) in t.headings().iter().enumerate() {
+        let v = t.at(h, 0).unwrap();
+        assert!(
+            close(v[2], C64::new(-1.0, 0.0), 0.01),
+            "heave at beta {beta}: {}",
+            v[2]
+        );
+        // Horizontal particle motion along the travel direction: -i (cos beta, sin beta).
+        let expect = C64::new(0.0, -1.0);
+        assert!(
+            close(v[0], expect * beta.cos(), 0.02),
+            "surge at beta {beta}: {}",
+            v[0]
+        );
+        assert!(
+            close(v[1], expect * beta.sin(), 0.02),
+            "sway at beta {beta}: {}",
+            v[1]
+        );
+    }
+    // Head sea (waves travelling aft): pitch = wave slope, +i k (bow up positive).
+    let head = t
+        .headings()
+        .iter()
+        .position(|&b| (b - PI).abs() < 1e-9)
+        .unwrap();
+    assert!(close(
+        t.at(head, 0).unwrap()[4],
+        C64::new(0.0, k0),
+        0.1 * k0
+    ));
+    // Beam sea roll peaks near the roll period (9.5 s in this table; about 10.5 s decoupled).
+    let beam = t
+        .headings()
+        .iter()
+        .position(|&b| (b - PI / 2.0).abs() < 1e-9)
+        .unwrap();
+    let (w_peak, _) = t
+        .omega()
+        .iter()
+        .map(|&w| {
+            (
+                w,
+                t.at(beam, t.omega().iter().position(|&x| x == w).unwrap())
+                    .unwrap()[3]
+                    .norm(),
+            )
+        })
+        .fold((0.0, 0.0), |b, c| if c.1 > b.1 { c } else { b });
+    let period = 2.0 * PI / w_peak;
+    assert!((9.0..11.0).contains(&period), "roll peak at {period} s");
+    // Mirrored headings: roll, sway and yaw change sign.
+    let port = t
+        .headings()
+        .iter()
+        .position(|&b| (b - 3.0 * PI / 2.0).abs() < 1e-9)
+        .unwrap();
+    for w in 0..t.omega().len() {
+        let (s, q) = (t.at(beam, w).unwrap(), t.at(port, w).unwrap());
+        for k in 0..6 {
+            assert!(close(q[k], s[k] * MIRROR[k], 1e-12));
+        }
+    }
+    // Interpolation reproduces grid points and is periodic in heading.
+    let w5 = t.omega()[5];
+    assert_eq!(t.interpolate(w5, PI / 2.0), t.at(beam, 5).unwrap());
+    let a = t.interpolate(0.77, 0.3);
+    let b = t.interpolate(0.77, 0.3 + 2.0 * PI);
+    assert!(a.iter().zip(&b).all(|(x, y)| close(*x, *y, 1e-12)));
+    assert!(t.description.contains("XMTN"));
+}
+
+#[test]
+fn wamit_fpso() {
+    let Some(text) = data("mss-fpso/fpso.4") else {
+        return;
+    };
+    let t = parse_4("fpso.4", &text, 1.0).unwrap();
+    assert_eq!(t.headings().len(), 36);
+    // Longest period: heave follows the surface for every heading.
+    for (h, &beta) in t.headings().iter().enumerate() {
+        let v = t.at(h, 0).unwrap();
+        assert!(
+            (v[2].norm() - 1.0).abs() < 0.05,
+            "heave at beta {beta}: {}",
+            v[2]
+        );
+    }
+    // Mirror symmetry and sign conventions as for VERES.
+    let beam = t
+        .headings()
+        .iter()
+        .position(|&b| (b - PI / 2.0).abs() < 1e-9)
+        .unwrap();
+    let v = t.at(beam, 0).unwrap();
+    assert!(
+        close(v[1] / v[1].norm(), C64::new(0.0, -1.0), 0.1),
+        "sway at beam sea: {}",
+        v[1]
+    );
+}
+
+#[test]
+fn malformed_files_are_typed_errors() {
+    let header = "a\nb\nc\nd\ne\nf\n 1025 9.81\n 82.8 19.2 6.0\n 5.4 7.3\n 1 1 1 6\n 0 0 0 5.4 6.0\n 0.0\n 0.5\n";
+    let truncated = format!("{header} 1 1.0 0.0\n 2 0.0 0.0\n");
+    match parse_re1("bad.re1", &truncated) {
+        Err(RaoError::Parse { file, what, .. }) => {
+            assert!(file == "bad.re1" && what.contains("file ends"), "{what}")
+        }
+        other => panic!("{other:?}"),
+    }
+    let garbled = format!("{header} 1 x 0.0\n");
+    match parse_re1("bad.re1", &garbled) {
+        Err(RaoError::Parse { line, .. }) => assert_eq!(line, 14),
+        other => panic!("{other:?}"),
+    }
+    assert!(matches!(
+        parse_4("bad.4", "1.0 0.0 1 1 0 1\n", 1.0),
+        Err(RaoError::Parse { line: 1, .. })
+    ));
+    assert!(matches!(
+        parse_4("bad.4", "1.0 0.0 1 1 0 1 0\n", 1.0),
+        Err(RaoError::Shape(_))
+    ));
+    assert!(parse_4("x", "", 0.0).is_err());
+    let shape = RaoTable::new(
+        vec![1.0, 2.0],
+        vec![0.0],
+        vec![[C64::new(0.0, 0.0); 6]],
+        0.0,
+        String::new(),
+    );
+    assert!(matches!(shape, Err(RaoError::Shape(_))));
+}
