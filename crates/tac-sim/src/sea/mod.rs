@@ -2,12 +2,14 @@
 //! into wave components, and their superposition in time by phasor recurrence. RAO tables,
 //! importers and the vessel-motion source build on these.
 
+mod motion;
 mod rao;
 mod spectrum;
 mod veres;
 mod wamit;
 mod waves;
 
+pub use motion::{G, MotionState, VesselMotion};
 pub use rao::{C64, MIRROR, RaoError, RaoTable};
 pub use spectrum::{CosTwoS, SeaStateError, Spectrum, dnv_gamma};
 pub use veres::{VeresParticulars, parse_re1};
