@@ -150,3 +150,60 @@ fn bad_motion_parameters_are_typed_errors() {
     assert!(VesselMotion::new(&synthetic(), &comps, 0.0, f64::NAN, 0.1).is_err());
     assert!(VesselMotion::new(&synthetic(), &comps, 0.0, 1.0, 0.0).is_err());
 }
+
+/// A point on board moves with the vessel: its velocity is the time derivative of its position.
+#[test]
+fn points_on_board_move_rigidly() {
+    let comps = components(
+        &sea(3.0, 2.0),
+        &Discretisation {
+            frequencies: 50,
+            ..Discretisation::default()
+        },
+        9,
+    )
+    .unwrap();
+    let dt = 1e-3;
+    let mut m = VesselMotion::new(&synthetic(), &comps, 0.1, 1.0, dt).unwrap();
+    let crane_base = Vector3::new(-20.7, 0.0, -6.0);
+    let mut s = Vec::new();
+    for _ in 0..3 {
+        s.push(m.state());
+        m.step();
+    }
+    let (p0, _) = s[0].point(&crane_base);
+    let (_, v1) = s[1].point(&crane_base);
+    let (p2, _) = s[2].point(&crane_base);
+    assert!((v1 - (p2 - p0) / (2.0 * dt)).amax() < 1e-5);
+}
+
+#[test]
+fn recorded_motion_replays_and_rejects_bad_files() {
+    let csv = "# a test record\nt,x,y,z,phi,theta,psi,u,v,w,p,q,r\n0,0,0,0,0,0,0,1,0,0,0,0,0\n1,1,0,0.5,0.1,0,0,1,0,0,0,0,0\n3,3,0,-0.5,0,0,0,1,0,0,0,0,0\n";
+    let rec = RecordedMotion::parse("rec.csv", csv).unwrap();
+    assert_eq!(rec.span(), (0.0, 3.0));
+    let (eta, nu) = rec.at(2.0).unwrap();
+    assert!((eta[0] - 2.0).abs() < 1e-12 && eta[2].abs() < 1e-12 && (eta[3] - 0.05).abs() < 1e-12);
+    assert_eq!(nu[0], 1.0);
+    assert!(rec.at(3.5).is_none() && rec.at(f64::NAN).is_none());
+    let bad = |text: &str| {
+        RecordedMotion::parse("bad.csv", text)
+            .unwrap_err()
+            .to_string()
+    };
+    assert!(bad("t,x\n").contains("header"));
+    assert!(bad("t,x,y,z,phi,theta,psi,u,v,w,p,q,r\n0,0,0,0,0,0,0,0,0,0,0,0,0\n0,0,0,0,0,0,0,0,0,0,0,0,0\n").contains("bad.csv:3: time 0 does not increase"));
+    assert!(
+        bad("t,x,y,z,phi,theta,psi,u,v,w,p,q,r\n0,0,0,0,0,0,0,0,0,0,0,0\n")
+            .contains("expected 13 columns")
+    );
+    assert!(
+        bad("t,x,y,z,phi,theta,psi,u,v,w,p,q,r\n0,0,0,a,0,0,0,0,0,0,0,0,0\n")
+            .contains("not a number")
+    );
+    assert!(
+        bad("t,x,y,z,phi,theta,psi,u,v,w,p,q,r\n0,0,0,0,0,0,0,0,0,0,0,0,0\n")
+            .contains("two samples")
+    );
+    assert!(bad("").contains("empty"));
+}

@@ -4,6 +4,7 @@
 
 mod motion;
 mod rao;
+mod recorded;
 mod spectrum;
 mod veres;
 mod wamit;
@@ -11,6 +12,7 @@ mod waves;
 
 pub use motion::{G, MotionState, VesselMotion};
 pub use rao::{C64, MIRROR, RaoError, RaoTable};
+pub use recorded::{COLUMNS, RecordedMotion};
 pub use spectrum::{CosTwoS, SeaStateError, Spectrum, dnv_gamma};
 pub use veres::{VeresParticulars, parse_re1};
 pub use wamit::parse_4;

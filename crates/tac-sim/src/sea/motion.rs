@@ -33,6 +33,18 @@ pub struct MotionState {
     pub nu_dot: Vector6<f64>,
 }
 
+impl MotionState {
+    /// Position (m, {n}) and velocity (m/s, {n}) of a point fixed on board at `r_b` (m, {b}),
+    /// e.g. the crane base: p = p_o + R_b^n r_b, v = R_b^n (v_o + omega x r_b).
+    pub fn point(&self, r_b: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+        let r = r_b_n(self.eta[3], self.eta[4], self.eta[5]);
+        let p = Vector3::new(self.eta[0], self.eta[1], self.eta[2]) + r * r_b;
+        let v_b = Vector3::new(self.nu[0], self.nu[1], self.nu[2]);
+        let w_b = Vector3::new(self.nu[3], self.nu[4], self.nu[5]);
+        (p, r * (v_b + w_b.cross(r_b)))
+    }
+}
+
 /// A time-stepped wave-frequency motion source.
 #[derive(Debug, Clone)]
 pub struct VesselMotion {

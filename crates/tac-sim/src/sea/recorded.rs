@@ -1,0 +1,104 @@
+//! Recorded vessel motion: a CSV time series replayed as a motion source.
+//!
+//! Format: a header line naming the columns `t,x,y,z,phi,theta,psi,u,v,w,p,q,r` (s, m, rad,
+//! m/s, rad/s; eta in {n}, nu in {b}), then one sample per line, times strictly increasing.
+//! Lines starting with `#` are comments. Between samples every channel is interpolated
+//! linearly; outside the record the query is an error.
+
+use super::rao::RaoError;
+use nalgebra::Vector6;
+
+/// The column names, in order.
+pub const COLUMNS: [&str; 13] = [
+    "t", "x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r",
+];
+
+/// A recorded motion time series.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RecordedMotion {
+    t: Vec<f64>,
+    eta: Vec<Vector6<f64>>,
+    nu: Vec<Vector6<f64>>,
+}
+
+impl RecordedMotion {
+    /// Parses the CSV text (`name` for error messages).
+    pub fn parse(name: &str, text: &str) -> Result<Self, RaoError> {
+        let err = |line: usize, what: String| RaoError::Parse {
+            file: name.to_string(),
+            line,
+            what,
+        };
+        let mut lines = text
+            .lines()
+            .enumerate()
+            .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
+        let (hi, header) = lines
+            .next()
+            .ok_or_else(|| err(1, "empty file: expected a header".into()))?;
+        let names: Vec<&str> = header.split(',').map(str::trim).collect();
+        if names != COLUMNS {
+            return Err(err(
+                hi + 1,
+                format!(
+                    "header must be {}, found {}",
+                    COLUMNS.join(","),
+                    names.join(",")
+                ),
+            ));
+        }
+        let (mut t, mut eta, mut nu) = (Vec::new(), Vec::new(), Vec::new());
+        for (i, line) in lines {
+            let v: Result<Vec<f64>, _> = line.split(',').map(|c| c.trim().parse::<f64>()).collect();
+            let v = v.map_err(|e| err(i + 1, format!("not a number: {e}")))?;
+            if v.len() != COLUMNS.len() {
+                return Err(err(
+                    i + 1,
+                    format!("expected {} columns, found {}", COLUMNS.len(), v.len()),
+                ));
+            }
+            if let Some(k) = v.iter().position(|x| !x.is_finite()) {
+                return Err(err(i + 1, format!("column {} is not finite", COLUMNS[k])));
+            }
+            if let Some(&last) = t.last()
+                && !(v[0] > last)
+            {
+                return Err(err(
+                    i + 1,
+                    format!("time {} does not increase (previous {last})", v[0]),
+                ));
+            }
+            t.push(v[0]);
+            eta.push(Vector6::from_column_slice(&v[1..7]));
+            nu.push(Vector6::from_column_slice(&v[7..13]));
+        }
+        if t.len() < 2 {
+            return Err(err(hi + 1, "need at least two samples".into()));
+        }
+        Ok(Self { t, eta, nu })
+    }
+
+    /// First and last time, s.
+    pub fn span(&self) -> (f64, f64) {
+        (self.t[0], self.t[self.t.len() - 1])
+    }
+
+    /// (eta, nu) at time `t` (s), linearly interpolated; `None` outside the record or for a
+    /// non-finite t.
+    pub fn at(&self, t: f64) -> Option<(Vector6<f64>, Vector6<f64>)> {
+        let (t0, t1) = self.span();
+        if !(t >= t0 && t <= t1) {
+            return None;
+        }
+        let i = self
+            .t
+            .partition_point(|&x| x <= t)
+            .saturating_sub(1)
+            .min(self.t.len() - 2);
+        let s = (t - self.t[i]) / (self.t[i + 1] - self.t[i]);
+        Some((
+            self.eta[i].lerp(&self.eta[i + 1], s),
+            self.nu[i].lerp(&self.nu[i + 1], s),
+        ))
+    }
+}
