@@ -182,3 +182,36 @@ fn malformed_files_are_typed_errors() {
     );
     assert!(matches!(shape, Err(RaoError::Shape(_))));
 }
+
+/// The CSV layout round-trips a real table exactly, and rejects incomplete files.
+#[test]
+fn csv_round_trip() {
+    let Some(text) = data("mss-supply/input.re1") else {
+        return;
+    };
+    let (_, tables) = parse_re1("input.re1", &text).unwrap();
+    let csv = rao_to_csv(&tables[0]);
+    let back = rao_from_csv("supply.csv", &csv).unwrap();
+    assert_eq!(back.omega(), tables[0].omega());
+    assert_eq!(back.headings().len(), tables[0].headings().len());
+    for h in 0..back.headings().len() {
+        assert!((back.headings()[h] - tables[0].headings()[h]).abs() < 1e-12);
+        for w in 0..back.omega().len() {
+            assert_eq!(back.at(h, w), tables[0].at(h, w));
+        }
+    }
+    let missing = format!("{RAO_CSV_HEADER}\n0.5,0,1,1,0\n");
+    assert!(matches!(
+        rao_from_csv("m.csv", &missing),
+        Err(RaoError::Shape(_))
+    ));
+    assert!(matches!(
+        rao_from_csv("m.csv", "omega,beta\n"),
+        Err(RaoError::Parse { line: 1, .. })
+    ));
+    let bad_dof = format!("{RAO_CSV_HEADER}\n0.5,0,7,1,0\n");
+    assert!(matches!(
+        rao_from_csv("m.csv", &bad_dof),
+        Err(RaoError::Parse { line: 2, .. })
+    ));
+}

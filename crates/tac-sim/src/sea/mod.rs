@@ -2,6 +2,7 @@
 //! into wave components, and their superposition in time by phasor recurrence. RAO tables,
 //! importers and the vessel-motion source build on these.
 
+mod csv;
 mod motion;
 mod rao;
 mod recorded;
@@ -10,6 +11,7 @@ mod veres;
 mod wamit;
 mod waves;
 
+pub use csv::{RAO_CSV_HEADER, rao_from_csv, rao_to_csv};
 pub use motion::{G, MotionState, VesselMotion};
 pub use rao::{C64, MIRROR, RaoError, RaoTable};
 pub use recorded::{COLUMNS, RecordedMotion};
