@@ -34,11 +34,14 @@ def command(*args: str) -> str:
 
 def main() -> int:
     rows = []
-    for est in sorted(CRITERION.glob("*/*/new/estimates.json")):
+    # Grouped benchmarks sit two levels deep, ungrouped ones one level.
+    found = sorted(CRITERION.glob("*/*/new/estimates.json")) + sorted(CRITERION.glob("*/new/estimates.json"))
+    for est in found:
         data = json.loads(est.read_text())
         bench = est.parent.parent
+        group = bench.parent.name if bench.parent != CRITERION else "-"
         median = data["median"]
-        rows.append((bench.parent.name, bench.name, median["point_estimate"],
+        rows.append((group, bench.name, median["point_estimate"],
                      median["confidence_interval"]["lower_bound"],
                      median["confidence_interval"]["upper_bound"]))
     if not rows:

@@ -227,6 +227,11 @@ impl<'a, T: Real> Controller<'a, T> {
     /// One control tick: call every `dt` seconds.
     pub fn step(&mut self, inp: &Inputs<T>) -> Outputs<T> {
         let mut faults = self.check(inp);
+        let now = match inp.command {
+            Command::Off => Active::Off,
+            Command::HoldHere => Active::HoldHere,
+            Command::Track(p) => Active::Track(p),
+        };
         let encoder_ok =
             !faults.has(Faults::ENCODER_NON_FINITE | Faults::ENCODER_STALE | Faults::ALPHA_JUMP);
         let alpha_meas = if encoder_ok {
@@ -256,27 +261,22 @@ impl<'a, T: Real> Controller<'a, T> {
                     &twist.fixed_rows::<3>(0).into_owned(),
                     &twist.fixed_rows::<3>(3).into_owned(),
                 );
-                let now = match inp.command {
-                    Command::Off => Active::Off,
-                    Command::HoldHere => Active::HoldHere,
-                    Command::Track(p) => Active::Track(p),
-                };
+
                 // Latch the target on entering HoldHere or a new Track point; Off keeps the last
                 // one, so that disengaging blends out of the reference it was following
                 // (regression: re-latching on Off stepped the reference by the tracking error).
-                let fpk_now = self
-                    .cfg
-                    .geometry
-                    .fpk(&alpha_meas)
-                    .unwrap_or(self.last_p_ref_t);
+                let here = |me: &Self| {
+                    let p = me.cfg.geometry.fpk(&alpha_meas).unwrap_or(me.last_p_ref_t);
+                    Some(tcp_in_n(&p, &base))
+                };
                 match now {
                     Active::Track(p) if now != self.active && !faults.has(Faults::TARGET) => {
                         self.target_n = Some(Vector3::from(p));
                     }
                     Active::HoldHere if now != self.active || self.target_n.is_none() => {
-                        self.target_n = Some(tcp_in_n(&fpk_now, &base));
+                        self.target_n = here(self);
                     }
-                    _ if self.target_n.is_none() => self.target_n = Some(tcp_in_n(&fpk_now, &base)),
+                    _ if self.target_n.is_none() => self.target_n = here(self),
                     _ => {}
                 }
                 live = self.target_n.map(|t| reference(&t, &base));
@@ -288,11 +288,7 @@ impl<'a, T: Real> Controller<'a, T> {
             (Active::HoldHere, Command::HoldHere) | (Active::Off, Command::Off) => false,
             _ => true,
         };
-        self.active = match inp.command {
-            Command::Off => Active::Off,
-            Command::HoldHere => Active::HoldHere,
-            Command::Track(p) => Active::Track(p),
-        };
+        self.active = now;
 
         // Mode machine.
         let ramp_step = if self.cfg.ramp_time > T::zero() {

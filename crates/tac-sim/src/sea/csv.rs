@@ -7,10 +7,12 @@
 //! Headings over the full circle are used as given; tables that stop at 180 deg are mirrored.
 
 use super::rao::{C64, RaoError, RaoTable};
+use super::table_text::numeric_rows;
 use core::fmt::Write;
 
 /// The header line.
 pub const RAO_CSV_HEADER: &str = "omega,beta_deg,dof,re,im";
+const RAO_CSV_COLUMNS: [&str; 5] = ["omega", "beta_deg", "dof", "re", "im"];
 
 /// Writes `table` in the CSV layout (full precision, so reading it back is exact).
 pub fn rao_to_csv(table: &RaoTable) -> String {
@@ -38,30 +40,14 @@ pub fn rao_to_csv(table: &RaoTable) -> String {
 
 /// Reads the CSV layout (`name` for error messages).
 pub fn rao_from_csv(name: &str, text: &str) -> Result<RaoTable, RaoError> {
-    let err = |line: usize, what: String| RaoError::Parse {
-        file: name.to_string(),
-        line,
-        what,
-    };
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
-    let (hi, header) = lines
-        .next()
-        .ok_or_else(|| err(1, "empty file: expected a header".into()))?;
-    if header.trim() != RAO_CSV_HEADER {
-        return Err(err(hi + 1, format!("header must be {RAO_CSV_HEADER}")));
-    }
     let mut rows = Vec::new();
-    for (i, line) in lines {
-        let v: Result<Vec<f64>, _> = line.split(',').map(|c| c.trim().parse::<f64>()).collect();
-        let v = v.map_err(|e| err(i + 1, format!("not a number: {e}")))?;
-        if v.len() != 5 {
-            return Err(err(i + 1, format!("expected 5 columns, found {}", v.len())));
-        }
+    for (line, v) in numeric_rows(name, text, &RAO_CSV_COLUMNS)? {
         if !(v[2] >= 1.0 && v[2] <= 6.0 && v[2].fract() == 0.0) {
-            return Err(err(i + 1, format!("dof {} is not 1..6", v[2])));
+            return Err(RaoError::Parse {
+                file: name.to_string(),
+                line,
+                what: format!("dof {} is not 1..6", v[2]),
+            });
         }
         rows.push((v[0], v[1].to_radians(), v[2] as usize, C64::new(v[3], v[4])));
     }

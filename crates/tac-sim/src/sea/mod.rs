@@ -7,6 +7,7 @@ mod motion;
 mod rao;
 mod recorded;
 mod spectrum;
+mod table_text;
 mod veres;
 mod wamit;
 mod waves;

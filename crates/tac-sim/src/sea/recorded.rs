@@ -6,6 +6,7 @@
 //! linearly; outside the record the query is an error.
 
 use super::rao::RaoError;
+use super::table_text::numeric_rows;
 use nalgebra::Vector6;
 
 /// The column names, in order.
@@ -29,42 +30,16 @@ impl RecordedMotion {
             line,
             what,
         };
-        let mut lines = text
-            .lines()
-            .enumerate()
-            .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
-        let (hi, header) = lines
-            .next()
-            .ok_or_else(|| err(1, "empty file: expected a header".into()))?;
-        let names: Vec<&str> = header.split(',').map(str::trim).collect();
-        if names != COLUMNS {
-            return Err(err(
-                hi + 1,
-                format!(
-                    "header must be {}, found {}",
-                    COLUMNS.join(","),
-                    names.join(",")
-                ),
-            ));
-        }
         let (mut t, mut eta, mut nu) = (Vec::new(), Vec::new(), Vec::new());
-        for (i, line) in lines {
-            let v: Result<Vec<f64>, _> = line.split(',').map(|c| c.trim().parse::<f64>()).collect();
-            let v = v.map_err(|e| err(i + 1, format!("not a number: {e}")))?;
-            if v.len() != COLUMNS.len() {
-                return Err(err(
-                    i + 1,
-                    format!("expected {} columns, found {}", COLUMNS.len(), v.len()),
-                ));
-            }
+        for (line, v) in numeric_rows(name, text, &COLUMNS)? {
             if let Some(k) = v.iter().position(|x| !x.is_finite()) {
-                return Err(err(i + 1, format!("column {} is not finite", COLUMNS[k])));
+                return Err(err(line, format!("column {} is not finite", COLUMNS[k])));
             }
             if let Some(&last) = t.last()
                 && !(v[0] > last)
             {
                 return Err(err(
-                    i + 1,
+                    line,
                     format!("time {} does not increase (previous {last})", v[0]),
                 ));
             }
@@ -73,7 +48,7 @@ impl RecordedMotion {
             nu.push(Vector6::from_column_slice(&v[7..13]));
         }
         if t.len() < 2 {
-            return Err(err(hi + 1, "need at least two samples".into()));
+            return Err(err(1, "need at least two samples".into()));
         }
         Ok(Self { t, eta, nu })
     }
