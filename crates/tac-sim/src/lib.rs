@@ -3,4 +3,5 @@
 pub mod plot;
 pub mod report;
 pub mod sea;
+pub mod sim;
 pub mod workspace;

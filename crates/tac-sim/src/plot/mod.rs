@@ -2,8 +2,10 @@
 //! `$TAC_FONT` if set, else DejaVu Sans from the usual system folders (Debian package
 //! `fonts-dejavu-core`).
 
+mod series;
 mod workspace;
 
+pub use series::{series_figures, sweep_figure};
 pub use workspace::workspace_figure;
 
 use core::fmt;

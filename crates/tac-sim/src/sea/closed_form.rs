@@ -201,10 +201,21 @@ impl ShipParticulars {
         let nh = (360.0 / heading_step_deg).round() as usize;
         let headings: Vec<f64> = (0..nh).map(|j| 2.0 * PI * j as f64 / nh as f64).collect();
         let strips = self.strips();
-        let mut values = Vec::with_capacity(omega.len() * nh);
-        for &beta in &headings {
-            for &w in omega {
-                values.push(self.rao(&strips, speed, w, beta));
+        let nw = omega.len();
+        let mut values = vec![[C64::default(); 6]; nw * nh];
+        let mut depth = Vec::with_capacity(strips.len());
+        for (wi, &w) in omega.iter().enumerate() {
+            // Heading-independent per strip: JMO's amplitude ratio squared and the Smith
+            // factors at the mean draught and at half of it.
+            let k = w * w / G;
+            depth.clear();
+            depth.extend(strips.iter().map(|&(_, b, s)| {
+                let a = 2.0 * (k * b / 2.0).sin() * (-k * self.draught).exp();
+                let t_mean = if b > 1e-9 { s / b } else { 0.0 };
+                (a * a, (-k * t_mean).exp(), (-k * t_mean / 2.0).exp())
+            }));
+            for (h, &beta) in headings.iter().enumerate() {
+                values[h * nw + wi] = self.rao(&strips, &depth, speed, w, beta);
             }
         }
         RaoTable::new(
@@ -219,8 +230,16 @@ impl ShipParticulars {
         )
     }
 
-    /// The six RAOs at wave frequency `w` and heading `beta`.
-    fn rao(&self, strips: &[(f64, f64, f64)], speed: f64, w: f64, beta: f64) -> [C64; 6] {
+    /// The six RAOs at wave frequency `w` and heading `beta`; `depth` holds per strip
+    /// (A^2, e^{-k S/b}, e^{-k S/(2b)}) at this frequency.
+    fn rao(
+        &self,
+        strips: &[(f64, f64, f64)],
+        depth: &[(f64, f64, f64)],
+        speed: f64,
+        w: f64,
+        beta: f64,
+    ) -> [C64; 6] {
         let k = w * w / G;
         let kx = k * beta.cos();
         // Encounter frequency; kept away from zero (the waves then ride with the ship and
@@ -234,26 +253,27 @@ impl ShipParticulars {
         let (mut h0, mut h1, mut m0, mut m2) = (C64::default(), C64::default(), 0.0, 0.0);
         // Roll: length average of the wave phase.
         let mut phase_mean = C64::default();
-        for &(x, b, s) in strips {
-            let t_mean = if b > 1e-9 { s / b } else { 0.0 };
-            let wave = C64::from_polar(1.0, -kx * x);
-            let a = 2.0 * (k * b / 2.0).sin() * (-k * self.draught).exp();
-            let damping = RHO * G * G * a * a / (we * we * we);
+        // The strips are evenly spaced: the wave phase e^{-i kx x} advances by one rotation.
+        let dx = self.lpp / strips.len() as f64;
+        let step = C64::from_polar(1.0, -kx * dx);
+        let mut wave = C64::from_polar(1.0, -kx * strips.first().map_or(0.0, |s| s.0));
+        for (&(x, b, s), &(a2, smith, smith_half)) in strips.iter().zip(depth) {
+            let damping = RHO * G * G * a2 / (we * we * we);
             let restoring = RHO * G * b;
             let z = C64::new(restoring - we * we * 2.0 * RHO * s, we * damping);
             z33 += z;
             z35 += z * x;
             z55 += z * x * x;
-            let f =
-                C64::new(restoring - w * w * RHO * s, we * damping) * wave * (-k * t_mean).exp();
+            let f = C64::new(restoring - w * w * RHO * s, we * damping) * wave * smith;
             f3 += f;
             f5 += f * x;
-            let d = wave * (-k * t_mean / 2.0).exp();
+            let d = wave * smith_half;
             h0 += d * s;
             h1 += d * s * x;
             m0 += s;
             m2 += s * x * x;
             phase_mean += wave;
+            wave *= step;
         }
         let det = z33 * z55 - z35 * z35;
         let (heave_up, pitch) = if det.norm() > 0.0 {

@@ -1,0 +1,430 @@
+//! Time-series figures of a simulation, as in the paper's Figs. 8-12, and the sweep figure.
+
+use super::{PlotError, draw_err, ensure_font};
+use crate::sim::{Metrics, Series};
+use plotters::prelude::*;
+use std::path::Path;
+
+/// One curve: label, colour, dashed, points.
+struct Line {
+    label: String,
+    color: RGBColor,
+    dashed: bool,
+    points: Vec<(f64, f64)>,
+}
+
+/// One panel of a stacked figure.
+struct Panel {
+    y_label: String,
+    log_y: bool,
+    lines: Vec<Line>,
+}
+
+const BLUE: RGBColor = RGBColor(31, 119, 180);
+const ORANGE: RGBColor = RGBColor(230, 120, 20);
+const GREEN: RGBColor = RGBColor(44, 160, 44);
+const GREY: RGBColor = RGBColor(110, 110, 110);
+
+fn line(label: &str, color: RGBColor, dashed: bool, points: Vec<(f64, f64)>) -> Line {
+    Line {
+        label: label.into(),
+        color,
+        dashed,
+        points,
+    }
+}
+
+/// Panels stacked vertically over a shared x axis.
+fn stacked(path: &Path, title: &str, x_label: &str, panels: &[Panel]) -> Result<(), PlotError> {
+    ensure_font()?;
+    let height = 60 + 260 * panels.len() as u32;
+    let root = BitMapBackend::new(path, (1200, height)).into_drawing_area();
+    root.fill(&WHITE).map_err(draw_err)?;
+    let root = root.titled(title, ("sans-serif", 26)).map_err(draw_err)?;
+    let areas = root.split_evenly((panels.len(), 1));
+    for (area, panel) in areas.iter().zip(panels) {
+        let pts = panel.lines.iter().flat_map(|l| l.points.iter());
+        let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+        for &(x, y) in pts {
+            if x.is_finite() && y.is_finite() && (!panel.log_y || y > 0.0) {
+                x0 = x0.min(x);
+                x1 = x1.max(x);
+                y0 = y0.min(y);
+                y1 = y1.max(y);
+            }
+        }
+        if x0 > x1 {
+            continue;
+        }
+        if x1 <= x0 {
+            x1 = x0 + 1.0;
+        }
+        let mut builder = ChartBuilder::on(area);
+        builder
+            .margin(12)
+            .x_label_area_size(36)
+            .y_label_area_size(90);
+        if panel.log_y {
+            let (lo, hi) = (y0.max(1e-9) / 2.0, y1.max(y0.max(1e-9) * 10.0) * 2.0);
+            let mut chart = builder
+                .build_cartesian_2d(x0..x1, (lo..hi).log_scale())
+                .map_err(draw_err)?;
+            chart
+                .configure_mesh()
+                .x_desc(x_label)
+                .y_desc(panel.y_label.as_str())
+                .label_style(("sans-serif", 15))
+                .draw()
+                .map_err(draw_err)?;
+            for l in &panel.lines {
+                let style = ShapeStyle::from(&l.color).stroke_width(2);
+                let pts: Vec<_> = l.points.iter().copied().filter(|p| p.1 > 0.0).collect();
+                let color = l.color;
+                chart
+                    .draw_series(LineSeries::new(pts.clone(), style))
+                    .map_err(draw_err)?
+                    .label(l.label.as_str())
+                    .legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(3))
+                    });
+                chart
+                    .draw_series(pts.iter().map(|&p| Circle::new(p, 3, color.filled())))
+                    .map_err(draw_err)?;
+            }
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK)
+                .label_font(("sans-serif", 15))
+                .position(SeriesLabelPosition::UpperLeft)
+                .draw()
+                .map_err(draw_err)?;
+        } else {
+            let pad = ((y1 - y0) * 0.08).max(1e-9);
+            let mut chart = builder
+                .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))
+                .map_err(draw_err)?;
+            chart
+                .configure_mesh()
+                .x_desc(x_label)
+                .y_desc(panel.y_label.as_str())
+                .label_style(("sans-serif", 15))
+                .draw()
+                .map_err(draw_err)?;
+            for l in &panel.lines {
+                let color = l.color;
+                let style = ShapeStyle::from(&color).stroke_width(if l.dashed { 1 } else { 2 });
+                if l.dashed {
+                    chart
+                        .draw_series(DashedLineSeries::new(l.points.iter().copied(), 8, 5, style))
+                        .map_err(draw_err)?
+                        .label(l.label.as_str())
+                        .legend(move |(x, y)| {
+                            PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(1))
+                        });
+                } else {
+                    chart
+                        .draw_series(LineSeries::new(l.points.iter().copied(), style))
+                        .map_err(draw_err)?
+                        .label(l.label.as_str())
+                        .legend(move |(x, y)| {
+                            PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(3))
+                        });
+                }
+            }
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK)
+                .label_font(("sans-serif", 15))
+                .position(SeriesLabelPosition::UpperRight)
+                .draw()
+                .map_err(draw_err)?;
+        }
+    }
+    root.present().map_err(draw_err)
+}
+
+/// Sample indices inside the window [t0, t1].
+fn window(s: &Series, t0: f64, t1: f64) -> Vec<usize> {
+    (0..s.t.len())
+        .filter(|&i| s.t[i] >= t0 && s.t[i] <= t1)
+        .collect()
+}
+
+fn pick(s: &Series, idx: &[usize], f: impl Fn(usize) -> f64) -> Vec<(f64, f64)> {
+    idx.iter().map(|&i| (s.t[i], f(i))).collect()
+}
+
+/// Writes the five figures of a run into `dir` (fig08_vessel.png .. fig12_joints.png) for the
+/// time window [t0, t1] s; returns the paths.
+pub fn series_figures(
+    dir: &Path,
+    s: &Series,
+    t0: f64,
+    t1: f64,
+    name: &str,
+) -> Result<Vec<std::path::PathBuf>, PlotError> {
+    let idx = window(s, t0, t1);
+    let mut written = Vec::new();
+    let axes = ["x", "y", "z"];
+    let mut out = |file: &str, title: String, panels: Vec<Panel>| -> Result<(), PlotError> {
+        let path = dir.join(file);
+        stacked(&path, &title, "t (s)", &panels)?;
+        written.push(path);
+        Ok(())
+    };
+
+    // Fig. 8: eta.
+    let names = [
+        "x (m)",
+        "y (m)",
+        "z (m)",
+        "phi (deg)",
+        "theta (deg)",
+        "psi (deg)",
+    ];
+    let panels = (0..6)
+        .map(|k| Panel {
+            y_label: names[k].into(),
+            log_y: false,
+            lines: vec![line(
+                &format!("eta {}", names[k]),
+                BLUE,
+                false,
+                pick(s, &idx, |i| {
+                    if k >= 3 {
+                        s.eta[i][k].to_degrees()
+                    } else {
+                        s.eta[i][k]
+                    }
+                }),
+            )],
+        })
+        .collect();
+    out(
+        "fig08_vessel.png",
+        format!("{name}: vessel position and orientation eta in {{n}} (Fig. 8)"),
+        panels,
+    )?;
+
+    // Fig. 9: p_c^t and p_ref^t.
+    let panels = (0..3)
+        .map(|k| Panel {
+            y_label: format!("{} (m)", axes[k]),
+            log_y: false,
+            lines: vec![
+                line(
+                    &format!("p_c^t {}", axes[k]),
+                    BLUE,
+                    false,
+                    pick(s, &idx, |i| s.p_c_t[i][k]),
+                ),
+                line(
+                    &format!("p_ref^t {}", axes[k]),
+                    ORANGE,
+                    true,
+                    pick(s, &idx, |i| s.p_ref_t[i][k]),
+                ),
+            ],
+        })
+        .collect();
+    out(
+        "fig09_tcp_t.png",
+        format!("{name}: TCP p_c^t and its reference p_ref^t in {{t}} (Fig. 9)"),
+        panels,
+    )?;
+
+    // Fig. 10: p_c^n and p_s^n.
+    let panels = (0..3)
+        .map(|k| Panel {
+            y_label: format!("{} (m)", axes[k]),
+            log_y: false,
+            lines: vec![
+                line(
+                    &format!("p_s^n {} (uncompensated)", axes[k]),
+                    ORANGE,
+                    false,
+                    pick(s, &idx, |i| s.p_s_n[i][k]),
+                ),
+                line(
+                    &format!("p_c^n {} (compensated)", axes[k]),
+                    BLUE,
+                    false,
+                    pick(s, &idx, |i| s.p_c_n[i][k]),
+                ),
+                line(
+                    &format!("p_d^n {}", axes[k]),
+                    GREY,
+                    true,
+                    pick(s, &idx, |i| s.p_d_n[i][k]),
+                ),
+            ],
+        })
+        .collect();
+    out(
+        "fig10_tcp_n.png",
+        format!("{name}: TCP in {{n}}, compensated p_c^n against uncompensated p_s^n (Fig. 10)"),
+        panels,
+    )?;
+
+    // Fig. 11: e_c and e_s.
+    let panels = vec![
+        Panel {
+            y_label: "error (m)".into(),
+            log_y: false,
+            lines: vec![
+                line(
+                    "e_s = |p_d^n - p_s^n| (uncompensated)",
+                    ORANGE,
+                    false,
+                    pick(s, &idx, |i| s.e_s[i]),
+                ),
+                line(
+                    "e_c = |p_d^n - p_c^n| (compensated)",
+                    BLUE,
+                    false,
+                    pick(s, &idx, |i| s.e_c[i]),
+                ),
+            ],
+        },
+        Panel {
+            y_label: "e_c (mm)".into(),
+            log_y: false,
+            lines: vec![line(
+                "e_c (compensated), mm",
+                BLUE,
+                false,
+                pick(s, &idx, |i| s.e_c[i] * 1e3),
+            )],
+        },
+    ];
+    out(
+        "fig11_error.png",
+        format!(
+            "{name}: position error, compensated e_c against uncompensated e_s (Fig. 11, eq. 61)"
+        ),
+        panels,
+    )?;
+
+    // Fig. 12: alpha and u.
+    let panels = (0..3)
+        .map(|k| Panel {
+            y_label: format!("joint {} (deg)", k + 1),
+            log_y: false,
+            lines: vec![
+                line(
+                    &format!("alpha_{}", k + 1),
+                    BLUE,
+                    false,
+                    pick(s, &idx, |i| s.alpha[i][k].to_degrees()),
+                ),
+                line(
+                    &format!("u_alpha{}", k + 1),
+                    ORANGE,
+                    true,
+                    pick(s, &idx, |i| s.u[i][k].to_degrees()),
+                ),
+            ],
+        })
+        .collect();
+    out(
+        "fig12_joints.png",
+        format!("{name}: joint angles alpha and motor commands u_alpha (Fig. 12)"),
+        panels,
+    )?;
+    Ok(written)
+}
+
+/// The sweep figure: errors (log scale) and saturation against H_s, one curve set per
+/// (T_p, heading, seed) group in `rows` (sorted by H_s within each group).
+pub fn sweep_figure(path: &Path, rows: &[Metrics], title: &str) -> Result<(), PlotError> {
+    let mut groups: Vec<(String, Vec<&Metrics>)> = Vec::new();
+    for m in rows {
+        let key = format!(
+            "Tp {} s, beta {:.0} deg, seed {}",
+            m.tp, m.relative_heading_deg, m.seed
+        );
+        match groups.iter_mut().find(|g| g.0 == key) {
+            Some(g) => g.1.push(m),
+            None => groups.push((key, vec![m])),
+        }
+    }
+    let palette = [
+        BLUE,
+        ORANGE,
+        GREEN,
+        RGBColor(214, 39, 40),
+        RGBColor(148, 103, 189),
+    ];
+    let mut errors = Vec::new();
+    let mut saturation = Vec::new();
+    let mut margin = Vec::new();
+    for (j, (key, ms)) in groups.iter_mut().enumerate() {
+        ms.sort_by(|a, b| a.hs.total_cmp(&b.hs));
+        let c = palette[j % palette.len()];
+        let tag = if groups_len_is_one(rows) {
+            String::new()
+        } else {
+            format!(" ({key})")
+        };
+        errors.push(line(
+            &format!("e_s RMS{tag}"),
+            ORANGE,
+            false,
+            ms.iter().map(|m| (m.hs, m.e_s.norm.rms)).collect(),
+        ));
+        errors.push(line(
+            &format!("e_c RMS{tag}"),
+            c,
+            false,
+            ms.iter().map(|m| (m.hs, m.e_c.norm.rms)).collect(),
+        ));
+        errors.push(line(
+            &format!("e_c max{tag}"),
+            GREY,
+            false,
+            ms.iter().map(|m| (m.hs, m.e_c.norm.max)).collect(),
+        ));
+        saturation.push(line(
+            &format!("time saturated (%){tag}"),
+            c,
+            false,
+            ms.iter()
+                .map(|m| (m.hs, 100.0 * m.saturated_fraction))
+                .collect(),
+        ));
+        margin.push(line(
+            &format!("min workspace margin (m){tag}"),
+            c,
+            false,
+            ms.iter().map(|m| (m.hs, m.min_margin)).collect(),
+        ));
+    }
+    let panels = vec![
+        Panel {
+            y_label: "error (m)".into(),
+            log_y: true,
+            lines: errors,
+        },
+        Panel {
+            y_label: "saturated (% of time)".into(),
+            log_y: false,
+            lines: saturation,
+        },
+        Panel {
+            y_label: "min margin (m)".into(),
+            log_y: false,
+            lines: margin,
+        },
+    ];
+    stacked(path, title, "significant wave height Hs (m)", &panels)
+}
+
+fn groups_len_is_one(rows: &[Metrics]) -> bool {
+    rows.windows(2).all(|w| {
+        w[0].tp == w[1].tp
+            && w[0].relative_heading_deg == w[1].relative_heading_deg
+            && w[0].seed == w[1].seed
+    })
+}

@@ -1,0 +1,136 @@
+//! Files of a run: the time series as CSV, the metrics as JSON, a one-screen summary.
+
+use super::run::{Metrics, Series};
+use std::fmt::Write as _;
+
+/// The CSV header: names with units.
+pub const SERIES_HEADER: &str = "t_s,x_m,y_m,z_m,phi_rad,theta_rad,psi_rad,\
+p_ref_t_x_m,p_ref_t_y_m,p_ref_t_z_m,p_c_t_x_m,p_c_t_y_m,p_c_t_z_m,\
+p_c_n_x_m,p_c_n_y_m,p_c_n_z_m,p_s_n_x_m,p_s_n_y_m,p_s_n_z_m,p_d_n_x_m,p_d_n_y_m,p_d_n_z_m,\
+e_c_m,e_s_m,alpha1_rad,alpha2_rad,alpha3_rad,u1_rad,u2_rad,u3_rad,mode,faults,saturated";
+
+/// The series as CSV text (one row per sample, [`SERIES_HEADER`] first).
+pub fn series_csv(s: &Series) -> String {
+    let mut out = String::with_capacity(s.t.len() * 400 + SERIES_HEADER.len() + 1);
+    out.push_str(SERIES_HEADER);
+    out.push('\n');
+    for i in 0..s.t.len() {
+        let _ = write!(out, "{}", s.t[i]);
+        let rows: [&[f64]; 6] = [
+            &s.eta[i],
+            &s.p_ref_t[i],
+            &s.p_c_t[i],
+            &s.p_c_n[i],
+            &s.p_s_n[i],
+            &s.p_d_n[i],
+        ];
+        for v in rows.iter().flat_map(|r| r.iter()) {
+            let _ = write!(out, ",{v}");
+        }
+        let _ = write!(out, ",{},{}", s.e_c[i], s.e_s[i]);
+        for v in s.alpha[i].iter().chain(&s.u[i]) {
+            let _ = write!(out, ",{v}");
+        }
+        let _ = writeln!(
+            out,
+            ",{:?},{},{}",
+            s.mode[i],
+            s.faults[i],
+            u8::from(s.saturated[i])
+        );
+    }
+    out
+}
+
+/// The metrics as pretty JSON.
+pub fn metrics_json(m: &Metrics) -> String {
+    serde_json::to_string_pretty(m).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
+}
+
+/// A few lines for the terminal.
+pub fn summary(m: &Metrics) -> String {
+    let mm = |x: f64| x * 1e3;
+    format!(
+        "{name}: Hs {hs} m, Tp {tp} s, waves at {beta:.0} deg to the vessel, seed {seed}, {ev:.0} s evaluated\n\
+         vessel:         heave RMS {heave:.3} m, roll RMS {roll:.2} deg, pitch RMS {pitch:.2} deg\n\
+         uncompensated:  e_s RMS {srms:.1} mm, p95 {sp95:.1} mm, max {smax:.1} mm\n\
+         compensated:    e_c RMS {crms:.2} mm, p95 {cp95:.2} mm, max {cmax:.2} mm  (RMS reduced {red:.2} %)\n\
+         workspace:      min margin {margin:.3} m, saturated {sat:.2} s ({satp:.3} %), commands clipped {clip:.2} s\n\
+         sensors:        fault {fault:.2} s, not compensating {nc:.2} s; non-finite commands {nf}, unreachable {un}",
+        name = m.name,
+        hs = m.hs,
+        tp = m.tp,
+        beta = m.relative_heading_deg,
+        seed = m.seed,
+        ev = m.evaluated,
+        heave = m.heave_rms,
+        roll = m.roll_rms_deg,
+        pitch = m.pitch_rms_deg,
+        srms = mm(m.e_s.norm.rms),
+        sp95 = mm(m.e_s.norm.p95),
+        smax = mm(m.e_s.norm.max),
+        crms = mm(m.e_c.norm.rms),
+        cp95 = mm(m.e_c.norm.p95),
+        cmax = mm(m.e_c.norm.max),
+        red = m.reduction_percent,
+        margin = m.min_margin,
+        sat = m.saturated_time,
+        satp = 100.0 * m.saturated_fraction,
+        clip = m.clipped_time,
+        fault = m.fault_time,
+        nc = m.not_compensating_time,
+        nf = m.non_finite_commands,
+        un = m.unreachable_commands,
+    )
+}
+
+/// A sweep's rows as CSV.
+pub fn sweep_csv(rows: &[Metrics]) -> String {
+    let mut out = String::from(
+        "hs_m,tp_s,relative_heading_deg,seed,e_s_rms_m,e_s_max_m,e_c_rms_m,e_c_p95_m,e_c_max_m,reduction_percent,min_margin_m,saturated_s,saturated_fraction,clipped_s\n",
+    );
+    for m in rows {
+        let _ = writeln!(
+            out,
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            m.hs,
+            m.tp,
+            m.relative_heading_deg,
+            m.seed,
+            m.e_s.norm.rms,
+            m.e_s.norm.max,
+            m.e_c.norm.rms,
+            m.e_c.norm.p95,
+            m.e_c.norm.max,
+            m.reduction_percent,
+            m.min_margin,
+            m.saturated_time,
+            m.saturated_fraction,
+            m.clipped_time
+        );
+    }
+    out
+}
+
+/// A sweep as a markdown table for the terminal.
+pub fn sweep_table(rows: &[Metrics]) -> String {
+    let mut out = String::from(
+        "| Hs (m) | Tp (s) | beta (deg) | seed | e_s RMS (mm) | e_c RMS (mm) | e_c max (mm) | min margin (m) | saturated (s) |\n|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+    );
+    for m in rows {
+        let _ = writeln!(
+            out,
+            "| {:.2} | {:.1} | {:.0} | {} | {:.1} | {:.2} | {:.2} | {:.3} | {:.2} |",
+            m.hs,
+            m.tp,
+            m.relative_heading_deg,
+            m.seed,
+            m.e_s.norm.rms * 1e3,
+            m.e_c.norm.rms * 1e3,
+            m.e_c.norm.max * 1e3,
+            m.min_margin,
+            m.saturated_time
+        );
+    }
+    out
+}

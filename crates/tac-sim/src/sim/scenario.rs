@@ -1,0 +1,555 @@
+//! Scenarios: everything one simulation needs, readable from a TOML file whose keys mirror these
+//! fields. A file states only what differs from the paper preset ([`Scenario::paper`]); unknown
+//! keys and out-of-range values are errors that name the key.
+//!
+//! Units are SI and radians inside; fields in degrees say so in their name (`heading_deg`).
+
+use core::fmt;
+use serde::{Deserialize, Serialize};
+
+/// Why a scenario was refused: the key (dotted path, e.g. `sea.hs`) and what is wrong.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScenarioError {
+    /// The offending key, or the file for a syntax error.
+    pub key: String,
+    /// What is wrong, with the bound.
+    pub message: String,
+}
+
+impl fmt::Display for ScenarioError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "scenario key `{}`: {}", self.key, self.message)
+    }
+}
+
+impl core::error::Error for ScenarioError {}
+
+/// A complete simulation set-up.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Scenario {
+    /// A label for outputs.
+    pub name: String,
+    /// Simulated time, s.
+    pub duration: f64,
+    /// Seed of the wave realisation and the sensor noise.
+    pub seed: u64,
+    /// Metrics are taken from this time on (after the engage blend), s.
+    pub settle: f64,
+    /// The sea state.
+    pub sea: Sea,
+    /// The vessel and its motion source.
+    pub vessel: Vessel,
+    /// The crane carrying the TAC.
+    pub crane: Crane,
+    /// The controller.
+    pub control: Control,
+    /// The joint motors (plant).
+    pub motor: Motor,
+    /// The motion sensor (MRU) as the controller sees it.
+    pub sensors: Sensors,
+    /// Sensor faults injected during the run.
+    pub faults: Vec<Fault>,
+    /// What is recorded.
+    pub output: Output,
+}
+
+/// Spectrum family.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SpectrumKind {
+    /// JONSWAP (DNV-RP-C205 3.5.5).
+    Jonswap,
+    /// Pierson-Moskowitz (DNV-RP-C205 3.5.5).
+    PiersonMoskowitz,
+}
+
+/// The sea state.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Sea {
+    /// Spectrum family.
+    pub spectrum: SpectrumKind,
+    /// Significant wave height H_s, m.
+    pub hs: f64,
+    /// Peak period T_p, s.
+    pub tp: f64,
+    /// JONSWAP peak enhancement; absent: the DNV rule from T_p / sqrt(H_s).
+    pub gamma: Option<f64>,
+    /// Direction the waves travel towards in {n}, degrees (0 north, 90 east). Relative to the
+    /// vessel, beta = heading_deg - vessel.heading_deg: 180 head sea, 90 waves running to
+    /// starboard (from port), 0 following sea.
+    pub heading_deg: f64,
+    /// cos-2s spreading exponent s; absent: long-crested.
+    pub spreading_s: Option<f64>,
+    /// Frequency components.
+    pub frequencies: usize,
+    /// Direction components (short-crested only).
+    pub directions: usize,
+}
+
+/// The vessel.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Vessel {
+    /// RAO table file (`.re1` ShipX/VERES, `.4` WAMIT, `.csv` this project's layout); absent:
+    /// the built-in supply vessel.
+    pub rao_file: Option<String>,
+    /// WAMIT length scale ULEN, m (only for `.4` files).
+    pub wamit_ulen: f64,
+    /// A recorded motion CSV (t, eta, nu) replayed instead of wave synthesis.
+    pub motion_file: Option<String>,
+    /// Mean heading in {n}, degrees.
+    pub heading_deg: f64,
+    /// Forward speed, m/s (encounter frequency; positions are then taken relative to the
+    /// vessel's mean path, the seakeeping frame).
+    pub speed: f64,
+    /// Rate at which the wave-frequency motion is synthesised, Hz; the control ticks in between
+    /// take cubic Hermite interpolation of eta and nu (error below 1e-5 of the motion at
+    /// 20 Hz for waves up to 1.5 rad/s).
+    pub motion_rate_hz: f64,
+}
+
+/// A crane pose at a time (a path point).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CranePoint {
+    /// Time, s.
+    pub t: f64,
+    /// Joint angles beta_0..2, degrees.
+    pub beta_deg: [f64; 3],
+}
+
+/// The crane: Table 4 geometry, parked or moving along a path.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Crane {
+    /// Parked joint angles, degrees (the paper's eq. (60): -90, -45, -45).
+    pub beta_deg: [f64; 3],
+    /// A path: joint angles at increasing times, blended smoothly (quintic) between points;
+    /// before the first point the crane is at `beta_deg`, after the last it stays there.
+    pub path: Vec<CranePoint>,
+}
+
+/// The controller (tac-control) settings.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Control {
+    /// Control rate, Hz.
+    pub rate_hz: f64,
+    /// Proportional gain K_p.
+    pub kp: f64,
+    /// Integral gain K_i, 1/s.
+    pub ki: f64,
+    /// Derivative gain K_d, s.
+    pub kd: f64,
+    /// Model feed-forward through the motor model (not in the paper).
+    pub feedforward: bool,
+    /// Engage blend duration, s.
+    pub ramp_time: f64,
+    /// Command slew limit, rad/s.
+    pub command_rate: f64,
+}
+
+/// The joint motors: eq. (58), alpha / u = K_DC / (T_DC s + 1), per joint.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Motor {
+    /// Static gain K_DC.
+    pub k_dc: f64,
+    /// Time constant T_DC, s.
+    pub t_dc: f64,
+    /// Largest joint speed, rad/s; absent: unlimited.
+    pub rate_limit: Option<f64>,
+    /// Mechanical stops at the joint limits of Table 4.
+    pub angle_limits: bool,
+    /// Plant integration steps per control tick.
+    pub substeps: u32,
+}
+
+/// Standard deviations of white measurement noise on eta and nu.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Noise {
+    /// Horizontal position x, y, m.
+    pub horizontal_m: f64,
+    /// Heave z, m.
+    pub heave_m: f64,
+    /// Roll and pitch, degrees.
+    pub roll_pitch_deg: f64,
+    /// Yaw, degrees.
+    pub yaw_deg: f64,
+    /// Linear velocities u, v, w, m/s.
+    pub velocity_m_s: f64,
+    /// Angular rates p, q, r, degrees/s.
+    pub rate_deg_s: f64,
+}
+
+/// The motion sensor as sampled by the controller.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Sensors {
+    /// MRU sample rate, Hz; absent: one sample per control tick.
+    pub mru_rate_hz: Option<f64>,
+    /// Transport delay of the MRU data, s.
+    pub delay: f64,
+    /// Measurement noise.
+    pub noise: Noise,
+}
+
+/// What goes wrong in a fault event.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FaultKind {
+    /// The MRU stops updating (its sample counter and values freeze).
+    Dropout,
+    /// The MRU sends NaN in every channel.
+    Nan,
+    /// A constant bias on one channel of eta.
+    Bias,
+}
+
+/// A channel of eta.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum EtaChannel {
+    /// North position x.
+    X,
+    /// East position y.
+    Y,
+    /// Down position z (heave).
+    Z,
+    /// Roll phi.
+    Roll,
+    /// Pitch theta.
+    Pitch,
+    /// Yaw psi.
+    Yaw,
+}
+
+impl EtaChannel {
+    /// Index in eta.
+    pub fn index(self) -> usize {
+        self as usize
+    }
+}
+
+/// A fault event.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Fault {
+    /// What happens.
+    pub kind: FaultKind,
+    /// Start time, s.
+    pub start: f64,
+    /// Duration, s.
+    pub duration: f64,
+    /// For `bias`: the channel.
+    #[serde(default)]
+    pub channel: Option<EtaChannel>,
+    /// For `bias`: the bias, m for x, y, z and degrees for the angles.
+    #[serde(default)]
+    pub bias: Option<f64>,
+}
+
+/// What is recorded.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Output {
+    /// Time-series rate, Hz (0: no time series).
+    pub series_hz: f64,
+    /// Window of the time-series figures, s from the start; absent: 120 s from `settle`.
+    pub plot_window: Option<[f64; 2]>,
+}
+
+impl Default for Scenario {
+    fn default() -> Self {
+        Self::paper()
+    }
+}
+
+impl Default for Sea {
+    fn default() -> Self {
+        Self::paper()
+    }
+}
+
+impl Default for Vessel {
+    fn default() -> Self {
+        Self {
+            rao_file: None,
+            wamit_ulen: 1.0,
+            motion_file: None,
+            heading_deg: 0.0,
+            speed: 0.0,
+            motion_rate_hz: 20.0,
+        }
+    }
+}
+
+impl Default for Crane {
+    fn default() -> Self {
+        Self {
+            beta_deg: [-90.0, -45.0, -45.0],
+            path: Vec::new(),
+        }
+    }
+}
+
+impl Default for Control {
+    fn default() -> Self {
+        Self {
+            rate_hz: 1000.0,
+            kp: 10.0,
+            ki: 60.0,
+            kd: 1.0,
+            feedforward: false,
+            ramp_time: 2.0,
+            command_rate: 3.0,
+        }
+    }
+}
+
+impl Default for Motor {
+    fn default() -> Self {
+        Self {
+            k_dc: 1.0,
+            t_dc: 0.2,
+            rate_limit: None,
+            angle_limits: true,
+            substeps: 1,
+        }
+    }
+}
+
+impl Default for Noise {
+    fn default() -> Self {
+        Self {
+            horizontal_m: 0.0,
+            heave_m: 0.0,
+            roll_pitch_deg: 0.0,
+            yaw_deg: 0.0,
+            velocity_m_s: 0.0,
+            rate_deg_s: 0.0,
+        }
+    }
+}
+
+impl Default for Sensors {
+    fn default() -> Self {
+        Self {
+            mru_rate_hz: None,
+            delay: 0.0,
+            noise: Noise::default(),
+        }
+    }
+}
+
+impl Default for Output {
+    fn default() -> Self {
+        Self {
+            series_hz: 50.0,
+            plot_window: None,
+        }
+    }
+}
+
+impl Sea {
+    /// The paper's sea (section 10): JONSWAP, H_s 3.0 m. The paper gives neither the period nor
+    /// the direction. T_p = 9.7 s is the most probable modal period of sea state 5 in the open
+    /// ocean (Price & Bishop's North Atlantic table, reproduced by Fossen 2011, the paper's
+    /// source for "sea state 5"); it also lies at the DNV mean T_p(H_s) of wind seas and inside
+    /// the range where JONSWAP applies (3.6 < T_p / sqrt(H_s) < 5). Waves travel at 135 deg to
+    /// the vessel (bow-quartering seas from port): supply vessels at an installation keep the
+    /// weather within about 45 deg of the bow and work the crane on the lee side (here
+    /// starboard, where the eq. (60) crane points); bow-quartering seas excite heave, roll and
+    /// pitch together.
+    pub fn paper() -> Self {
+        Self {
+            spectrum: SpectrumKind::Jonswap,
+            hs: 3.0,
+            tp: 9.7,
+            gamma: None,
+            heading_deg: 135.0,
+            spreading_s: None,
+            frequencies: 200,
+            directions: 24,
+        }
+    }
+}
+
+impl Scenario {
+    /// The paper's scenario (section 10): Table 4 TAC, crane and PID, the crane parked in the
+    /// eq. (60) pose, the built-in supply vessel at zero speed, [`Sea::paper`]; 20 minutes at a
+    /// 1 kHz control rate, ideal sensors (the paper neglects noise).
+    pub fn paper() -> Self {
+        Self {
+            name: "paper".into(),
+            duration: 1200.0,
+            seed: 2016,
+            settle: 10.0,
+            sea: Sea::paper(),
+            vessel: Vessel::default(),
+            crane: Crane::default(),
+            control: Control::default(),
+            motor: Motor::default(),
+            sensors: Sensors::default(),
+            faults: Vec::new(),
+            output: Output::default(),
+        }
+    }
+
+    /// Parses a TOML scenario (`name` for messages) and validates it.
+    pub fn from_toml(name: &str, text: &str) -> Result<Self, ScenarioError> {
+        let s: Scenario = toml::from_str(text).map_err(|e| {
+            // The key: the field the message quotes, under the table header above it.
+            let table = e.span().map_or("", |span| {
+                text[..span.start.min(text.len())]
+                    .lines()
+                    .rev()
+                    .map(str::trim)
+                    .find(|l| l.starts_with('['))
+                    .map_or("", |l| l.trim_matches(|c| c == '[' || c == ']').trim())
+            });
+            let key = e.message().split('`').nth(1).map_or_else(
+                || name.to_string(),
+                |field| {
+                    if table.is_empty() {
+                        field.to_string()
+                    } else {
+                        format!("{table}.{field}")
+                    }
+                },
+            );
+            ScenarioError {
+                key,
+                message: format!("{name}: {}", e.to_string().trim_end()),
+            }
+        })?;
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// The scenario as TOML (every key, so that a run can be reproduced from it).
+    pub fn to_toml(&self) -> String {
+        toml::to_string(self).unwrap_or_else(|e| format!("# not serialisable: {e}\n"))
+    }
+
+    /// Checks every value; the error names the first bad key and its bound.
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        let range = |key: &str, v: f64, lo: f64, hi: f64| {
+            if v.is_finite() && v >= lo && v <= hi {
+                Ok(())
+            } else {
+                Err(ScenarioError {
+                    key: key.into(),
+                    message: format!("{v} is outside [{lo}, {hi}]"),
+                })
+            }
+        };
+        let count =
+            |key: &str, v: usize, lo: usize, hi: usize| range(key, v as f64, lo as f64, hi as f64);
+        range("duration", self.duration, 0.0, 1e6)?;
+        range("settle", self.settle, 0.0, self.duration)?;
+        let sea = &self.sea;
+        range("sea.hs", sea.hs, 0.0, 20.0)?;
+        range("sea.tp", sea.tp, 2.0, 30.0)?;
+        if let Some(g) = sea.gamma {
+            range("sea.gamma", g, 1.0, 10.0)?;
+        }
+        range("sea.heading_deg", sea.heading_deg, -360.0, 360.0)?;
+        if let Some(s) = sea.spreading_s {
+            range("sea.spreading_s", s, 1.0, 100.0)?;
+        }
+        count("sea.frequencies", sea.frequencies, 1, 10_000)?;
+        count("sea.directions", sea.directions, 1, 360)?;
+        let v = &self.vessel;
+        range("vessel.wamit_ulen", v.wamit_ulen, 1e-3, 1e3)?;
+        range("vessel.heading_deg", v.heading_deg, -360.0, 360.0)?;
+        range("vessel.speed", v.speed, -15.0, 15.0)?;
+        range("vessel.motion_rate_hz", v.motion_rate_hz, 1.0, 1e4)?;
+        if v.rao_file.is_some() && v.motion_file.is_some() {
+            return Err(ScenarioError {
+                key: "vessel.motion_file".into(),
+                message: "give either rao_file or motion_file, not both".into(),
+            });
+        }
+        for (j, b) in self.crane.beta_deg.iter().enumerate() {
+            range(&format!("crane.beta_deg[{j}]"), *b, -360.0, 360.0)?;
+        }
+        let mut last = f64::NEG_INFINITY;
+        for (i, p) in self.crane.path.iter().enumerate() {
+            range(&format!("crane.path[{i}].t"), p.t, 0.0, 1e6)?;
+            if p.t <= last {
+                return Err(ScenarioError {
+                    key: format!("crane.path[{i}].t"),
+                    message: format!("{} must be later than the previous point's {last}", p.t),
+                });
+            }
+            last = p.t;
+            for (j, b) in p.beta_deg.iter().enumerate() {
+                range(&format!("crane.path[{i}].beta_deg[{j}]"), *b, -360.0, 360.0)?;
+            }
+        }
+        let c = &self.control;
+        range("control.rate_hz", c.rate_hz, 10.0, 1e5)?;
+        range("control.kp", c.kp, 0.0, 1e4)?;
+        range("control.ki", c.ki, 0.0, 1e5)?;
+        range("control.kd", c.kd, 0.0, 1e3)?;
+        range("control.ramp_time", c.ramp_time, 0.0, 600.0)?;
+        range("control.command_rate", c.command_rate, 1e-3, 1e3)?;
+        let m = &self.motor;
+        range("motor.k_dc", m.k_dc, 1e-3, 1e3)?;
+        range("motor.t_dc", m.t_dc, 1e-4, 100.0)?;
+        if let Some(r) = m.rate_limit {
+            range("motor.rate_limit", r, 1e-3, 1e3)?;
+        }
+        count("motor.substeps", m.substeps as usize, 1, 1000)?;
+        let s = &self.sensors;
+        if let Some(r) = s.mru_rate_hz {
+            range("sensors.mru_rate_hz", r, 0.1, c.rate_hz)?;
+        }
+        range("sensors.delay", s.delay, 0.0, 10.0)?;
+        let n = &s.noise;
+        range("sensors.noise.horizontal_m", n.horizontal_m, 0.0, 10.0)?;
+        range("sensors.noise.heave_m", n.heave_m, 0.0, 10.0)?;
+        range("sensors.noise.roll_pitch_deg", n.roll_pitch_deg, 0.0, 10.0)?;
+        range("sensors.noise.yaw_deg", n.yaw_deg, 0.0, 10.0)?;
+        range("sensors.noise.velocity_m_s", n.velocity_m_s, 0.0, 10.0)?;
+        range("sensors.noise.rate_deg_s", n.rate_deg_s, 0.0, 100.0)?;
+        for (i, f) in self.faults.iter().enumerate() {
+            range(&format!("faults[{i}].start"), f.start, 0.0, 1e6)?;
+            range(&format!("faults[{i}].duration"), f.duration, 0.0, 1e6)?;
+            match (f.kind, f.channel, f.bias) {
+                (FaultKind::Bias, Some(_), Some(b)) => {
+                    range(&format!("faults[{i}].bias"), b, -1e3, 1e3)?;
+                }
+                (FaultKind::Bias, None, _) => {
+                    return Err(ScenarioError {
+                        key: format!("faults[{i}].channel"),
+                        message: "a bias fault needs a channel (x, y, z, roll, pitch, yaw)".into(),
+                    });
+                }
+                (FaultKind::Bias, _, None) => {
+                    return Err(ScenarioError {
+                        key: format!("faults[{i}].bias"),
+                        message: "a bias fault needs a bias value".into(),
+                    });
+                }
+                (_, Some(_), _) | (_, _, Some(_)) => {
+                    return Err(ScenarioError {
+                        key: format!("faults[{i}].channel"),
+                        message: "channel and bias belong to bias faults only".into(),
+                    });
+                }
+                _ => {}
+            }
+        }
+        range("output.series_hz", self.output.series_hz, 0.0, c.rate_hz)?;
+        if let Some([a, b]) = self.output.plot_window {
+            range("output.plot_window[0]", a, 0.0, self.duration)?;
+            range("output.plot_window[1]", b, a, self.duration)?;
+        }
+        Ok(())
+    }
+}

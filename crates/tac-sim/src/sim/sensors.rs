@@ -1,0 +1,117 @@
+//! The motion sensor (MRU) as the controller receives it: sampled at its own rate, delayed,
+//! noisy, and subject to injected faults (dropout, NaN burst, bias).
+
+use super::scenario::{Fault, FaultKind, Noise};
+use super::source::Pose;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::collections::VecDeque;
+
+/// One MRU reading: eta, nu and the sample counter.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Reading {
+    /// eta, m and rad.
+    pub eta: [f64; 6],
+    /// nu, m/s and rad/s.
+    pub nu: [f64; 6],
+    /// Increments with every new sample (frozen in a dropout).
+    pub sequence: u32,
+}
+
+/// The MRU model.
+#[derive(Debug, Clone)]
+pub struct Mru {
+    every: u64,
+    delay_ticks: usize,
+    pipeline: VecDeque<Pose>,
+    sigma: [f64; 12],
+    rng: ChaCha8Rng,
+    faults: Vec<Fault>,
+    last: Reading,
+}
+
+impl Mru {
+    /// An MRU read every control tick of `dt` (s): a new sample every `every` ticks, `delay_ticks`
+    /// ticks late, with `noise`, seeded, and the given fault events.
+    pub fn new(every: u64, delay_ticks: usize, noise: &Noise, seed: u64, faults: &[Fault]) -> Self {
+        let deg = core::f64::consts::PI / 180.0;
+        let (h, z, a, y, v, r) = (
+            noise.horizontal_m,
+            noise.heave_m,
+            noise.roll_pitch_deg * deg,
+            noise.yaw_deg * deg,
+            noise.velocity_m_s,
+            noise.rate_deg_s * deg,
+        );
+        Self {
+            every: every.max(1),
+            delay_ticks,
+            pipeline: VecDeque::with_capacity(delay_ticks + 1),
+            sigma: [h, h, z, a, a, y, v, v, v, r, r, r],
+            rng: ChaCha8Rng::seed_from_u64(seed ^ 0x6d72_755f_6e6f_6973),
+            faults: faults.to_vec(),
+            last: Reading {
+                eta: [0.0; 6],
+                nu: [0.0; 6],
+                sequence: 0,
+            },
+        }
+    }
+
+    /// Standard normal by Box-Muller.
+    fn gauss(&mut self) -> f64 {
+        let u1: f64 = 1.0 - self.rng.random::<f64>();
+        let u2: f64 = self.rng.random();
+        (-2.0 * u1.ln()).sqrt() * (core::f64::consts::TAU * u2).cos()
+    }
+
+    /// The reading at control tick `tick` (time `t`, s), given the true pose now.
+    pub fn read(&mut self, tick: u64, t: f64, truth: Pose) -> Reading {
+        self.pipeline.push_back(truth);
+        let delayed = if self.pipeline.len() > self.delay_ticks {
+            self.pipeline.pop_front().unwrap_or(truth)
+        } else {
+            // Before the pipeline fills, the oldest pose known.
+            self.pipeline.front().copied().unwrap_or(truth)
+        };
+        let faults = core::mem::take(&mut self.faults);
+        let active = |k: FaultKind| {
+            faults
+                .iter()
+                .filter(move |f| f.kind == k && t >= f.start && t < f.start + f.duration)
+        };
+        let dropout = active(FaultKind::Dropout).next().is_some();
+        if tick.is_multiple_of(self.every) && !dropout {
+            let mut eta: [f64; 6] = delayed.eta.into();
+            let mut nu: [f64; 6] = delayed.nu.into();
+            for k in 0..12 {
+                if self.sigma[k] > 0.0 {
+                    let n = self.sigma[k] * self.gauss();
+                    if k < 6 {
+                        eta[k] += n;
+                    } else {
+                        nu[k - 6] += n;
+                    }
+                }
+            }
+            self.last = Reading {
+                eta,
+                nu,
+                sequence: self.last.sequence.wrapping_add(1),
+            };
+        }
+        let mut out = self.last;
+        for f in active(FaultKind::Bias) {
+            if let (Some(ch), Some(b)) = (f.channel, f.bias) {
+                let k = ch.index();
+                out.eta[k] += if k >= 3 { b.to_radians() } else { b };
+            }
+        }
+        if active(FaultKind::Nan).next().is_some() {
+            out.eta = [f64::NAN; 6];
+            out.nu = [f64::NAN; 6];
+        }
+        self.faults = faults;
+        out
+    }
+}

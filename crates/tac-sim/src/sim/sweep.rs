@@ -1,0 +1,129 @@
+//! Sweeps: one scenario varied over significant wave heights, peak periods, headings and seeds,
+//! run in parallel on the machine's cores (rayon), and the search for the H_s at which the
+//! workspace saturates.
+
+use super::run::{Metrics, SimError, simulate};
+use super::scenario::Scenario;
+use rayon::prelude::*;
+use std::path::Path;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// The values to vary; an empty list keeps the scenario's value.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct SweepSpec {
+    /// Significant wave heights, m.
+    pub hs: Vec<f64>,
+    /// Peak periods, s.
+    pub tp: Vec<f64>,
+    /// Wave directions in {n}, degrees (as `sea.heading_deg`).
+    pub heading_deg: Vec<f64>,
+    /// Seeds.
+    pub seeds: Vec<u64>,
+}
+
+impl SweepSpec {
+    /// Every combination, as scenarios derived from `base` (time series off).
+    pub fn scenarios(&self, base: &Scenario) -> Vec<Scenario> {
+        let or = |v: &Vec<f64>, d: f64| if v.is_empty() { vec![d] } else { v.clone() };
+        let seeds = if self.seeds.is_empty() {
+            vec![base.seed]
+        } else {
+            self.seeds.clone()
+        };
+        let mut out = Vec::new();
+        for &heading in &or(&self.heading_deg, base.sea.heading_deg) {
+            for &tp in &or(&self.tp, base.sea.tp) {
+                for &seed in &seeds {
+                    for &hs in &or(&self.hs, base.sea.hs) {
+                        let mut s = base.clone();
+                        s.sea.hs = hs;
+                        s.sea.tp = tp;
+                        s.sea.heading_deg = heading;
+                        s.seed = seed;
+                        s.output.series_hz = 0.0;
+                        out.push(s);
+                    }
+                }
+            }
+        }
+        out
+    }
+}
+
+/// Runs every scenario on the current rayon pool; `done` is called with (finished, total)
+/// after each run. Results keep the input order.
+pub fn run_all(
+    scenarios: &[Scenario],
+    base_dir: &Path,
+    done: &(dyn Fn(usize, usize) + Sync),
+) -> Result<Vec<Metrics>, SimError> {
+    let finished = AtomicUsize::new(0);
+    scenarios
+        .par_iter()
+        .map(|s| {
+            let r = simulate(s, base_dir, &mut |_| {}).map(|r| r.metrics);
+            done(
+                finished.fetch_add(1, Ordering::Relaxed) + 1,
+                scenarios.len(),
+            );
+            r
+        })
+        .collect()
+}
+
+/// The result of [`saturation_onset`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Onset {
+    /// (largest H_s without saturation, smallest H_s with), m; `None` if no run saturated.
+    pub bracket: Option<(f64, f64)>,
+    /// Every run made, sorted by H_s.
+    pub runs: Vec<Metrics>,
+}
+
+/// The H_s at which saturation starts for `base` (its period, heading and seed): the smallest
+/// H_s in `hs` (increasing) whose run saturates, refined by bisection against the largest one
+/// below it that does not, to `tolerance` m.
+pub fn saturation_onset(
+    base: &Scenario,
+    base_dir: &Path,
+    hs: &[f64],
+    tolerance: f64,
+    done: &(dyn Fn(usize, usize) + Sync),
+) -> Result<Onset, SimError> {
+    let spec = SweepSpec {
+        hs: hs.to_vec(),
+        ..SweepSpec::default()
+    };
+    let mut runs = run_all(&spec.scenarios(base), base_dir, done)?;
+    let Some(first) = runs.iter().position(|m| m.saturated_time > 0.0) else {
+        return Ok(Onset {
+            bracket: None,
+            runs,
+        });
+    };
+    let mut hi = runs[first].hs;
+    let mut lo = if first == 0 { 0.0 } else { runs[first - 1].hs };
+    // Bisection, two probes at a time (one per core) to use the pool.
+    while hi - lo > tolerance {
+        let probes = [lo + (hi - lo) / 3.0, lo + 2.0 * (hi - lo) / 3.0];
+        let spec = SweepSpec {
+            hs: probes.to_vec(),
+            ..SweepSpec::default()
+        };
+        let r = run_all(&spec.scenarios(base), base_dir, done)?;
+        match (r[0].saturated_time > 0.0, r[1].saturated_time > 0.0) {
+            (true, _) => hi = probes[0],
+            (false, true) => {
+                lo = probes[0];
+                hi = probes[1];
+            }
+            (false, false) => lo = probes[1],
+        }
+        runs.extend(r);
+    }
+    runs.sort_by(|a, b| a.hs.total_cmp(&b.hs));
+    Ok(Onset {
+        bracket: Some((lo, hi)),
+        runs,
+    })
+}

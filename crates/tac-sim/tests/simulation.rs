@@ -1,0 +1,351 @@
+//! The closed-loop simulation: calm sea, the uncompensated error against the vessel motion at
+//! the TCP computed independently, compensation in a moderate sea, reproducibility, sensor
+//! faults, scenario validation, and the building blocks (statistics, motors, interpolation).
+
+use nalgebra::Vector3;
+use std::path::Path;
+use tac_kinematics::crane::ElbowCrane;
+use tac_kinematics::workspace::table4;
+use tac_sim::sea::{Discretisation, SeaState, ShipParticulars, Spectrum, VesselMotion, components};
+use tac_sim::sim::*;
+
+fn short(hs: f64, duration: f64) -> Scenario {
+    let mut s = Scenario::paper();
+    s.sea.hs = hs;
+    s.duration = duration;
+    s.settle = 10.0;
+    s.control.rate_hz = 500.0;
+    s.sea.frequencies = 80;
+    s
+}
+
+fn run(s: &Scenario) -> SimResult {
+    simulate(s, Path::new(""), &mut |_| {}).unwrap()
+}
+
+/// No waves: the vessel is still, the TCP stays at the target, both errors vanish.
+#[test]
+fn calm_sea_gives_zero_error() {
+    let r = run(&short(0.0, 30.0));
+    let m = &r.metrics;
+    assert!(m.e_s.norm.max < 1e-9, "{}", m.e_s.norm.max);
+    assert!(m.e_c.norm.max < 1e-9, "{}", m.e_c.norm.max);
+    assert_eq!(m.saturated_time, 0.0);
+    assert_eq!(m.fault_time, 0.0);
+}
+
+/// p_s^n (joints held at home) equals the vessel's motion at the TCP's on-board position,
+/// computed from the synthesiser directly (`MotionState::point`, no interpolation) at the
+/// knots, and the error e_s is its distance from the calm-water TCP.
+#[test]
+fn uncompensated_error_is_the_vessel_motion_at_the_tcp() {
+    let mut s = short(2.0, 40.0);
+    s.output.series_hz = 20.0; // = the knot rate: samples fall on knots
+    let r = run(&s);
+    // Independent: the crane's TCP on board and the synthesiser stepped at the knot rate.
+    let crane = ElbowCrane::<f64>::table4();
+    let t_t_b = crane.forward(&ElbowCrane::eq60_pose()).unwrap();
+    let r_b = t_t_b.apply(&Vector3::new(table4::X_D, 0.0, 0.0));
+    let sea = SeaState {
+        spectrum: Spectrum::jonswap(2.0, s.sea.tp, None).unwrap(),
+        heading: s.sea.heading_deg.to_radians(),
+        spreading: None,
+    };
+    let d = Discretisation {
+        frequencies: s.sea.frequencies,
+        ..Discretisation::default()
+    };
+    let comps = components(&sea, &d, s.seed).unwrap();
+    let table = ShipParticulars::supply_vessel()
+        .standard_table(0.0)
+        .unwrap();
+    let mut vm = VesselMotion::new(&table, &comps, 0.0, 0.0, 0.05).unwrap();
+    let calm = r_b; // vessel at rest at the origin, heading 0
+    let mut worst = 0.0_f64;
+    for i in 0..r.series.t.len() {
+        let state = vm.state();
+        assert!((state.t - r.series.t[i]).abs() < 1e-9);
+        let (p, _) = state.point(&r_b);
+        let p_s = Vector3::from(r.series.p_s_n[i]);
+        worst = worst.max((p - p_s).norm());
+        let e_s = (calm - p).norm();
+        assert!((e_s - r.series.e_s[i]).abs() < 1e-9, "t {}", state.t);
+        vm.step();
+    }
+    assert!(worst < 1e-9, "{worst}");
+    assert!(r.metrics.e_s.norm.max > 0.3, "the sea must move the TCP");
+}
+
+/// A moderate sea: the compensated error is a few percent of the uncompensated one, without
+/// saturation or faults.
+#[test]
+fn moderate_sea_is_compensated() {
+    let r = run(&short(2.0, 120.0));
+    let m = &r.metrics;
+    assert!(m.e_s.norm.rms > 0.3);
+    assert!(
+        m.e_c.norm.rms < 0.03 * m.e_s.norm.rms,
+        "{} vs {}",
+        m.e_c.norm.rms,
+        m.e_s.norm.rms
+    );
+    assert!(m.reduction_percent > 97.0);
+    assert_eq!(m.saturated_time, 0.0);
+    assert_eq!((m.non_finite_commands, m.unreachable_commands), (0, 0));
+    assert_eq!(m.not_compensating_time, 0.0, "engaged before settle");
+}
+
+/// The same seed gives the same run; another seed another sea.
+#[test]
+fn reproducible_from_the_seed() {
+    let s = short(2.5, 30.0);
+    let (a, b) = (run(&s), run(&s));
+    assert_eq!(a.metrics, b.metrics);
+    assert_eq!(a.series, b.series);
+    let mut other = s.clone();
+    other.seed += 1;
+    assert_ne!(run(&other).metrics.e_s, a.metrics.e_s);
+}
+
+/// With the model feed-forward the error shrinks by orders of magnitude (the PID alone lags
+/// the motor); a delayed MRU makes it grow.
+#[test]
+fn feedforward_and_delay_change_the_error_as_expected() {
+    let base = short(2.0, 60.0);
+    let pid = run(&base).metrics.e_c.norm.rms;
+    let mut ff = base.clone();
+    ff.control.feedforward = true;
+    ff.control.kd = 0.0;
+    let with_ff = run(&ff).metrics.e_c.norm.rms;
+    assert!(with_ff < 0.05 * pid, "{with_ff} vs {pid}");
+    let mut late = ff.clone();
+    late.sensors.delay = 0.05;
+    let delayed = run(&late).metrics.e_c.norm.rms;
+    assert!(delayed > 10.0 * with_ff, "{delayed} vs {with_ff}");
+}
+
+fn faulted(kind: FaultKind, channel: Option<EtaChannel>, bias: Option<f64>) -> Metrics {
+    let mut s = short(2.0, 60.0);
+    s.faults.push(Fault {
+        kind,
+        start: 20.0,
+        duration: 5.0,
+        channel,
+        bias,
+    });
+    run(&s).metrics
+}
+
+/// Dropout, NaN burst and bias: nothing non-finite or unreachable is commanded; dropout and
+/// NaN are flagged and held, then compensation resumes.
+#[test]
+fn sensor_faults_degrade_safely() {
+    for (name, m) in [
+        ("dropout", faulted(FaultKind::Dropout, None, None)),
+        ("nan", faulted(FaultKind::Nan, None, None)),
+        (
+            "bias",
+            faulted(FaultKind::Bias, Some(EtaChannel::Z), Some(0.5)),
+        ),
+    ] {
+        assert_eq!(m.non_finite_commands, 0, "{name}");
+        assert_eq!(m.unreachable_commands, 0, "{name}");
+        match name {
+            "dropout" | "nan" => {
+                assert!(m.fault_time > 4.0, "{name}: {}", m.fault_time);
+                assert!(m.not_compensating_time < 15.0, "{name}: recovers");
+            }
+            _ => {
+                // A heave bias the controller cannot see moves the TCP by the bias.
+                assert!(m.e_c.z.max > 0.45 && m.e_c.z.max < 0.6, "{}", m.e_c.z.max);
+                assert_eq!(m.fault_time, 0.0);
+            }
+        }
+    }
+}
+
+/// Unknown keys and out-of-range values name the key; a written scenario reads back equal.
+#[test]
+fn scenario_files_are_validated() {
+    let e = Scenario::from_toml("x.toml", "[sea]\nhs = 3.0\nheigth = 2\n").unwrap_err();
+    assert_eq!(e.key, "sea.heigth", "{e}");
+    assert!(e.to_string().contains("heigth"), "{e}");
+    let e = Scenario::from_toml("x.toml", "[sea]\nhs = 31.0\n").unwrap_err();
+    assert_eq!(e.key, "sea.hs");
+    assert!(e.message.contains("20"), "{e}");
+    let e = Scenario::from_toml("x.toml", "duration = -1.0\n").unwrap_err();
+    assert_eq!(e.key, "duration");
+    let e = Scenario::from_toml("x.toml", "[control]\nrate_hz = 1e9\n").unwrap_err();
+    assert_eq!(e.key, "control.rate_hz");
+    let e = Scenario::from_toml(
+        "x.toml",
+        "[[faults]]\nkind = \"bias\"\nstart = 1.0\nduration = 1.0\n",
+    )
+    .unwrap_err();
+    assert_eq!(e.key, "faults[0].channel");
+    let e = Scenario::from_toml("x.toml", "[sea]\nspectrum = \"bretschneider\"\n").unwrap_err();
+    assert!(e.message.contains("bretschneider"), "{e}");
+    let e = Scenario::from_toml("x.toml", "[sea\nhs = 1").unwrap_err();
+    assert!(e.message.contains("x.toml"), "{e}");
+
+    let mut s = Scenario::paper();
+    s.sea.spreading_s = Some(4.0);
+    s.faults.push(Fault {
+        kind: FaultKind::Bias,
+        start: 1.0,
+        duration: 2.0,
+        channel: Some(EtaChannel::Roll),
+        bias: Some(0.5),
+    });
+    s.crane.path.push(CranePoint {
+        t: 30.0,
+        beta_deg: [-80.0, -45.0, -45.0],
+    });
+    let back = Scenario::from_toml("round.toml", &s.to_toml()).unwrap();
+    assert_eq!(back, s);
+    assert_eq!(
+        Scenario::from_toml("empty.toml", "").unwrap(),
+        Scenario::paper()
+    );
+}
+
+/// A missing file is an error naming it, not a panic.
+#[test]
+fn missing_files_are_reported() {
+    let mut s = short(1.0, 10.0);
+    s.vessel.rao_file = Some("no/such/table.re1".into());
+    let e = simulate(&s, Path::new(""), &mut |_| {})
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("no/such/table.re1"), "{e}");
+}
+
+/// The streaming statistics against a sort of the same samples.
+#[test]
+fn statistics_match_a_direct_computation() {
+    let mut acc = Accumulator::default();
+    let xs: Vec<f64> = (0..100_000)
+        .map(|i| {
+            let t = f64::from(i) * 0.01;
+            0.3 * t.sin() + 0.05 * (7.3 * t).cos() - 0.01
+        })
+        .collect();
+    for &x in &xs {
+        acc.add(x);
+    }
+    let st = acc.stat();
+    let mut abs: Vec<f64> = xs.iter().map(|x| x.abs()).collect();
+    abs.sort_by(f64::total_cmp);
+    let p95 = abs[(0.95 * abs.len() as f64).ceil() as usize - 1];
+    let rms = (xs.iter().map(|x| x * x).sum::<f64>() / xs.len() as f64).sqrt();
+    assert!((st.rms - rms).abs() < 1e-12 * rms);
+    assert_eq!(st.max, abs[abs.len() - 1]);
+    assert!(
+        st.p95 >= p95 && st.p95 <= p95 * 1.0055,
+        "{} vs {p95}",
+        st.p95
+    );
+}
+
+/// The motors against the analytic step response of eq. (58), and their limits.
+#[test]
+fn motor_step_response() {
+    let dt = 1e-3;
+    let mut m = Motors::new([0.0; 3], 1.0, 0.2, dt, 1, None, None);
+    for _ in 0..200 {
+        m.step(&[0.5, -0.2, 1.0]);
+    }
+    let e = 1.0 - (-0.2_f64 / 0.2).exp();
+    let a = m.alpha();
+    assert!(
+        (a[0] - 0.5 * e).abs() < 1e-12 && (a[2] - e).abs() < 1e-12,
+        "{a:?}"
+    );
+    let mut limited = Motors::new([0.0; 3], 1.0, 0.2, dt, 4, Some(0.5), Some((-0.1, 0.3)));
+    for _ in 0..100 {
+        limited.step(&[1.0, -1.0, 0.02]);
+    }
+    let a = limited.alpha();
+    assert!(
+        (a[0] - 0.05).abs() < 1e-12,
+        "rate limited to 0.5 rad/s: {a:?}"
+    );
+    for _ in 0..2000 {
+        limited.step(&[1.0, -1.0, 0.02]);
+    }
+    let a = limited.alpha();
+    assert_eq!((a[0], a[1]), (0.3, -0.1), "stops");
+}
+
+/// The interpolated motion between 20 Hz knots against the synthesiser stepped at 1 kHz.
+#[test]
+fn interpolation_between_knots_is_accurate() {
+    let sea = SeaState {
+        spectrum: Spectrum::jonswap(4.0, 8.0, None).unwrap(),
+        heading: 2.0,
+        spreading: None,
+    };
+    let comps = components(&sea, &Discretisation::default(), 3).unwrap();
+    let table = ShipParticulars::supply_vessel()
+        .standard_table(0.0)
+        .unwrap();
+    let fine = VesselMotion::new(&table, &comps, 0.3, 0.0, 1e-3).unwrap();
+    let coarse = VesselMotion::new(&table, &comps, 0.3, 0.0, 0.05).unwrap();
+    let mut src = MotionSource::synthesised(coarse, 0.3, 0.0);
+    let mut fine = fine;
+    let (mut worst, mut scale) = ([0.0_f64; 2], [0.0_f64; 2]);
+    for i in 0..30_000 {
+        let s = fine.state();
+        let p = src.at(f64::from(i) * 1e-3).unwrap();
+        worst[0] = worst[0].max((p.eta - s.eta).amax());
+        worst[1] = worst[1].max((p.nu - s.nu).amax());
+        scale[0] = scale[0].max(s.eta.fixed_rows::<5>(0).amax());
+        scale[1] = scale[1].max(s.nu.amax());
+        fine.step();
+    }
+    assert!(worst[0] < 1e-4 * scale[0], "eta {worst:?} of {scale:?}");
+    assert!(worst[1] < 1e-3 * scale[1], "nu {worst:?} of {scale:?}");
+}
+
+/// A parallel sweep gives the same rows as the runs one by one, in order.
+#[test]
+fn sweep_is_deterministic() {
+    let base = short(1.0, 20.0);
+    let spec = SweepSpec {
+        hs: vec![0.5, 1.5, 2.5],
+        seeds: vec![1, 2],
+        ..SweepSpec::default()
+    };
+    let scenarios = spec.scenarios(&base);
+    assert_eq!(scenarios.len(), 6);
+    let par = run_all(&scenarios, Path::new(""), &|_, _| {}).unwrap();
+    for (s, m) in scenarios.iter().zip(&par) {
+        assert_eq!(&run(s).metrics, m);
+    }
+    assert!(par[0].e_s.norm.rms < par[1].e_s.norm.rms);
+}
+
+/// The example scenarios in scenarios/ parse; the faults example runs clean of non-finite and
+/// unreachable commands and flags its dropout and NaN burst.
+#[test]
+fn example_scenarios() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
+    let mut n = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "toml") {
+            let text = std::fs::read_to_string(&path).unwrap();
+            let s = Scenario::from_toml(&path.display().to_string(), &text)
+                .unwrap_or_else(|e| panic!("{e}"));
+            if s.name == "faults" {
+                let mut s = s;
+                s.control.rate_hz = 500.0;
+                let m = simulate(&s, &dir, &mut |_| {}).unwrap().metrics;
+                assert_eq!((m.non_finite_commands, m.unreachable_commands), (0, 0));
+                assert!(m.fault_time > 3.0, "{}", m.fault_time);
+            }
+            n += 1;
+        }
+    }
+    assert!(n >= 3, "{n} scenarios in {}", dir.display());
+}
