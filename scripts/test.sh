@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Every test of the project: formatting, lints, docs, the Rust test suites, the firmware link
-# check (host no_std binary + thumbv7em-none-eabihf build) and, once the Python module exists,
-# its pytest suite. Run from anywhere; exits non-zero on the first failure.
+# check (host no_std binary + thumbv7em-none-eabihf build) and the Python module (built and
+# installed into a fresh venv, then its pytest suite with the stub check). Run from anywhere;
+# exits non-zero on the first failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -38,10 +39,13 @@ else
     echo "      the cross build was NOT run (the host no_std link check above did run)."
 fi
 
-if [ -f bindings/python/pyproject.toml ]; then
-    step "Python module: build, install, pytest"
-    python3 -m pip install --quiet ./bindings/python'[test]'
-    python3 -m pytest bindings/python/tests
-fi
+step "Python module: fmt, clippy, build and install into a fresh venv, pytest (+ stubtest)"
+cargo fmt --manifest-path bindings/python/Cargo.toml -- --check
+cargo clippy --locked --manifest-path bindings/python/Cargo.toml --all-targets -- -D warnings
+venv="$(mktemp -d)/venv"
+python3 -m venv "$venv"
+"$venv/bin/python" -m pip install --quiet --upgrade pip
+"$venv/bin/python" -m pip install --quiet ./bindings/python'[test]'
+(cd bindings/python && "$venv/bin/python" -m pytest -q tests)
 
 step "all tests passed"

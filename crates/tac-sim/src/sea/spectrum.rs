@@ -163,6 +163,11 @@ impl CosTwoS {
         Ok(Self { s, norm })
     }
 
+    /// The exponent s.
+    pub fn s(&self) -> f64 {
+        self.s
+    }
+
     /// D at `dtheta` = theta - theta_0, rad, wrapped into [-pi, pi].
     pub fn density(&self, dtheta: f64) -> f64 {
         let d = libm::remainder(dtheta, 2.0 * PI);

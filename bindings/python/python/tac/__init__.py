@@ -1,0 +1,56 @@
+"""tac: the software of a three-axis motion-compensated crane head (a Delta robot at a crane's
+jib tip that keeps the load still while the vessel rolls, pitches and heaves).
+
+Everything runs in Rust; numpy arrays go in and out. Units are SI and radians except where a
+name says ``_deg``; frames are part of the names (``p_c_t`` is the TCP in the TAC base frame
+{t}, ``eta`` is in the Earth frame {n}, ``nu`` in the body frame {b}).
+
+- ``Geometry``: TAC dimensions, inverse/forward kinematics and Jacobians (scalar and batch).
+- ``Workspace``: the convex runtime workspace (contains, project, vertices, faces, volume) and
+  ``paper_grid_hull`` (the paper's method).
+- ``Crane``: the elbow crane (Table 4, dimensions or a DH table).
+- ``SeaState``, ``RaoTable``, ``vessel_motion``, ``supply_vessel_periods``: waves and vessels.
+- ``Controller``: the fixed-rate controller, one ``step`` per tick.
+- ``Scenario``, ``simulate``, ``sweep``, ``saturation_onset``: the closed-loop simulator.
+- ``tac.plot`` (needs matplotlib, ``pip install tac[plot]``): the paper's figures.
+
+Errors from the Rust side raise ``TacError`` (a ``ValueError``) with the Rust message.
+"""
+
+from ._tac import (
+    Controller,
+    Crane,
+    Geometry,
+    RaoTable,
+    Scenario,
+    SeaState,
+    SimResult,
+    TacError,
+    Workspace,
+    __version__,
+    paper_grid_hull,
+    saturation_onset,
+    simulate,
+    supply_vessel_periods,
+    sweep,
+    vessel_motion,
+)
+
+__all__ = [
+    "Controller",
+    "Crane",
+    "Geometry",
+    "RaoTable",
+    "Scenario",
+    "SeaState",
+    "SimResult",
+    "TacError",
+    "Workspace",
+    "__version__",
+    "paper_grid_hull",
+    "saturation_onset",
+    "simulate",
+    "supply_vessel_periods",
+    "sweep",
+    "vessel_motion",
+]

@@ -1,0 +1,226 @@
+//! `tac.Geometry`: TAC dimensions, IPK, FPK and the Jacobians, scalar and batch.
+
+use crate::Pair;
+use crate::{err, rows3, vec3};
+use nalgebra::Vector3;
+use numpy::ndarray::{Array1, Array2};
+use numpy::{IntoPyArray, PyArray1, PyArray2};
+use pyo3::prelude::*;
+use rayon::prelude::*;
+use tac_kinematics::{DEFAULT_SINGULARITY_THRESHOLD, TacGeometry};
+
+/// Below this many rows a batch runs on the calling thread (threads cost more than they save).
+const PARALLEL_ROWS: usize = 4096;
+
+/// The dimensions of a TAC (paper Table 1) and its kinematics.
+///
+/// Lengths in m, angles in rad except where the name says `_deg`. Frames as in the paper:
+/// `p_c_t` is the TCP p_c in the TAC base frame {t} (x_t along the axis, away from the base).
+#[pyclass(module = "tac._tac", name = "Geometry", frozen, from_py_object)]
+#[derive(Clone, Copy)]
+pub struct Geometry {
+    pub(crate) g: TacGeometry<f64>,
+}
+
+fn batch<F>(py: Python<'_>, rows: Vec<[f64; 3]>, f: F) -> (Vec<[f64; 3]>, Vec<bool>)
+where
+    F: Fn(&[f64; 3]) -> Option<[f64; 3]> + Sync,
+{
+    py.detach(|| {
+        let one = |r: &[f64; 3]| f(r).map_or(([f64::NAN; 3], false), |v| (v, true));
+        if rows.len() >= PARALLEL_ROWS {
+            rows.par_iter().map(one).unzip()
+        } else {
+            rows.iter().map(one).unzip()
+        }
+    })
+}
+
+fn to_numpy<'py>(
+    py: Python<'py>,
+    values: Vec<[f64; 3]>,
+    ok: Vec<bool>,
+) -> Pair<'py, PyArray2<f64>, PyArray1<bool>> {
+    let n = values.len();
+    let flat: Vec<f64> = values.into_iter().flatten().collect();
+    let a = Array2::from_shape_vec((n, 3), flat).unwrap_or_else(|_| Array2::zeros((n, 3)));
+    (a.into_pyarray(py), Array1::from(ok).into_pyarray(py))
+}
+
+pub(crate) fn matrix<'py>(
+    py: Python<'py>,
+    m: &nalgebra::Matrix3<f64>,
+) -> Bound<'py, PyArray2<f64>> {
+    Array2::from_shape_fn((3, 3), |(i, j)| m[(i, j)]).into_pyarray(py)
+}
+
+#[pymethods]
+impl Geometry {
+    /// A TAC with knee offset `l_k`, upper arm `l_a`, rods `l_r`, platform radius `l_p` (m)
+    /// and joint limits in degrees. Raises `TacError` naming a bad field.
+    #[new]
+    #[pyo3(signature = (l_k, l_a, l_r, l_p, alpha_min_deg, alpha_max_deg))]
+    fn new(
+        l_k: f64,
+        l_a: f64,
+        l_r: f64,
+        l_p: f64,
+        alpha_min_deg: f64,
+        alpha_max_deg: f64,
+    ) -> PyResult<Self> {
+        TacGeometry::new(
+            l_k,
+            l_a,
+            l_r,
+            l_p,
+            alpha_min_deg.to_radians(),
+            alpha_max_deg.to_radians(),
+        )
+        .map(|g| Self { g })
+        .map_err(err)
+    }
+
+    /// The paper's TAC (Table 4): l_k 2.00, l_a 3.25, l_r 7.00, l_p 1.25 m, alpha -40..70 deg.
+    #[staticmethod]
+    fn table4() -> Self {
+        Self {
+            g: TacGeometry::table4(),
+        }
+    }
+
+    /// Knee offset l_k, m.
+    #[getter]
+    fn l_k(&self) -> f64 {
+        self.g.l_k()
+    }
+    /// Upper-arm length l_a, m.
+    #[getter]
+    fn l_a(&self) -> f64 {
+        self.g.l_a()
+    }
+    /// Rod length l_r, m.
+    #[getter]
+    fn l_r(&self) -> f64 {
+        self.g.l_r()
+    }
+    /// Platform radius l_p, m.
+    #[getter]
+    fn l_p(&self) -> f64 {
+        self.g.l_p()
+    }
+    /// Lower joint limit, degrees.
+    #[getter]
+    fn alpha_min_deg(&self) -> f64 {
+        self.g.alpha_min().to_degrees()
+    }
+    /// Upper joint limit, degrees.
+    #[getter]
+    fn alpha_max_deg(&self) -> f64 {
+        self.g.alpha_max().to_degrees()
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Geometry(l_k={}, l_a={}, l_r={}, l_p={}, alpha_min_deg={}, alpha_max_deg={})",
+            self.g.l_k(),
+            self.g.l_a(),
+            self.g.l_r(),
+            self.g.l_p(),
+            self.g.alpha_min().to_degrees(),
+            self.g.alpha_max().to_degrees()
+        )
+    }
+
+    /// Inverse kinematics (eqs. 7-16): joint angles alpha (rad, shape (3,)) that put the TCP
+    /// at `p_c_t` (m, {t}). Raises `TacError` if the point is unreachable (which arm, why).
+    fn ipk<'py>(
+        &self,
+        py: Python<'py>,
+        p_c_t: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let p = vec3("p_c_t", p_c_t)?;
+        let a = self.g.ipk(&Vector3::from(p)).map_err(err)?;
+        Ok(Array1::from(vec![a.x, a.y, a.z]).into_pyarray(py))
+    }
+
+    /// Forward kinematics: the TCP p_c^t (m, shape (3,)) for joint angles `alpha` (rad).
+    /// Raises `TacError` if the arms cannot close.
+    fn fpk<'py>(
+        &self,
+        py: Python<'py>,
+        alpha: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let a = vec3("alpha", alpha)?;
+        let p = self.g.fpk(&Vector3::from(a)).map_err(err)?;
+        Ok(Array1::from(vec![p.x, p.y, p.z]).into_pyarray(py))
+    }
+
+    /// IPK of every row of `points` (shape (N, 3), m in {t}), without the GIL and in parallel
+    /// for large N. Returns (alpha (N, 3) rad, ok (N,) bool): unreachable rows are NaN with
+    /// ok False.
+    fn ipk_batch<'py>(
+        &self,
+        py: Python<'py>,
+        points: &Bound<'py, PyAny>,
+    ) -> PyResult<Pair<'py, PyArray2<f64>, PyArray1<bool>>> {
+        let rows = rows3("points", points)?;
+        let g = self.g;
+        let (v, ok) = batch(py, rows, |p| g.ipk(&Vector3::from(*p)).ok().map(Into::into));
+        Ok(to_numpy(py, v, ok))
+    }
+
+    /// FPK of every row of `alpha` (shape (N, 3), rad), as `ipk_batch`: returns (p_c_t (N, 3)
+    /// m, ok (N,)).
+    fn fpk_batch<'py>(
+        &self,
+        py: Python<'py>,
+        alpha: &Bound<'py, PyAny>,
+    ) -> PyResult<Pair<'py, PyArray2<f64>, PyArray1<bool>>> {
+        let rows = rows3("alpha", alpha)?;
+        let g = self.g;
+        let (v, ok) = batch(py, rows, |a| g.fpk(&Vector3::from(*a)).ok().map(Into::into));
+        Ok(to_numpy(py, v, ok))
+    }
+
+    /// The Jacobian J (eq. 32, p_c_t_dot = J alpha_dot), shape (3, 3), at the consistent pair
+    /// (`p_c_t`, `alpha`). Raises `TacError` near a singularity (normalised measure below
+    /// `threshold`).
+    #[pyo3(signature = (p_c_t, alpha, threshold = DEFAULT_SINGULARITY_THRESHOLD))]
+    fn jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        p_c_t: &Bound<'py, PyAny>,
+        alpha: &Bound<'py, PyAny>,
+        threshold: f64,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let (p, a) = (vec3("p_c_t", p_c_t)?, vec3("alpha", alpha)?);
+        let j = self
+            .g
+            .velocity_factors(&Vector3::from(p), &Vector3::from(a))
+            .jacobian(threshold)
+            .map_err(err)?;
+        Ok(matrix(py, &j))
+    }
+
+    /// J^-1 (eq. 56, alpha_dot = J^-1 p_c_t_dot), as `jacobian`.
+    #[pyo3(signature = (p_c_t, alpha, threshold = DEFAULT_SINGULARITY_THRESHOLD))]
+    fn inverse_jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        p_c_t: &Bound<'py, PyAny>,
+        alpha: &Bound<'py, PyAny>,
+        threshold: f64,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let (p, a) = (vec3("p_c_t", p_c_t)?, vec3("alpha", alpha)?);
+        let j = self
+            .g
+            .velocity_factors(&Vector3::from(p), &Vector3::from(a))
+            .inverse_jacobian(threshold)
+            .map_err(err)?;
+        Ok(matrix(py, &j))
+    }
+}
+
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<Geometry>()
+}

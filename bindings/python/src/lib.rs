@@ -1,0 +1,105 @@
+//! The native part of the Python module `tac` (`tac._tac`): thin wrappers over the Rust
+//! crates, numpy arrays in and out, Rust errors as `tac.TacError` (a `ValueError`) with the
+//! same message, the GIL released during batch work.
+
+use numpy::{AllowTypeChange, PyArrayLikeDyn, PyUntypedArrayMethods};
+use pyo3::create_exception;
+use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::prelude::*;
+
+mod control;
+mod crane;
+mod kinematics;
+mod sea;
+mod sim;
+mod workspace;
+
+create_exception!(
+    tac,
+    TacError,
+    PyValueError,
+    "A value the TAC software refused: out of range, unreachable, malformed. The message is the \
+     Rust error's, naming the field and the bound."
+);
+
+/// Two arrays returned together.
+pub(crate) type Pair<'py, A, B> = (Bound<'py, A>, Bound<'py, B>);
+
+/// Maps any displayable Rust error to `TacError` with its message.
+pub(crate) fn err<E: core::fmt::Display>(e: E) -> PyErr {
+    TacError::new_err(e.to_string())
+}
+
+/// A float array of any shape from an array-like, with its shape checked against `shape`
+/// (`None`: any length on that axis). Wrong element types give `TypeError`, wrong shapes
+/// `ValueError`, both naming the argument.
+pub(crate) fn array<'py>(
+    name: &str,
+    obj: &Bound<'py, PyAny>,
+    shape: &[Option<usize>],
+) -> PyResult<PyArrayLikeDyn<'py, f64, AllowTypeChange>> {
+    let a: PyArrayLikeDyn<'py, f64, AllowTypeChange> = obj.extract().map_err(|e: PyErr| {
+        PyTypeError::new_err(format!(
+            "{name}: expected an array of floats, got {} ({e})",
+            obj.get_type()
+                .name()
+                .map_or_else(|_| "?".to_string(), |n| n.to_string())
+        ))
+    })?;
+    let got = a.shape();
+    let fits = got.len() == shape.len()
+        && got
+            .iter()
+            .zip(shape)
+            .all(|(g, w)| w.is_none_or(|w| *g == w));
+    if !fits {
+        let want: Vec<String> = shape
+            .iter()
+            .map(|w| w.map_or_else(|| "N".to_string(), |w| w.to_string()))
+            .collect();
+        return Err(PyValueError::new_err(format!(
+            "{name}: expected shape ({}), got {:?}",
+            want.join(", "),
+            got
+        )));
+    }
+    Ok(a)
+}
+
+/// Three floats from an array-like of shape (3,).
+pub(crate) fn vec3(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<[f64; 3]> {
+    let a = array(name, obj, &[Some(3)])?;
+    let v = a.as_array();
+    Ok([v[[0]], v[[1]], v[[2]]])
+}
+
+/// Six floats from an array-like of shape (6,).
+pub(crate) fn vec6(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<[f64; 6]> {
+    let a = array(name, obj, &[Some(6)])?;
+    let v = a.as_array();
+    Ok(core::array::from_fn(|i| v[[i]]))
+}
+
+/// Rows of an (N, 3) array-like, copied (so that work on them can run without the GIL).
+pub(crate) fn rows3(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<Vec<[f64; 3]>> {
+    let a = array(name, obj, &[None, Some(3)])?;
+    let v = a.as_array();
+    Ok((0..v.shape()[0])
+        .map(|i| [v[[i, 0]], v[[i, 1]], v[[i, 2]]])
+        .collect())
+}
+
+/// The TAC crane-head software: kinematics, workspace, crane, sea states and vessels, the
+/// controller and the closed-loop simulator.
+#[pymodule]
+fn _tac(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("TacError", m.py().get_type::<TacError>())?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    kinematics::register(m)?;
+    workspace::register(m)?;
+    crane::register(m)?;
+    sea::register(m)?;
+    control::register(m)?;
+    sim::register(m)?;
+    Ok(())
+}

@@ -1,0 +1,362 @@
+//! Scenarios and the closed-loop simulation: `tac.Scenario`, `tac.simulate`, `tac.sweep`,
+//! `tac.saturation_onset`.
+
+use crate::control::mode_name;
+use crate::err;
+use numpy::ndarray::{Array1, Array2};
+use numpy::{IntoPyArray, PyArray2};
+use pyo3::exceptions::PyKeyError;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use std::path::PathBuf;
+use tac_sim::sim::{
+    Metrics, Scenario as Core, Series, SweepSpec, run_all, saturation_onset as onset,
+    simulate as run,
+};
+
+/// A simulation set-up (TOML keys as printed by `to_toml`; see the project README). Values
+/// are validated: an unknown key or an out-of-range value raises `TacError` naming the key.
+#[pyclass(module = "tac._tac", name = "Scenario", frozen)]
+#[derive(Clone)]
+pub struct Scenario {
+    pub(crate) s: Core,
+}
+
+fn json_to_py<'py>(py: Python<'py>, text: &str) -> PyResult<Bound<'py, PyAny>> {
+    py.import("json")?.call_method1("loads", (text,))
+}
+
+fn metrics_dict<'py>(py: Python<'py>, m: &Metrics) -> PyResult<Bound<'py, PyAny>> {
+    json_to_py(py, &serde_json::to_string(m).map_err(err)?)
+}
+
+#[pymethods]
+impl Scenario {
+    /// The paper's scenario (section 10): Table 4 TAC, crane and PID, eq. (60) pose, the
+    /// built-in supply vessel, JONSWAP Hs 3.0 m, Tp 9.7 s, waves at 135 deg, 20 min at 1 kHz.
+    #[staticmethod]
+    fn paper() -> Self {
+        Self { s: Core::paper() }
+    }
+
+    /// Parses TOML text (keys not given keep the paper's values).
+    #[staticmethod]
+    fn from_toml(text: &str) -> PyResult<Self> {
+        Core::from_toml("<string>", text)
+            .map(|s| Self { s })
+            .map_err(err)
+    }
+
+    /// Reads a TOML file.
+    #[staticmethod]
+    fn from_file(path: PathBuf) -> PyResult<Self> {
+        let name = path.display().to_string();
+        let text = std::fs::read_to_string(&path)
+            .map_err(|e| pyo3::exceptions::PyOSError::new_err(format!("{name}: {e}")))?;
+        Core::from_toml(&name, &text)
+            .map(|s| Self { s })
+            .map_err(err)
+    }
+
+    /// Every key as TOML.
+    fn to_toml(&self) -> String {
+        self.s.to_toml()
+    }
+
+    /// Every key as a (nested) dict.
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        json_to_py(py, &serde_json::to_string(&self.s).map_err(err)?)
+    }
+
+    /// A copy with dotted keys replaced, e.g. `{"sea.hs": 3.5, "duration": 60.0}`; validated
+    /// like a file.
+    fn replace(&self, changes: &Bound<'_, PyDict>) -> PyResult<Self> {
+        let text = self.s.to_toml();
+        let mut table: toml::Table = toml::from_str(&text).map_err(err)?;
+        for (k, v) in changes.iter() {
+            let key: String = k.extract()?;
+            let value = py_to_toml(&key, &v)?;
+            let mut parts: Vec<&str> = key.split('.').collect();
+            let last = parts.pop().unwrap_or_default();
+            let mut t = &mut table;
+            for p in parts {
+                t = t
+                    .get_mut(p)
+                    .and_then(toml::Value::as_table_mut)
+                    .ok_or_else(|| PyKeyError::new_err(format!("{key}: no table `{p}`")))?;
+            }
+            t.insert(last.to_string(), value);
+        }
+        let text = toml::to_string(&table).map_err(err)?;
+        Self::from_toml(&text)
+    }
+
+    /// Scenario name.
+    #[getter]
+    fn name(&self) -> String {
+        self.s.name.clone()
+    }
+
+    /// Simulated time, s.
+    #[getter]
+    fn duration(&self) -> f64 {
+        self.s.duration
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Scenario(name={:?}, duration={} s, hs={} m, tp={} s, heading_deg={}, rate_hz={})",
+            self.s.name,
+            self.s.duration,
+            self.s.sea.hs,
+            self.s.sea.tp,
+            self.s.sea.heading_deg,
+            self.s.control.rate_hz
+        )
+    }
+}
+
+fn py_to_toml(key: &str, v: &Bound<'_, PyAny>) -> PyResult<toml::Value> {
+    if let Ok(b) = v.extract::<bool>() {
+        return Ok(toml::Value::Boolean(b));
+    }
+    if v.is_instance_of::<pyo3::types::PyInt>() {
+        return Ok(toml::Value::Integer(v.extract::<i64>()?));
+    }
+    if let Ok(f) = v.extract::<f64>() {
+        return Ok(toml::Value::Float(f));
+    }
+    if let Ok(s) = v.extract::<String>() {
+        return Ok(toml::Value::String(s));
+    }
+    if let Ok(d) = v.cast::<PyDict>() {
+        let mut t = toml::Table::new();
+        for (k, x) in d.iter() {
+            let k: String = k.extract()?;
+            t.insert(k.clone(), py_to_toml(&format!("{key}.{k}"), &x)?);
+        }
+        return Ok(toml::Value::Table(t));
+    }
+    if let Ok(items) = v.try_iter() {
+        let mut out = Vec::new();
+        for (i, x) in items.enumerate() {
+            out.push(py_to_toml(&format!("{key}[{i}]"), &x?)?);
+        }
+        return Ok(toml::Value::Array(out));
+    }
+    Err(pyo3::exceptions::PyTypeError::new_err(format!(
+        "{key}: cannot use a {} as a scenario value",
+        v.get_type()
+            .name()
+            .map_or_else(|_| "?".into(), |n| n.to_string())
+    )))
+}
+
+/// A run's results.
+#[pyclass(module = "tac._tac", name = "SimResult", frozen)]
+pub struct SimResult {
+    metrics: Metrics,
+    series: Series,
+}
+
+const UNITS: [(&str, &str); 15] = [
+    ("t", "s"),
+    ("eta", "m, m, m, rad, rad, rad (x y z phi theta psi in {n})"),
+    ("p_ref_t", "m ({t})"),
+    ("p_c_t", "m ({t})"),
+    ("p_c_n", "m ({n})"),
+    ("p_s_n", "m ({n}, joints held at home)"),
+    ("p_d_n", "m ({n})"),
+    ("e_c", "m (|p_d^n - p_c^n|, eq. 61)"),
+    ("e_s", "m (|p_d^n - p_s^n|, eq. 61)"),
+    ("alpha", "rad"),
+    ("u", "rad (motor commands u_alpha)"),
+    ("mode", "controller mode name"),
+    ("faults", "fault bit set (see tac-control Faults)"),
+    ("saturated", "bool: reference moved into the workspace"),
+    ("metrics", "SI units; the key names say which"),
+];
+
+fn rows<'py, const N: usize>(py: Python<'py>, v: &[[f64; N]]) -> Bound<'py, PyArray2<f64>> {
+    Array2::from_shape_fn((v.len(), N), |(i, k)| v[i][k]).into_pyarray(py)
+}
+
+#[pymethods]
+impl SimResult {
+    /// The metrics (eq. 61 and the workspace, saturation and fault figures) as a dict.
+    #[getter]
+    fn metrics<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        metrics_dict(py, &self.metrics)
+    }
+
+    /// The time series as a dict of numpy arrays (see `units`).
+    #[getter]
+    fn series<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let s = &self.series;
+        let d = PyDict::new(py);
+        d.set_item("t", Array1::from(s.t.clone()).into_pyarray(py))?;
+        d.set_item("eta", rows(py, &s.eta))?;
+        d.set_item("p_ref_t", rows(py, &s.p_ref_t))?;
+        d.set_item("p_c_t", rows(py, &s.p_c_t))?;
+        d.set_item("p_c_n", rows(py, &s.p_c_n))?;
+        d.set_item("p_s_n", rows(py, &s.p_s_n))?;
+        d.set_item("p_d_n", rows(py, &s.p_d_n))?;
+        d.set_item("e_c", Array1::from(s.e_c.clone()).into_pyarray(py))?;
+        d.set_item("e_s", Array1::from(s.e_s.clone()).into_pyarray(py))?;
+        d.set_item("alpha", rows(py, &s.alpha))?;
+        d.set_item("u", rows(py, &s.u))?;
+        let modes: Vec<&str> = s.mode.iter().map(|m| mode_name(*m)).collect();
+        d.set_item("mode", PyList::new(py, modes)?)?;
+        d.set_item(
+            "faults",
+            Array1::from_iter(s.faults.iter().copied()).into_pyarray(py),
+        )?;
+        d.set_item(
+            "saturated",
+            Array1::from(s.saturated.clone()).into_pyarray(py),
+        )?;
+        Ok(d)
+    }
+
+    /// Units of each series and of the metrics.
+    #[getter]
+    fn units<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        for (k, v) in UNITS {
+            d.set_item(k, v)?;
+        }
+        Ok(d)
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "SimResult({}: e_c RMS {:.4} m, e_s RMS {:.4} m, saturated {:.2} s, {} samples)",
+            self.metrics.name,
+            self.metrics.e_c.norm.rms,
+            self.metrics.e_s.norm.rms,
+            self.metrics.saturated_time,
+            self.series.t.len()
+        )
+    }
+}
+
+fn scenario_of(s: Option<&Scenario>) -> Core {
+    s.map_or_else(Core::paper, |s| s.s.clone())
+}
+
+/// Runs a scenario (default: the paper's) without the GIL; file paths in it are relative to
+/// `base_dir`. `progress`, if given, is called with the fraction done (0..1) about a hundred
+/// times.
+#[pyfunction]
+#[pyo3(signature = (scenario = None, base_dir = None, progress = None))]
+fn simulate(
+    py: Python<'_>,
+    scenario: Option<&Scenario>,
+    base_dir: Option<PathBuf>,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<SimResult> {
+    let s = scenario_of(scenario);
+    let dir = base_dir.unwrap_or_default();
+    let r = py.detach(|| {
+        let mut report = |f: f64| {
+            if let Some(cb) = &progress {
+                Python::attach(|py| {
+                    let _ = cb.call1(py, (f,));
+                });
+            }
+        };
+        run(&s, &dir, &mut report)
+    });
+    let r = r.map_err(err)?;
+    Ok(SimResult {
+        metrics: r.metrics,
+        series: r.series,
+    })
+}
+
+fn pool(threads: Option<usize>) -> PyResult<rayon::ThreadPool> {
+    let mut b = rayon::ThreadPoolBuilder::new();
+    if let Some(n) = threads {
+        b = b.num_threads(n.max(1));
+    }
+    b.build().map_err(err)
+}
+
+/// Runs `scenario` (default the paper's) for every combination of the given significant wave
+/// heights (m), peak periods (s), wave directions (degrees in {n}) and seeds, in parallel on
+/// `threads` cores (default all), without the GIL. Returns one metrics dict per run, in order
+/// (heading, period, seed, then Hs).
+#[pyfunction]
+#[pyo3(signature = (scenario = None, hs = None, tp = None, heading_deg = None, seeds = None, threads = None, base_dir = None))]
+#[allow(clippy::too_many_arguments)]
+fn sweep<'py>(
+    py: Python<'py>,
+    scenario: Option<&Scenario>,
+    hs: Option<Vec<f64>>,
+    tp: Option<Vec<f64>>,
+    heading_deg: Option<Vec<f64>>,
+    seeds: Option<Vec<u64>>,
+    threads: Option<usize>,
+    base_dir: Option<PathBuf>,
+) -> PyResult<Vec<Bound<'py, PyAny>>> {
+    let base = scenario_of(scenario);
+    let spec = SweepSpec {
+        hs: hs.unwrap_or_default(),
+        tp: tp.unwrap_or_default(),
+        heading_deg: heading_deg.unwrap_or_default(),
+        seeds: seeds.unwrap_or_default(),
+    };
+    let runs = spec.scenarios(&base);
+    for s in &runs {
+        s.validate().map_err(err)?;
+    }
+    let dir = base_dir.unwrap_or_default();
+    let pool = pool(threads)?;
+    let out = py
+        .detach(|| pool.install(|| run_all(&runs, &dir, &|_, _| {})))
+        .map_err(err)?;
+    out.iter().map(|m| metrics_dict(py, m)).collect()
+}
+
+/// The H_s (m) at which the workspace starts to saturate for `scenario`: runs the `hs` list
+/// (increasing) and bisects between the last clean and the first saturated run to
+/// `tolerance` m. Returns a dict: `bracket` (clean, saturated) or None, `runs` (metrics dicts).
+#[pyfunction]
+#[pyo3(signature = (scenario = None, hs = None, tolerance = 0.05, threads = None, base_dir = None))]
+fn saturation_onset<'py>(
+    py: Python<'py>,
+    scenario: Option<&Scenario>,
+    hs: Option<Vec<f64>>,
+    tolerance: f64,
+    threads: Option<usize>,
+    base_dir: Option<PathBuf>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let base = scenario_of(scenario);
+    let hs = hs.unwrap_or_else(|| (1..=10).map(|i| 0.5 * f64::from(i)).collect());
+    if !(tolerance > 0.0 && tolerance.is_finite()) {
+        return Err(crate::TacError::new_err(format!(
+            "tolerance = {tolerance} m must be > 0"
+        )));
+    }
+    if hs.windows(2).any(|w| w[1] <= w[0]) {
+        return Err(crate::TacError::new_err("hs must be strictly increasing"));
+    }
+    let dir = base_dir.unwrap_or_default();
+    let pool = pool(threads)?;
+    let o = py
+        .detach(|| pool.install(|| onset(&base, &dir, &hs, tolerance, &|_, _| {})))
+        .map_err(err)?;
+    let d = PyDict::new(py);
+    d.set_item("bracket", o.bracket)?;
+    let runs: PyResult<Vec<_>> = o.runs.iter().map(|m| metrics_dict(py, m)).collect();
+    d.set_item("runs", runs?)?;
+    Ok(d)
+}
+
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<Scenario>()?;
+    m.add_class::<SimResult>()?;
+    m.add_function(wrap_pyfunction!(simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(saturation_onset, m)?)
+}

@@ -1,0 +1,29 @@
+"""tac.plot draws the paper's figures and the sweep figure."""
+
+import pytest
+
+import tac
+
+plot = pytest.importorskip("tac.plot")
+
+
+def test_run_figures(tmp_path):
+    r = tac.simulate(tac.Scenario.paper().replace({"duration": 40.0, "control.rate_hz": 200.0}))
+    figs = plot.run_figures(r, window=(5.0, 35.0), name="test")
+    assert list(figs) == ["fig08_vessel", "fig09_tcp_t", "fig10_tcp_n", "fig11_error", "fig12_joints"]
+    assert len(figs["fig08_vessel"].axes) == 6
+    paths = plot.save_run_figures(r, tmp_path, window=(5.0, 35.0))
+    assert all(p.stat().st_size > 10_000 for p in paths)
+    with pytest.raises(ValueError, match="window"):
+        plot.run_figures(r, window=(10.0, 5.0))
+    with pytest.raises(TypeError, match="SimResult"):
+        plot.run_figures({"t": []})
+
+
+def test_sweep_figure(tmp_path):
+    rows = tac.sweep(tac.Scenario.paper().replace({"duration": 20.0, "control.rate_hz": 200.0}), hs=[1.0, 2.0])
+    fig = plot.sweep_figure(rows)
+    fig.savefig(tmp_path / "sweep.png")
+    assert len(fig.axes) == 3
+    with pytest.raises(ValueError):
+        plot.sweep_figure([])

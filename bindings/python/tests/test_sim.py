@@ -1,0 +1,74 @@
+"""The simulator from Python: scenarios (TOML, dict overrides, validation), runs, sweeps and
+the saturation onset."""
+
+import numpy as np
+import pytest
+
+import tac
+
+
+def short(**changes):
+    base = {"duration": 30.0, "control.rate_hz": 500.0, "sea.frequencies": 80}
+    base.update(changes)
+    return tac.Scenario.paper().replace(base)
+
+
+def test_calm_sea_is_still():
+    r = tac.simulate(short(**{"sea.hs": 0.0}))
+    m = r.metrics
+    assert m["e_c"]["norm"]["max"] < 1e-9 and m["e_s"]["norm"]["max"] < 1e-9
+
+
+def test_run_series_and_metrics_agree():
+    r = tac.simulate(short(**{"sea.hs": 2.0, "duration": 60.0}))
+    s, m = r.series, r.metrics
+    n = s["t"].size
+    assert n == 3000 and s["eta"].shape == (n, 6) and len(s["mode"]) == n
+    assert set(r.units) >= {"t", "eta", "e_c", "e_s"}
+    # e_c is the distance of p_c^n from the target, recomputed here.
+    assert np.allclose(np.linalg.norm(s["p_d_n"] - s["p_c_n"], axis=1), s["e_c"], atol=1e-12)
+    late = s["t"] >= 10.0
+    assert np.sqrt((s["e_s"][late] ** 2).mean()) == pytest.approx(m["e_s"]["norm"]["rms"], rel=0.02)
+    assert m["e_c"]["norm"]["rms"] < 0.05 * m["e_s"]["norm"]["rms"]
+    assert m["non_finite_commands"] == 0 and m["unreachable_commands"] == 0
+
+
+def test_reproducible_and_progress():
+    seen = []
+    a = tac.simulate(short(**{"sea.hs": 1.5}), progress=seen.append)
+    b = tac.simulate(short(**{"sea.hs": 1.5}))
+    assert a.metrics == b.metrics
+    assert seen[-1] == 1.0 and len(seen) > 10
+
+
+def test_scenario_round_trip_and_validation(tmp_path):
+    s = tac.Scenario.paper()
+    assert tac.Scenario.from_toml(s.to_toml()).to_dict() == s.to_dict()
+    path = tmp_path / "s.toml"
+    path.write_text('name = "x"\n[sea]\nhs = 2.5\n')
+    f = tac.Scenario.from_file(path)
+    assert f.name == "x" and f.to_dict()["sea"]["hs"] == 2.5
+    with pytest.raises(tac.TacError, match="sea.hs"):
+        s.replace({"sea.hs": 40.0})
+    with pytest.raises(tac.TacError, match="sea.hight"):
+        s.replace({"sea.hight": 1.0})
+    with pytest.raises(KeyError, match="nosuch"):
+        s.replace({"nosuch.key": 1.0})
+    with pytest.raises(TypeError, match="duration"):
+        s.replace({"duration": object()})
+    faults = s.replace({"faults": [{"kind": "nan", "start": 1.0, "duration": 2.0}]})
+    assert faults.to_dict()["faults"][0]["kind"] == "nan"
+
+
+def test_sweep_and_onset():
+    base = short(**{"duration": 60.0})
+    rows = tac.sweep(base, hs=[1.0, 2.0], seeds=[1, 2], threads=2)
+    assert [(r["hs"], r["seed"]) for r in rows] == [(1.0, 1), (2.0, 1), (1.0, 2), (2.0, 2)]
+    assert rows[0]["e_s"]["norm"]["rms"] < rows[1]["e_s"]["norm"]["rms"]
+    o = tac.saturation_onset(base, hs=[3.0, 6.0], tolerance=0.5)
+    lo, hi = o["bracket"]
+    assert 3.0 <= lo < hi <= 6.0 and hi - lo <= 0.5
+    clean = [r for r in o["runs"] if r["hs"] <= lo]
+    assert all(r["saturated_time"] == 0.0 for r in clean)
+    with pytest.raises(tac.TacError, match="increasing"):
+        tac.saturation_onset(base, hs=[2.0, 1.0])

@@ -1,0 +1,32 @@
+"""The type stubs describe the built module (mypy.stubtest), and every public name has a
+docstring."""
+
+import inspect
+import subprocess
+import sys
+
+import pytest
+
+import tac
+
+
+def test_stubtest():
+    pytest.importorskip("mypy")
+    r = subprocess.run(
+        [sys.executable, "-m", "mypy.stubtest", "tac"],
+        capture_output=True,
+        text=True,
+    )
+    assert r.returncode == 0, r.stdout + r.stderr
+
+
+def test_docstrings():
+    for name in tac.__all__:
+        obj = getattr(tac, name)
+        if name == "__version__":
+            continue
+        assert inspect.getdoc(obj), name
+        if inspect.isclass(obj):
+            for attr, member in vars(obj).items():
+                if not attr.startswith("_"):
+                    assert inspect.getdoc(member), f"{name}.{attr}"
