@@ -5,9 +5,10 @@ per-point pure Python, timed in the same run; prints medians and ratios.
 
 The module runs on one thread by default (RAYON_NUM_THREADS=1, set before import), so the
 ratio against numpy compares one core with one core; --threads 2 shows the parallel batch.
-The numpy and Python versions implement eqs. (7)-(16) with the half-angle solution (ERRATA
-items 2 and 4) and the circumcentre FPK; they skip the module's mirror-assembly check, so
-they do a little less work. Their results are checked against the module's first.
+The numpy version computes the same function as the module: eqs. (7)-(16) with the
+half-angle solution (ERRATA items 2 and 4), the joint limits and the assembly-mode test, and
+the circumcentre FPK. The per-point Python version skips the assembly test (a little less
+work). All results are checked against the module's first.
 """
 
 from __future__ import annotations
@@ -41,6 +42,7 @@ def ipk_numpy(p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     x, y, z = p[:, 0], p[:, 1], p[:, 2]
     out = np.empty_like(p)
     ok = np.ones(len(p), dtype=bool)
+    hom = []
     for i, (co, si) in enumerate(ARMS):
         yi, zi = co * y + si * z, -si * y + co * z
         dy = yi - A
@@ -48,9 +50,20 @@ def ipk_numpy(p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         g = x * x + dy * dy + zi * zi + LA * LA - LR * LR
         disc = e * e + f * f - g * g
         root = np.sqrt(np.maximum(disc, 0.0))
-        alpha = 2 * np.arctan2(g + e, -f + root)  # knee out: tan(a/2) = (g+e)/(-f-sigma)
+        num, den = g + e, -f + root  # knee out: tan(a/2) = (g+e)/(-f-sigma), sigma = -root
+        alpha = 2 * np.arctan2(num, den)
         out[:, i] = alpha
         ok &= (disc >= 0) & (alpha >= LO) & (alpha <= HI)
+        # Homogeneous knee c_i (W c_i = X_i, W = num^2 + den^2) for the assembly-mode test.
+        w = num * num + den * den
+        rho = A * w - LA * (den * den - num * num)
+        hom.append((np.column_stack((2 * LA * num * den, co * rho, si * rho)), w))
+    (x1, w1), (x2, w2), (x3, w3) = hom
+    rel = [xi - p * wi[:, None] for xi, wi in hom]
+    d = np.einsum("ij,ij->i", rel[0], np.cross(rel[1], rel[2]))
+    yzw = [np.column_stack((xi[:, 1], xi[:, 2], wi)) for xi, wi in hom]
+    e3 = np.einsum("ij,ij->i", yzw[0], np.cross(yzw[1], yzw[2]))
+    ok &= d * e3 <= 0  # the TAC's assembly (TCP above the knees), not the mirror one
     out[~ok] = np.nan
     return out, ok
 

@@ -1,7 +1,7 @@
 //! `tac.Geometry`: TAC dimensions, IPK, FPK and the Jacobians, scalar and batch.
 
 use crate::Pair;
-use crate::{err, rows3, vec3};
+use crate::{array, err, vec3};
 use nalgebra::Vector3;
 use numpy::ndarray::{Array1, Array2};
 use numpy::{IntoPyArray, PyArray1, PyArray2};
@@ -22,29 +22,45 @@ pub struct Geometry {
     pub(crate) g: TacGeometry<f64>,
 }
 
-fn batch<F>(py: Python<'_>, rows: Vec<[f64; 3]>, f: F) -> (Vec<[f64; 3]>, Vec<bool>)
-where
-    F: Fn(&[f64; 3]) -> Option<[f64; 3]> + Sync,
-{
-    py.detach(|| {
-        let one = |r: &[f64; 3]| f(r).map_or(([f64::NAN; 3], false), |v| (v, true));
-        if rows.len() >= PARALLEL_ROWS {
-            rows.par_iter().map(one).unzip()
-        } else {
-            rows.iter().map(one).unzip()
-        }
-    })
-}
-
-fn to_numpy<'py>(
+/// Runs a batch kernel over the rows of `input` (an (N, 3) array-like) without the GIL, on all
+/// cores for large N, straight from the numpy buffer when it is contiguous. Returns the
+/// (N, 3) result and the (N,) mask as numpy arrays.
+fn batch<'py, F>(
     py: Python<'py>,
-    values: Vec<[f64; 3]>,
-    ok: Vec<bool>,
-) -> Pair<'py, PyArray2<f64>, PyArray1<bool>> {
-    let n = values.len();
-    let flat: Vec<f64> = values.into_iter().flatten().collect();
-    let a = Array2::from_shape_vec((n, 3), flat).unwrap_or_else(|_| Array2::zeros((n, 3)));
-    (a.into_pyarray(py), Array1::from(ok).into_pyarray(py))
+    name: &str,
+    input: &Bound<'py, PyAny>,
+    kernel: F,
+) -> PyResult<Pair<'py, PyArray2<f64>, PyArray1<bool>>>
+where
+    F: Fn(&[[f64; 3]], &mut [[f64; 3]], &mut [bool]) + Sync,
+{
+    let arr = array(name, input, &[None, Some(3)])?;
+    let view = arr.as_array();
+    let owned;
+    let flat: &[f64] = match view.as_slice() {
+        Some(s) => s,
+        None => {
+            owned = view.iter().copied().collect::<Vec<f64>>();
+            &owned
+        }
+    };
+    let rows = flat.as_chunks::<3>().0;
+    let n = rows.len();
+    let mut out = vec![0.0; 3 * n];
+    let mut ok = vec![false; n];
+    py.detach(|| {
+        let out_rows = out.as_chunks_mut::<3>().0;
+        if n >= PARALLEL_ROWS {
+            rows.par_chunks(1024)
+                .zip(out_rows.par_chunks_mut(1024))
+                .zip(ok.par_chunks_mut(1024))
+                .for_each(|((i, o), k)| kernel(i, o, k));
+        } else {
+            kernel(rows, out_rows, &mut ok);
+        }
+    });
+    let out = Array2::from_shape_vec((n, 3), out).map_err(|e| err(e.to_string()))?;
+    Ok((out.into_pyarray(py), Array1::from(ok).into_pyarray(py)))
 }
 
 pub(crate) fn matrix<'py>(
@@ -163,10 +179,8 @@ impl Geometry {
         py: Python<'py>,
         points: &Bound<'py, PyAny>,
     ) -> PyResult<Pair<'py, PyArray2<f64>, PyArray1<bool>>> {
-        let rows = rows3("points", points)?;
         let g = self.g;
-        let (v, ok) = batch(py, rows, |p| g.ipk(&Vector3::from(*p)).ok().map(Into::into));
-        Ok(to_numpy(py, v, ok))
+        batch(py, "points", points, |p, a, ok| g.ipk_many(p, a, ok))
     }
 
     /// FPK of every row of `alpha` (shape (N, 3), rad), as `ipk_batch`: returns (p_c_t (N, 3)
@@ -176,10 +190,8 @@ impl Geometry {
         py: Python<'py>,
         alpha: &Bound<'py, PyAny>,
     ) -> PyResult<Pair<'py, PyArray2<f64>, PyArray1<bool>>> {
-        let rows = rows3("alpha", alpha)?;
         let g = self.g;
-        let (v, ok) = batch(py, rows, |a| g.fpk(&Vector3::from(*a)).ok().map(Into::into));
-        Ok(to_numpy(py, v, ok))
+        batch(py, "alpha", alpha, |a, p, ok| g.fpk_many(a, p, ok))
     }
 
     /// The Jacobian J (eq. 32, p_c_t_dot = J alpha_dot), shape (3, 3), at the consistent pair

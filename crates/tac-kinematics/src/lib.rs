@@ -10,6 +10,8 @@
 //! - [`crane`]: DH chains (eqs. 38-41), geometric Jacobian (eqs. 45-48), the paper's crane and
 //!   its inverse kinematics (eqs. 42-44).
 //! - [`vessel`]: the vessel's motion carried to the TAC base (eq. 49).
+//! - With feature `batch`: `TacGeometry::<f64>::ipk_many` / `fpk_many`, four points per step
+//!   in SIMD lanes, for analysis over many points.
 //!
 //! `no_std`, no allocation, no panics, fixed work per call; generic over [`Real`] (`f64` by
 //! default, `f32` for single-precision FPUs).
@@ -31,6 +33,8 @@
 #![cfg_attr(not(any(test, feature = "std")), no_std)]
 #![warn(clippy::std_instead_of_core, clippy::alloc_instead_of_core)]
 
+#[cfg(feature = "batch")]
+mod batch;
 pub mod crane;
 mod error;
 mod fpk;

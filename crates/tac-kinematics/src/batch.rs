@@ -1,0 +1,185 @@
+//! Batch IPK and FPK in `f64` (feature `batch`): the same equations as [`TacGeometry::ipk`]
+//! and [`TacGeometry::fpk`], four points per step in portable SIMD lanes (`wide::f64x4`,
+//! branch-free: every decision of the scalar code becomes a lane mask).
+//!
+//! For analysis over many points (workspace scans, Python batches); the controller uses the
+//! scalar functions. Rows that the scalar function would reject come out as NaN with `false`
+//! in `ok`; accepted rows agree with the scalar results to rounding (the lanes use `wide`'s
+//! atan2 and sin/cos, within 1 ulp of libm; test `batch_matches_scalar`).
+
+use crate::geometry::TacGeometry;
+use wide::{CmpGe, CmpGt, CmpLe, f64x4};
+
+type V = f64x4;
+
+fn splat(x: f64) -> V {
+    V::splat(x)
+}
+
+/// Loads four rows (padding with the last) as three coordinate lanes.
+fn load(rows: &[[f64; 3]]) -> [V; 3] {
+    let pick = |k: usize| -> [f64; 4] {
+        core::array::from_fn(|i| rows.get(i).or(rows.last()).map_or(0.0, |r| r[k]))
+    };
+    [V::new(pick(0)), V::new(pick(1)), V::new(pick(2))]
+}
+
+/// Stores lanes into up to four rows, NaN where `keep` is false.
+fn store(out: &mut [[f64; 3]], ok: &mut [bool], v: [V; 3], keep: V) {
+    let nan = splat(f64::NAN);
+    let cols = v.map(|c| keep.blend(c, nan).to_array());
+    let keep = keep.move_mask();
+    for (i, (row, flag)) in out.iter_mut().zip(ok.iter_mut()).enumerate() {
+        *row = [cols[0][i], cols[1][i], cols[2][i]];
+        *flag = keep & (1 << i) != 0;
+    }
+}
+
+/// Lanewise a.b.c triple product det[a b c].
+fn det(a: [V; 3], b: [V; 3], c: [V; 3]) -> V {
+    a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+        + a[2] * (b[0] * c[1] - b[1] * c[0])
+}
+
+impl TacGeometry<f64> {
+    /// IPK (knees out, joint limits, assembly mode) of every row of `points` (m, {t}) into
+    /// `alpha` (rad); `ok[i]` says whether row i is reachable (else its angles are NaN). The
+    /// three slices must have the same length; extra rows of a longer output are left alone.
+    pub fn ipk_many(&self, points: &[[f64; 3]], alpha: &mut [[f64; 3]], ok: &mut [bool]) {
+        for ((p, a), k) in points
+            .chunks(4)
+            .zip(alpha.chunks_mut(4))
+            .zip(ok.chunks_mut(4))
+        {
+            let (v, keep) = self.ipk4(load(p));
+            store(a, k, v, keep);
+        }
+    }
+
+    /// FPK of every row of `alpha` (rad) into `points` (m, {t}), as [`Self::ipk_many`].
+    pub fn fpk_many(&self, alpha: &[[f64; 3]], points: &mut [[f64; 3]], ok: &mut [bool]) {
+        for ((a, p), k) in alpha
+            .chunks(4)
+            .zip(points.chunks_mut(4))
+            .zip(ok.chunks_mut(4))
+        {
+            let (v, keep) = self.fpk4(load(a));
+            store(p, k, v, keep);
+        }
+    }
+
+    /// Four IPKs: eqs. (11)-(16) per arm as in `half_angle_quotient`, then the limits and the
+    /// assembly-mode determinants as in `ipk_with`.
+    fn ipk4(&self, [x, y, z]: [V; 3]) -> ([V; 3], V) {
+        let zero = splat(0.0);
+        let (la, lr, a) = (self.l_a(), self.l_r(), self.a());
+        let scale = la * lr;
+        let finite = x.is_finite() & y.is_finite() & z.is_finite();
+        let mut keep = finite;
+        let mut q = [(zero, zero); 3];
+        let mut alpha = [zero; 3];
+        let tol = f64::EPSILON * 16.0 * core::f64::consts::PI;
+        for (i, (qi, ai)) in q.iter_mut().zip(alpha.iter_mut()).enumerate() {
+            let (co, si) = self.arm_cs(i);
+            let (co, si) = (splat(co), splat(si));
+            let y_i = co * y + si * z;
+            let z_i = -si * y + co * z;
+            let dy = y_i - splat(a);
+            let e = splat(2.0 * la) * dy;
+            let f = -splat(2.0 * la) * x;
+            let g = x * x + dy * dy + z_i * z_i + splat(la * la - lr * lr);
+            let r2 = e * e + f * f;
+            let disc = r2 - g * g;
+            keep = keep & r2.cmp_gt(splat(f64::EPSILON * scale * scale)) & disc.cmp_ge(zero);
+            // Knee out: sigma = -sqrt(D); the two equal quotients, the one without
+            // cancellation first, the other where it is (0, 0).
+            let sigma = -disc.max(zero).sqrt();
+            let (n1, d1) = (-f + sigma, g - e);
+            let (n2, d2) = (g + e, -f - sigma);
+            let first = !((-f).cmp_ge(zero) ^ sigma.cmp_ge(zero));
+            let (na, da) = (first.blend(n1, n2), first.blend(d1, d2));
+            let (nb, db) = (first.blend(n2, n1), first.blend(d2, d1));
+            let long = (na.abs() + da.abs()).cmp_gt(splat(f64::EPSILON * scale));
+            let (num, den) = (long.blend(na, nb), long.blend(da, db));
+            *qi = (num, den);
+            // alpha = 2 atan(num / den) where |alpha| <= pi/2 (all of a Table 4 workspace),
+            // else 2 atan2(num, den) wrapped into (-pi, pi], as `half_angle_to_alpha`.
+            let inner = den.cmp_gt(zero) & num.abs().cmp_le(den);
+            let mut t = splat(2.0) * (num / inner.blend(den, splat(1.0))).atan();
+            if !inner.all() {
+                let pi = splat(core::f64::consts::PI);
+                let w = splat(2.0) * num.atan2(den);
+                let w = w.cmp_gt(pi).blend(w - splat(2.0) * pi, w);
+                let w = w.cmp_le(-pi).blend(w + splat(2.0) * pi, w);
+                t = inner.blend(t, w);
+            }
+            keep = keep
+                & t.cmp_ge(splat(self.alpha_min() - tol))
+                & t.cmp_le(splat(self.alpha_max() + tol));
+            *ai = t;
+        }
+        // Assembly mode in homogeneous coordinates (see `ipk_with`).
+        let hom = |i: usize, (num, den): (V, V)| {
+            let w = num * num + den * den;
+            let (co, si) = self.arm_cs(i);
+            let rho = splat(a) * w - splat(la) * (den * den - num * num);
+            (
+                [
+                    splat(2.0 * la) * num * den,
+                    splat(co) * rho,
+                    splat(si) * rho,
+                ],
+                w,
+            )
+        };
+        let (x1, w1) = hom(0, q[0]);
+        let (x2, w2) = hom(1, q[1]);
+        let (x3, w3) = hom(2, q[2]);
+        let rel = |c: [V; 3], w: V| [c[0] - x * w, c[1] - y * w, c[2] - z * w];
+        let d = det(rel(x1, w1), rel(x2, w2), rel(x3, w3));
+        let e = det([x1[1], x1[2], w1], [x2[1], x2[2], w2], [x3[1], x3[2], w3]);
+        keep = keep & (d * e).cmp_le(zero);
+        (alpha, keep)
+    }
+
+    /// Four FPKs: the circumcentre method of `fpk`.
+    fn fpk4(&self, alpha: [V; 3]) -> ([V; 3], V) {
+        let zero = splat(0.0);
+        let (la, lk, lr, a) = (self.l_a(), self.l_k(), self.l_r(), self.a());
+        let finite = alpha[0].is_finite() & alpha[1].is_finite() & alpha[2].is_finite();
+        let c: [[V; 3]; 3] = core::array::from_fn(|i| {
+            let (co, si) = self.arm_cs(i);
+            let (s, cs) = alpha[i].sin_cos();
+            let rho = splat(a) - splat(la) * cs;
+            [splat(la) * s, splat(co) * rho, splat(si) * rho]
+        });
+        let sub = |p: [V; 3], q: [V; 3]| [p[0] - q[0], p[1] - q[1], p[2] - q[2]];
+        let cross = |p: [V; 3], q: [V; 3]| {
+            [
+                p[1] * q[2] - p[2] * q[1],
+                p[2] * q[0] - p[0] * q[2],
+                p[0] * q[1] - p[1] * q[0],
+            ]
+        };
+        let dot = |p: [V; 3], q: [V; 3]| p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
+        let u = sub(c[0], c[2]);
+        let v = sub(c[1], c[2]);
+        let w = cross(u, v);
+        let w2 = dot(w, w);
+        let scale2 = la * la + lk * lk;
+        let (uu, vv) = (dot(u, u), dot(v, v));
+        let q = [
+            v[0] * uu - u[0] * vv,
+            v[1] * uu - u[1] * vv,
+            v[2] * uu - u[2] * vv,
+        ];
+        let inv = splat(1.0) / (w2 + w2);
+        let m = cross(q, w).map(|x| x * inv);
+        let h2 = splat(lr * lr) - dot(m, m);
+        let keep = finite & w2.cmp_gt(splat(f64::EPSILON * scale2 * scale2)) & h2.cmp_ge(zero);
+        let root = h2.max(zero).sqrt();
+        let h = w[0].cmp_ge(zero).blend(root, -root) / w2.sqrt();
+        let p = core::array::from_fn(|k| c[2][k] + m[k] + w[k] * h);
+        (p, keep)
+    }
+}
