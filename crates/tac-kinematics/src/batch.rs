@@ -138,7 +138,7 @@ impl TacGeometry<f64> {
         let rel = |c: [V; 3], w: V| [c[0] - x * w, c[1] - y * w, c[2] - z * w];
         let d = det(rel(x1, w1), rel(x2, w2), rel(x3, w3));
         let e = det([x1[1], x1[2], w1], [x2[1], x2[2], w2], [x3[1], x3[2], w3]);
-        keep = keep & (d * e).cmp_le(zero);
+        keep &= (d * e).cmp_le(zero);
         (alpha, keep)
     }
 
