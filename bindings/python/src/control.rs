@@ -102,7 +102,8 @@ impl Controller {
     /// One control tick. `eta` (6,) vessel position and Euler angles in {n} (m, rad); `nu`
     /// (6,) body velocities (m/s, rad/s); `alpha` (3,) measured joint angles (rad); `beta`,
     /// `beta_dot` (3,) crane joints (default: parked in the eq. (60) pose). `command` is
-    /// "off", "hold" (keep the TCP where it is now in {n}) or a target p_d^n (3,) m.
+    /// "off", "hold" (keep the TCP where it is now in {n}), a fixed target p_d^n (3,) m, or
+    /// a moving target {"p_d_n": (3,) m, "v_d_n": (3,) m/s} given every tick.
     /// Sequence numbers count new sensor samples; by default each call is a new sample.
     /// Returns a dict: u_alpha, alpha_ref, alpha_dot_ref, p_ref_t (3,) arrays; mode; faults
     /// (list of names); workspace_distance and saturated_by (m); command_clipped (3,).
@@ -130,7 +131,23 @@ impl Controller {
                         "command: expected \"off\", \"hold\" or a target (3,), got {s:?}"
                     )));
                 }
-                Err(_) => Command::Track(vec3("command", c)?),
+                Err(_) => match c.cast::<PyDict>() {
+                    Ok(d) => {
+                        let get = |k: &str| -> PyResult<[f64; 3]> {
+                            let v = d.get_item(k)?.ok_or_else(|| {
+                                PyValueError::new_err(format!(
+                                    "command: a follow command needs keys \"p_d_n\" and \"v_d_n\", missing {k:?}"
+                                ))
+                            })?;
+                            vec3(&format!("command[{k:?}]"), &v)
+                        };
+                        Command::Follow {
+                            p_d_n: get("p_d_n")?,
+                            v_d_n: get("v_d_n")?,
+                        }
+                    }
+                    Err(_) => Command::Track(vec3("command", c)?),
+                },
             },
         };
         self.mru_sequence = mru_sequence.unwrap_or(self.mru_sequence.wrapping_add(1));

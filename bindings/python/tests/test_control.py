@@ -66,6 +66,23 @@ def test_nan_input_is_flagged_and_outputs_stay_finite(g):
     assert c.step(eta, nu, alpha, command="off")["mode"] in ("idle", "disengaging")
 
 
+def test_follow_a_moving_target(g):
+    c = tac.Controller(feedforward=True, kd=0.0, ramp_time=0.5)
+    alpha = g.ipk(tac.Controller.home())
+    eta, nu = np.zeros(6), np.zeros(6)
+    p0 = tcp_n(g, alpha, eta)
+    a = np.exp(-DT / 0.2)
+    v = np.array([0.05, 0.0, 0.0])
+    for i in range(4000):
+        target = p0 + v * i * DT
+        out = c.step(eta, nu, alpha, command={"p_d_n": target, "v_d_n": v})
+        alpha = a * alpha + (1 - a) * out["u_alpha"]
+    assert c.mode == "compensating"
+    assert np.linalg.norm(tcp_n(g, alpha, eta) - (p0 + v * 4000 * DT)) < 1e-3
+    with pytest.raises(ValueError, match="v_d_n"):
+        c.step(eta, nu, alpha, command={"p_d_n": p0})
+
+
 def test_bad_commands_and_config():
     c = tac.Controller()
     z = np.zeros(6)

@@ -9,7 +9,7 @@ use crate::config::ControllerConfig;
 use crate::error::ConfigError;
 use crate::io::{Command, Faults, Inputs, Mode, Outputs, PidTerms, Status};
 use crate::pid::{JointPid, PidInput, PidParams, clamp};
-use crate::reference::{reference, tcp_in_n};
+use crate::reference::{reference_moving, tcp_in_n};
 use nalgebra::{Vector3, Vector6, convert};
 use tac_kinematics::Real;
 use tac_kinematics::vessel::tac_base_motion;
@@ -20,6 +20,7 @@ enum Active<T> {
     Off,
     HoldHere,
     Track([T; 3]),
+    Follow,
 }
 
 /// The controller: configuration plus the state carried between ticks.
@@ -36,6 +37,8 @@ pub struct Controller<'a, T: Real = f64> {
     p_hold_t: Vector3<T>,
     /// The compensated TCP target in {n}, m, once latched.
     target_n: Option<Vector3<T>>,
+    /// The target's velocity in {n}, m/s (zero but for Follow).
+    target_v_n: Vector3<T>,
     active: Active<T>,
     last_p_ref_t: Vector3<T>,
     last_alpha_ref: Vector3<T>,
@@ -133,6 +136,7 @@ impl<'a, T: Real> Controller<'a, T> {
             blend: T::zero(),
             p_hold_t: p,
             target_n: None,
+            target_v_n: Vector3::zeros(),
             active: Active::Off,
             last_p_ref_t: p,
             last_alpha_ref: alpha,
@@ -216,9 +220,15 @@ impl<'a, T: Real> Controller<'a, T> {
         {
             bits |= Faults::CRANE;
         }
-        if let Command::Track(p) = inp.command
-            && !(finite(&p) && p.iter().all(|x| x.abs() <= f.max_position))
-        {
+        let target_ok = |p: &[T; 3], lim: T| finite(p) && p.iter().all(|x| x.abs() <= lim);
+        let bad_target = match &inp.command {
+            Command::Track(p) => !target_ok(p, f.max_position),
+            Command::Follow { p_d_n, v_d_n } => {
+                !(target_ok(p_d_n, f.max_position) && target_ok(v_d_n, f.max_linear_rate))
+            }
+            _ => false,
+        };
+        if bad_target {
             bits |= Faults::TARGET;
         }
         Faults(bits)
@@ -231,6 +241,7 @@ impl<'a, T: Real> Controller<'a, T> {
             Command::Off => Active::Off,
             Command::HoldHere => Active::HoldHere,
             Command::Track(p) => Active::Track(p),
+            Command::Follow { .. } => Active::Follow,
         };
         let encoder_ok =
             !faults.has(Faults::ENCODER_NON_FINITE | Faults::ENCODER_STALE | Faults::ALPHA_JUMP);
@@ -269,23 +280,38 @@ impl<'a, T: Real> Controller<'a, T> {
                     let p = me.cfg.geometry.fpk(&alpha_meas).unwrap_or(me.last_p_ref_t);
                     Some(tcp_in_n(&p, &base))
                 };
-                match now {
-                    Active::Track(p) if now != self.active && !faults.has(Faults::TARGET) => {
+                match (now, inp.command) {
+                    (Active::Track(p), _) if now != self.active && !faults.has(Faults::TARGET) => {
                         self.target_n = Some(Vector3::from(p));
+                        self.target_v_n = Vector3::zeros();
                     }
-                    Active::HoldHere if now != self.active || self.target_n.is_none() => {
+                    (_, Command::Follow { p_d_n, v_d_n }) if !faults.has(Faults::TARGET) => {
+                        self.target_n = Some(Vector3::from(p_d_n));
+                        self.target_v_n = Vector3::from(v_d_n);
+                    }
+                    (_, Command::Follow { .. }) => self.target_v_n = Vector3::zeros(),
+                    (Active::HoldHere, _) if now != self.active || self.target_n.is_none() => {
                         self.target_n = here(self);
+                        self.target_v_n = Vector3::zeros();
                     }
                     _ if self.target_n.is_none() => self.target_n = here(self),
                     _ => {}
                 }
-                live = self.target_n.map(|t| reference(&t, &base));
+                if matches!(inp.command, Command::Off) {
+                    // Disengaging blends out of a still reference.
+                    self.target_v_n = Vector3::zeros();
+                }
+                live = self
+                    .target_n
+                    .map(|t| reference_moving(&t, &self.target_v_n, &base));
             }
         }
         let wants = !matches!(inp.command, Command::Off);
         let command_changed = match (self.active, inp.command) {
             (Active::Track(a), Command::Track(b)) => a != b,
-            (Active::HoldHere, Command::HoldHere) | (Active::Off, Command::Off) => false,
+            (Active::HoldHere, Command::HoldHere)
+            | (Active::Off, Command::Off)
+            | (Active::Follow, Command::Follow { .. }) => false,
             _ => true,
         };
         self.active = now;

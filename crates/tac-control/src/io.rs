@@ -9,8 +9,17 @@ pub enum Command<T> {
     /// Compensate, keeping the TCP where it was in {n} when this command began ("hold where
     /// you are now").
     HoldHere,
-    /// Compensate, keeping the TCP at p_d^n (m, NED).
+    /// Compensate, keeping the TCP at p_d^n (m, NED). A new point blends over to it.
     Track([T; 3]),
+    /// Compensate, keeping the TCP on a moving target: p_d^n (m) and its velocity v_d^n (m/s),
+    /// both in {n}, given every tick (e.g. the calm-water TCP of a slewing crane). Successive
+    /// Follow commands are one command: the target moves without new blends.
+    Follow {
+        /// Target position p_d^n, m.
+        p_d_n: [T; 3],
+        /// Target velocity v_d^n, m/s.
+        v_d_n: [T; 3],
+    },
 }
 
 /// One tick's sensor data and command. Units SI, angles rad.

@@ -24,5 +24,5 @@ pub use config::{CommandLimits, ControllerConfig, FaultLimits, MotorModel, PidGa
 pub use controller::Controller;
 pub use error::ConfigError;
 pub use io::{Command, Faults, Inputs, Mode, Outputs, PidTerms, Status};
-pub use reference::{reference, tcp_in_n};
+pub use reference::{reference, reference_moving, tcp_in_n};
 pub use tac_kinematics as kinematics;

@@ -19,6 +19,18 @@ pub fn reference<T: Real>(p_d_n: &Vector3<T>, base: &TacBaseMotion<T>) -> (Vecto
     (p_ref_t, v_ref_t)
 }
 
+/// p_ref^t and v_ref^t for a moving target p_d^n with velocity v_d^n (m/s, {n}), e.g. the
+/// calm-water TCP of a moving crane: eq. (50) as in [`reference`], and its derivative with
+/// p_d^n_dot = v_d^n, v_ref^t = (R_t^n)^T (v_d^n - v_t^n - w_t^n x (p_d^n - o_t^n)).
+pub fn reference_moving<T: Real>(
+    p_d_n: &Vector3<T>,
+    v_d_n: &Vector3<T>,
+    base: &TacBaseMotion<T>,
+) -> (Vector3<T>, Vector3<T>) {
+    let (p_ref_t, v_ref_t) = reference(p_d_n, base);
+    (p_ref_t, v_ref_t + base.r_t_n.transpose() * v_d_n)
+}
+
 /// The TCP in {n} from its position in {t}: p_c^n = o_t^n + R_t^n p_c^t.
 pub fn tcp_in_n<T: Real>(p_c_t: &Vector3<T>, base: &TacBaseMotion<T>) -> Vector3<T> {
     base.o_t_n + base.r_t_n * p_c_t

@@ -102,6 +102,104 @@ fn velocity_reference_is_the_derivative() {
     }
 }
 
+/// With a moving target, v_ref^t of `reference_moving` is the time derivative of p_ref^t.
+#[test]
+fn moving_target_velocity_is_the_derivative() {
+    let cfg = config();
+    let target = |t: f64| {
+        (
+            Vector3::new(-20.0 + 0.3 * t, 13.0 + 0.5 * (0.4 * t).sin(), -36.0),
+            Vector3::new(0.3, 0.2 * (0.4 * t).cos(), 0.0),
+        )
+    };
+    let at = |t: f64| {
+        let (p, v) = target(t);
+        reference_moving(&p, &v, &parked_base(&cfg, t, 1.0))
+    };
+    for t in [0.3, 4.0, 9.9] {
+        let h = 1e-4;
+        let fd = (at(t + h).0 - at(t - h).0) / (2.0 * h);
+        assert!((at(t).1 - fd).amax() < 1e-6, "t {t}");
+    }
+}
+
+/// Follow: the TCP tracks a target moving in {n} (0.1 m/s along x, a slow sway in y) while
+/// the vessel moves, without re-blending; a non-finite target velocity is a TARGET fault.
+#[test]
+fn follow_tracks_a_moving_target() {
+    const AMP: f64 = 0.4;
+    let mut cfg = config();
+    cfg.feedforward = Some(MotorModel {
+        k_dc: 1.0,
+        t_dc: 0.2,
+    });
+    cfg.gains.kd = 0.0;
+    cfg.ramp_time = 1.0;
+    let home = Vector3::new(table4::X_D, 0.0, 0.0);
+    let mut alpha: [f64; 3] = cfg.geometry.ipk(&home).unwrap().into();
+    let mut ctl = Controller::new(cfg, alpha).unwrap();
+    let start = tcp_in_n(&home, &parked_base(&cfg, 0.0, AMP));
+    let target = |t: f64| {
+        let s = (t - 2.0).max(0.0);
+        let p = start + Vector3::new(0.1 * s.min(6.0), 0.3 * (0.5 * s).sin(), 0.0);
+        let v = Vector3::new(
+            if s > 0.0 && s < 6.0 { 0.1 } else { 0.0 },
+            0.15 * (0.5 * s).cos(),
+            0.0,
+        );
+        (
+            p,
+            if t < 2.0 {
+                Vector3::new(0.0, 0.0, 0.0)
+            } else {
+                v
+            },
+        )
+    };
+    let mut worst: f64 = 0.0;
+    for i in 0..14_000u32 {
+        let t = f64::from(i) * DT;
+        let (p, v) = target(t);
+        let out = ctl.step(&inputs(
+            t,
+            AMP,
+            alpha,
+            i,
+            Command::Follow {
+                p_d_n: p.into(),
+                v_d_n: v.into(),
+            },
+        ));
+        assert!(!out.status.faults.any(), "{:?}", out.status.faults);
+        assert_eq!(
+            out.status.saturated_by, 0.0,
+            "t {t}: target kept inside the workspace"
+        );
+        plant(&mut alpha, &out.u_alpha, DT);
+        if t > 3.0 {
+            assert_eq!(ctl.mode(), Mode::Compensating, "t {t}");
+            let (p1, _) = target(t + DT);
+            let q = cfg.geometry.fpk(&Vector3::from(alpha)).unwrap();
+            worst = worst.max((tcp_in_n(&q, &parked_base(&cfg, t + DT, AMP)) - p1).norm());
+        }
+    }
+    // Measured 1.8e-5 m; without the target velocity in v_ref it is 1.5e-3 m.
+    println!("follow: worst TCP error {worst:.2e} m");
+    assert!(worst < 2e-4, "{worst}");
+    let out = ctl.step(&inputs(
+        14.0,
+        AMP,
+        alpha,
+        14_000,
+        Command::Follow {
+            p_d_n: start.into(),
+            v_d_n: [f64::NAN, 0.0, 0.0],
+        },
+    ));
+    assert!(out.status.faults.has(Faults::TARGET));
+    assert!(out.u_alpha.iter().all(|u| u.is_finite()));
+}
+
 /// A first-order lag per joint (eq. 58), integrated exactly over each tick (zero-order hold).
 fn plant(alpha: &mut [f64; 3], u: &[f64; 3], dt: f64) {
     let a = (-dt / 0.2f64).exp();

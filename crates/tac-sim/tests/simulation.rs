@@ -349,3 +349,90 @@ fn example_scenarios() {
     }
     assert!(n >= 3, "{n} scenarios in {}", dir.display());
 }
+
+/// A slewing crane: the target follows the crane's calm-water TCP (Command::Follow), so the
+/// TAC still only compensates the waves; the error stays as small as with the crane parked.
+#[test]
+fn crane_path_is_followed() {
+    let parked = short(2.0, 60.0);
+    let mut moving = parked.clone();
+    moving.crane.path = vec![
+        CranePoint {
+            t: 15.0,
+            beta_deg: [-90.0, -45.0, -45.0],
+        },
+        CranePoint {
+            t: 35.0,
+            beta_deg: [-75.0, -40.0, -50.0],
+        },
+    ];
+    let (a, b) = (run(&parked), run(&moving));
+    let (ma, mb) = (&a.metrics, &b.metrics);
+    // The target itself moved by metres.
+    let (first, last) = (b.series.p_d_n[0], b.series.p_d_n[b.series.t.len() - 1]);
+    let moved = Vector3::from(first) - Vector3::from(last);
+    assert!(moved.norm() > 3.0, "{moved}");
+    assert_eq!(mb.saturated_time, 0.0);
+    assert_eq!((mb.non_finite_commands, mb.fault_time), (0, 0.0));
+    assert!(
+        mb.not_compensating_time == 0.0,
+        "no re-blending while following"
+    );
+    assert!(
+        mb.e_c.norm.rms < 1.5 * ma.e_c.norm.rms,
+        "{} vs parked {}",
+        mb.e_c.norm.rms,
+        ma.e_c.norm.rms
+    );
+}
+
+/// A recorded motion replays as the vessel: a record of the synthesised motion at 20 Hz gives
+/// the same uncompensated error as the synthesis (to the linear interpolation between samples).
+#[test]
+fn recorded_motion_replays() {
+    let s = short(2.0, 40.0);
+    let sea = SeaState {
+        spectrum: Spectrum::jonswap(2.0, s.sea.tp, None).unwrap(),
+        heading: s.sea.heading_deg.to_radians(),
+        spreading: None,
+    };
+    let d = Discretisation {
+        frequencies: s.sea.frequencies,
+        ..Discretisation::default()
+    };
+    let comps = components(&sea, &d, s.seed).unwrap();
+    let table = ShipParticulars::supply_vessel()
+        .standard_table(0.0)
+        .unwrap();
+    let mut vm = VesselMotion::new(&table, &comps, 0.0, 0.0, 0.01).unwrap();
+    let mut csv = String::from("t,x,y,z,phi,theta,psi,u,v,w,p,q,r\n");
+    for _ in 0..=4100 {
+        let st = vm.state();
+        let row: Vec<String> = std::iter::once(st.t)
+            .chain(st.eta.iter().copied())
+            .chain(st.nu.iter().copied())
+            .map(|v| v.to_string())
+            .collect();
+        csv.push_str(&row.join(","));
+        csv.push('\n');
+        vm.step();
+    }
+    let dir = std::env::temp_dir().join(format!("tac-recorded-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("motion.csv"), csv).unwrap();
+    let mut rec = s.clone();
+    rec.vessel.motion_file = Some("motion.csv".into());
+    let a = run(&s).metrics;
+    let b = simulate(&rec, &dir, &mut |_| {}).unwrap().metrics;
+    assert!(
+        (a.e_s.norm.rms - b.e_s.norm.rms).abs() < 1e-3 * a.e_s.norm.rms,
+        "{} vs {}",
+        a.e_s.norm.rms,
+        b.e_s.norm.rms
+    );
+    // Too short a record is refused, naming the span.
+    let mut long = rec.clone();
+    long.duration = 100.0;
+    let e = simulate(&long, &dir, &mut |_| {}).unwrap_err().to_string();
+    assert!(e.contains("motion_file covers"), "{e}");
+}

@@ -192,7 +192,7 @@ class Controller:
         eta: npt.ArrayLike,
         nu: npt.ArrayLike,
         alpha: npt.ArrayLike,
-        command: Union[str, npt.ArrayLike, None] = None,
+        command: Union[str, npt.ArrayLike, dict[str, npt.ArrayLike], None] = None,
         beta: Optional[npt.ArrayLike] = None,
         beta_dot: Optional[npt.ArrayLike] = None,
         mru_sequence: Optional[int] = None,

@@ -5,7 +5,8 @@
 //! TCP p_c^n(t_k) and the uncompensated p_s^n(t_k) (joints held at the home angles); the MRU
 //! reading and encoders at t_k go to the controller, whose command is held by the motors over
 //! [t_k, t_k+1). The target p_d^n is the home TCP [x_d, 0, 0]^t with the vessel in calm water
-//! at its mean position (for a crane path: of the crane's pose at t).
+//! at its mean position: fixed for a parked crane (`Command::Track`), moving with the crane's
+//! pose along a path (`Command::Follow`, with its velocity from the crane Jacobian).
 
 use super::plant::Motors;
 use super::scenario::{Scenario, ScenarioError, SpectrumKind};
@@ -371,11 +372,10 @@ pub fn simulate(
     let mut t_t_b = crane
         .forward(&crane_at(sc, 0.0).0)
         .map_err(|e| SimError::Kinematics(format!("crane pose: {e:?}")))?;
-    let target = |t_t_b: &tac_kinematics::Transform<f64>| {
-        let r = r_b_n(calm[3], calm[4], calm[5]);
-        r * t_t_b.apply(&home_t)
-    };
+    let r_calm = r_b_n(calm[3], calm[4], calm[5]);
+    let target = |t_t_b: &tac_kinematics::Transform<f64>| r_calm * t_t_b.apply(&home_t);
     let mut p_d_n = target(&t_t_b);
+    let mut v_d_n = Vector3::zeros();
 
     let ticks = (sc.duration / dt).round() as u64;
     let settle_tick = (sc.settle / dt).round() as u64;
@@ -399,10 +399,15 @@ pub fn simulate(
         })?;
         let (beta, beta_dot) = crane_at(sc, t);
         if !parked {
-            t_t_b = crane
-                .forward(&beta)
+            let (tb, jac) = crane
+                .forward_and_jacobian(&beta)
                 .map_err(|e| SimError::Kinematics(format!("crane path at t = {t} s: {e:?}")))?;
+            t_t_b = tb;
             p_d_n = target(&t_t_b);
+            // d/dt (o_t^b + R_t^b p_home) = v_t^b + w_t^b x (R_t^b p_home), [v; w] = J beta_dot.
+            let tw = jac * beta_dot;
+            let (v, w) = (tw.fixed_rows::<3>(0), tw.fixed_rows::<3>(3));
+            v_d_n = r_calm * (v + w.cross(&(t_t_b.r * home_t)));
         }
         // True TCP and uncompensated TCP in {n}.
         let r = r_b_n(truth.eta[3], truth.eta[4], truth.eta[5]);
@@ -423,7 +428,14 @@ pub fn simulate(
             beta_dot: beta_dot.into(),
             alpha,
             encoder_sequence: k as u32,
-            command: Command::Track(p_d_n.into()),
+            command: if parked {
+                Command::Track(p_d_n.into())
+            } else {
+                Command::Follow {
+                    p_d_n: p_d_n.into(),
+                    v_d_n: v_d_n.into(),
+                }
+            },
         });
         let st = &out.status;
         let finite = out
