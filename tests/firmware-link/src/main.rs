@@ -77,7 +77,8 @@ fn hull_pass(far: Vector3<f64>, home: Vector3<f64>) -> bool {
         && h32.plane_distance(&q32.point) < 1e-4
 }
 
-/// 100 control steps with the vessel rolling; the outputs must be finite.
+/// 100 control steps with the vessel rolling, cycling through the commands; the outputs must
+/// be finite.
 #[inline(never)]
 fn control_pass(roll: f64) -> bool {
     let cfg = ControllerConfig::table4(0.001, table4::hull());
@@ -95,7 +96,17 @@ fn control_pass(roll: f64) -> bool {
             beta_dot: [0.0; 3],
             alpha: alpha.into(),
             encoder_sequence: i,
-            command: Command::HoldHere,
+            // Every command kind, chosen through an opaque value so that none is folded away
+            // and the link proves all their paths panic-free.
+            command: match (opaque(f64::from(i)) as u32) % 4 {
+                0 => Command::HoldHere,
+                1 => Command::Track([-20.0, 13.0, -36.0]),
+                2 => Command::Follow {
+                    p_d_n: [-20.0, 13.0, -36.0],
+                    v_d_n: [0.1, 0.0, 0.0],
+                },
+                _ => Command::Off,
+            },
         };
         let out = ctl.step(&inp);
         ok &= out.u_alpha.iter().chain(&out.p_ref_t).all(|x| x.is_finite());
