@@ -1,6 +1,7 @@
 //! Simulation throughput (not criterion: whole runs of seconds). Prints
 //! - the paper scenario at a 1 kHz control rate: simulated seconds per wall-clock second, the
-//!   median of 5 runs of 600 s, and one 3-hour sea state timed end to end (one core);
+//!   median of 5 runs of 600 s, and one 3-hour sea state timed end to end at 1 kHz and at
+//!   500 Hz (one core);
 //! - a sweep of 8 runs on a 1-thread pool and on a 2-thread pool, median of 3 each, and the
 //!   speed-up ratio measured in the same process.
 //!
@@ -39,6 +40,9 @@ fn main() {
     long.duration = 3.0 * 3600.0;
     let w3 = timed(&long);
     println!("sim: 3-hour sea state at 1 kHz on one core: {w3:.2} s wall (target 5 s)");
+    long.control.rate_hz = 500.0;
+    let w5 = timed(&long);
+    println!("sim: 3-hour sea state at 500 Hz on one core: {w5:.2} s wall");
 
     let mut base = Scenario::paper();
     base.duration = 300.0;

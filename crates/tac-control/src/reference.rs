@@ -20,7 +20,7 @@ pub fn reference<T: Real>(p_d_n: &Vector3<T>, base: &TacBaseMotion<T>) -> (Vecto
 }
 
 /// p_ref^t and v_ref^t for a moving target p_d^n with velocity v_d^n (m/s, {n}), e.g. the
-/// calm-water TCP of a moving crane: eq. (50) as in [`reference`], and its derivative with
+/// calm-water TCP of a moving crane: eq. (50) as in [`reference()`], and its derivative with
 /// p_d^n_dot = v_d^n, v_ref^t = (R_t^n)^T (v_d^n - v_t^n - w_t^n x (p_d^n - o_t^n)).
 pub fn reference_moving<T: Real>(
     p_d_n: &Vector3<T>,

@@ -107,7 +107,8 @@ struct SweepArgs {
     /// Peak periods, s (list or range; absent: the scenario's).
     #[arg(long)]
     tp: Option<String>,
-    /// Wave directions in {n}, degrees (list or range; absent: the scenario's).
+    /// Wave directions of travel in the Earth frame, degrees: 0 north, 90 east (list or range;
+    /// absent: the scenario's).
     #[arg(long)]
     heading_deg: Option<String>,
     /// Seeds (comma-separated; absent: the scenario's).
