@@ -1,5 +1,5 @@
-"""The type stubs describe the built module (mypy.stubtest), and every public name has a
-docstring."""
+"""The type stubs describe the built module (mypy.stubtest), the package type-checks under
+`mypy --strict`, and every public name has a docstring."""
 
 import inspect
 import subprocess
@@ -30,3 +30,13 @@ def test_docstrings():
             for attr, member in vars(obj).items():
                 if not attr.startswith("_"):
                     assert inspect.getdoc(member), f"{name}.{attr}"
+
+
+def test_package_type_checks_strictly():
+    pytest.importorskip("mypy")
+    r = subprocess.run(
+        [sys.executable, "-m", "mypy", "--strict", "-p", "tac"],
+        capture_output=True,
+        text=True,
+    )
+    assert r.returncode == 0, r.stdout + r.stderr
