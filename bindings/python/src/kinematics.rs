@@ -7,7 +7,7 @@ use numpy::ndarray::{Array1, Array2};
 use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::prelude::*;
 use rayon::prelude::*;
-use tac_kinematics::{DEFAULT_SINGULARITY_THRESHOLD, TacGeometry};
+use tac_kinematics::{DEFAULT_SINGULARITY_THRESHOLD, TacGeometry, VelocityFactors};
 
 /// Below this many rows a batch runs on the calling thread (threads cost more than they save).
 const PARALLEL_ROWS: usize = 4096;
@@ -205,13 +205,7 @@ impl Geometry {
         alpha: &Bound<'py, PyAny>,
         threshold: f64,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let (p, a) = (vec3("p_c_t", p_c_t)?, vec3("alpha", alpha)?);
-        let j = self
-            .g
-            .velocity_factors(&Vector3::from(p), &Vector3::from(a))
-            .jacobian(threshold)
-            .map_err(err)?;
-        Ok(matrix(py, &j))
+        self.velocity_matrix(py, p_c_t, alpha, |f| f.jacobian(threshold))
     }
 
     /// J^-1 (eq. 56, alpha_dot = J^-1 p_c_t_dot), as `jacobian`.
@@ -223,13 +217,26 @@ impl Geometry {
         alpha: &Bound<'py, PyAny>,
         threshold: f64,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        self.velocity_matrix(py, p_c_t, alpha, |f| f.inverse_jacobian(threshold))
+    }
+}
+
+impl Geometry {
+    /// J or J^-1 from the velocity factors at (`p_c_t`, `alpha`).
+    fn velocity_matrix<'py>(
+        &self,
+        py: Python<'py>,
+        p_c_t: &Bound<'py, PyAny>,
+        alpha: &Bound<'py, PyAny>,
+        which: impl Fn(
+            &VelocityFactors<f64>,
+        ) -> Result<nalgebra::Matrix3<f64>, tac_kinematics::KinematicsError>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let (p, a) = (vec3("p_c_t", p_c_t)?, vec3("alpha", alpha)?);
-        let j = self
+        let factors = self
             .g
-            .velocity_factors(&Vector3::from(p), &Vector3::from(a))
-            .inverse_jacobian(threshold)
-            .map_err(err)?;
-        Ok(matrix(py, &j))
+            .velocity_factors(&Vector3::from(p), &Vector3::from(a));
+        Ok(matrix(py, &which(&factors).map_err(err)?))
     }
 }
 

@@ -23,6 +23,25 @@ fn run(s: &Scenario) -> SimResult {
     simulate(s, Path::new(""), &mut |_| {}).unwrap()
 }
 
+/// The scenario's vessel motion (long-crested JONSWAP, built-in vessel, heading 0, zero
+/// speed) built from the sea module directly, without the simulator, stepping by `dt`.
+fn synthesiser(s: &Scenario, dt: f64) -> VesselMotion {
+    let sea = SeaState {
+        spectrum: Spectrum::jonswap(s.sea.hs, s.sea.tp, None).unwrap(),
+        heading: s.sea.heading_deg.to_radians(),
+        spreading: None,
+    };
+    let d = Discretisation {
+        frequencies: s.sea.frequencies,
+        ..Discretisation::default()
+    };
+    let comps = components(&sea, &d, s.seed).unwrap();
+    let table = ShipParticulars::supply_vessel()
+        .standard_table(0.0)
+        .unwrap();
+    VesselMotion::new(&table, &comps, 0.0, 0.0, dt).unwrap()
+}
+
 /// No waves: the vessel is still, the TCP stays at the target, both errors vanish.
 #[test]
 fn calm_sea_gives_zero_error() {
@@ -46,20 +65,7 @@ fn uncompensated_error_is_the_vessel_motion_at_the_tcp() {
     let crane = ElbowCrane::<f64>::table4();
     let t_t_b = crane.forward(&ElbowCrane::eq60_pose()).unwrap();
     let r_b = t_t_b.apply(&Vector3::new(table4::X_D, 0.0, 0.0));
-    let sea = SeaState {
-        spectrum: Spectrum::jonswap(2.0, s.sea.tp, None).unwrap(),
-        heading: s.sea.heading_deg.to_radians(),
-        spreading: None,
-    };
-    let d = Discretisation {
-        frequencies: s.sea.frequencies,
-        ..Discretisation::default()
-    };
-    let comps = components(&sea, &d, s.seed).unwrap();
-    let table = ShipParticulars::supply_vessel()
-        .standard_table(0.0)
-        .unwrap();
-    let mut vm = VesselMotion::new(&table, &comps, 0.0, 0.0, 0.05).unwrap();
+    let mut vm = synthesiser(&s, 0.05);
     let calm = r_b; // vessel at rest at the origin, heading 0
     let mut worst = 0.0_f64;
     for i in 0..r.series.t.len() {
@@ -386,25 +392,12 @@ fn crane_path_is_followed() {
     );
 }
 
-/// A recorded motion replays as the vessel: a record of the synthesised motion at 20 Hz gives
+/// A recorded motion replays as the vessel: a record of the synthesised motion at 100 Hz gives
 /// the same uncompensated error as the synthesis (to the linear interpolation between samples).
 #[test]
 fn recorded_motion_replays() {
     let s = short(2.0, 40.0);
-    let sea = SeaState {
-        spectrum: Spectrum::jonswap(2.0, s.sea.tp, None).unwrap(),
-        heading: s.sea.heading_deg.to_radians(),
-        spreading: None,
-    };
-    let d = Discretisation {
-        frequencies: s.sea.frequencies,
-        ..Discretisation::default()
-    };
-    let comps = components(&sea, &d, s.seed).unwrap();
-    let table = ShipParticulars::supply_vessel()
-        .standard_table(0.0)
-        .unwrap();
-    let mut vm = VesselMotion::new(&table, &comps, 0.0, 0.0, 0.01).unwrap();
+    let mut vm = synthesiser(&s, 0.01);
     let mut csv = String::from("t,x,y,z,phi,theta,psi,u,v,w,p,q,r\n");
     for _ in 0..=4100 {
         let st = vm.state();
