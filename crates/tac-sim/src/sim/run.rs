@@ -98,7 +98,7 @@ impl From<ConfigError> for SimError {
 }
 impl From<KinematicsError> for SimError {
     fn from(e: KinematicsError) -> Self {
-        SimError::Kinematics(format!("{e:?}"))
+        SimError::Kinematics(e.to_string())
     }
 }
 
@@ -371,7 +371,7 @@ pub fn simulate(
     let parked = sc.crane.path.is_empty();
     let mut t_t_b = crane
         .forward(&crane_at(sc, 0.0).0)
-        .map_err(|e| SimError::Kinematics(format!("crane pose: {e:?}")))?;
+        .map_err(|e| SimError::Kinematics(format!("crane pose: {e}")))?;
     let r_calm = r_b_n(calm[3], calm[4], calm[5]);
     let target = |t_t_b: &tac_kinematics::Transform<f64>| r_calm * t_t_b.apply(&home_t);
     let mut p_d_n = target(&t_t_b);
@@ -401,7 +401,7 @@ pub fn simulate(
         if !parked {
             let (tb, jac) = crane
                 .forward_and_jacobian(&beta)
-                .map_err(|e| SimError::Kinematics(format!("crane path at t = {t} s: {e:?}")))?;
+                .map_err(|e| SimError::Kinematics(format!("crane path at t = {t} s: {e}")))?;
             t_t_b = tb;
             p_d_n = target(&t_t_b);
             // d/dt (o_t^b + R_t^b p_home) = v_t^b + w_t^b x (R_t^b p_home), [v; w] = J beta_dot.
