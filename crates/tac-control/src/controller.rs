@@ -28,6 +28,8 @@ enum Active<T> {
 pub struct Controller<'a, T: Real = f64> {
     cfg: ControllerConfig<'a, T>,
     params: PidParams<T>,
+    /// Feed-forward (c, 1 / K_DC), if configured.
+    ff_gains: Option<(T, T)>,
     pid: [JointPid<T>; 3],
     mode: Mode,
     /// Blend progress in [0, 1] for the blending modes.
@@ -124,11 +126,12 @@ impl<'a, T: Real> Controller<'a, T> {
                 alpha_ref: a,
                 alpha_dot_ref: T::zero(),
                 alpha: a,
-                ff: Self::ff(&cfg, a, T::zero()),
+                ff: Self::ff(Self::ff_gains(&cfg), a, T::zero()),
             };
             j.reset_bumpless(a, u, &input, &params);
         }
         Ok(Self {
+            ff_gains: Self::ff_gains(&cfg),
             cfg,
             params,
             pid,
@@ -162,15 +165,22 @@ impl<'a, T: Real> Controller<'a, T> {
     /// Model feed-forward: the inverse of the motor lag (eq. 58) under a zero-order hold,
     /// u_ff = (alpha_ref + c alpha_dot_ref) / K_DC with c = dt / (1 - exp(-dt / T_DC)), which
     /// makes alpha reach alpha_ref + dt alpha_dot_ref at the next tick (c -> T_DC + dt / 2;
-    /// using T_DC itself leaves an O(dt) tracking error).
-    fn ff(cfg: &ControllerConfig<'a, T>, alpha_ref: T, alpha_dot_ref: T) -> T {
-        cfg.feedforward.map_or(T::zero(), |m| {
+    /// using T_DC itself leaves an O(dt) tracking error). Returns (c, 1 / K_DC), computed once.
+    fn ff_gains(cfg: &ControllerConfig<'a, T>) -> Option<(T, T)> {
+        cfg.feedforward.map(|m| {
             let c = if m.t_dc > T::zero() {
                 cfg.dt / (T::one() - (-cfg.dt / m.t_dc).exp())
             } else {
                 T::zero()
             };
-            (alpha_ref + c * alpha_dot_ref) / m.k_dc
+            (c, T::one() / m.k_dc)
+        })
+    }
+
+    /// u_ff for one joint from the gains of [`Self::ff_gains`] (0 without feed-forward).
+    fn ff(gains: Option<(T, T)>, alpha_ref: T, alpha_dot_ref: T) -> T {
+        gains.map_or(T::zero(), |(c, inv_k)| {
+            (alpha_ref + c * alpha_dot_ref) * inv_k
         })
     }
 
@@ -451,7 +461,7 @@ impl<'a, T: Real> Controller<'a, T> {
                     alpha_ref: ar,
                     alpha_dot_ref: adr,
                     alpha: am,
-                    ff: Self::ff(&self.cfg, ar, adr),
+                    ff: Self::ff(self.ff_gains, ar, adr),
                 };
                 if self.encoder_was_bad {
                     self.pid[k].reset_bumpless(am, self.last_u[k], &input, &self.params);
