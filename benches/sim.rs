@@ -9,7 +9,7 @@
 
 use std::path::Path;
 use std::time::Instant;
-use tac_sim::sim::{Scenario, SweepSpec, run_all, simulate};
+use tac_sim::sim::{Scenario, SweepSpec, run_all, simulate, thread_pool};
 
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
@@ -52,10 +52,7 @@ fn main() {
     };
     let runs = spec.scenarios(&base);
     let on = |threads: usize| {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .expect("thread pool");
+        let pool = thread_pool(Some(threads)).expect("thread pool");
         let walls: Vec<f64> = (0..3)
             .map(|_| {
                 let start = Instant::now();

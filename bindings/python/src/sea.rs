@@ -9,7 +9,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use tac_sim::sea::{
     CosTwoS, Discretisation, PhasorBank, RaoTable as Table, SeaState as State, ShipParticulars,
-    Spectrum, VesselMotion, components, parse_4, parse_re1, rao_from_csv, rao_to_csv,
+    Spectrum, VesselMotion, components, rao_to_csv, read_rao,
 };
 
 /// A sea state: a DNV-RP-C205 spectrum, the direction the waves travel towards in {n}
@@ -210,20 +210,7 @@ impl RaoTable {
         let name = path.display().to_string();
         let text = std::fs::read_to_string(&path)
             .map_err(|e| pyo3::exceptions::PyOSError::new_err(format!("{name}: {e}")))?;
-        let lower = name.to_ascii_lowercase();
-        let t = if lower.ends_with(".re1") {
-            let (_, mut tables) = parse_re1(&name, &text).map_err(err)?;
-            tables.sort_by(|a, b| (a.speed - speed).abs().total_cmp(&(b.speed - speed).abs()));
-            tables.swap_remove(0)
-        } else if lower.ends_with(".4") {
-            parse_4(&name, &text, ulen).map_err(err)?
-        } else if lower.ends_with(".csv") {
-            rao_from_csv(&name, &text).map_err(err)?
-        } else {
-            return Err(PyValueError::new_err(format!(
-                "{name}: unknown format (expected .re1, .4 or .csv)"
-            )));
-        };
+        let t = read_rao(&name, &text, ulen, speed).map_err(err)?;
         Ok(Self { t })
     }
 

@@ -11,7 +11,7 @@ use pyo3::types::{PyDict, PyList};
 use std::path::PathBuf;
 use tac_sim::sim::{
     Metrics, Scenario as Core, Series, SweepSpec, run_all, saturation_onset as onset,
-    simulate as run,
+    simulate as run, thread_pool,
 };
 
 /// A simulation set-up (TOML keys as printed by `to_toml`; see the project README). Values
@@ -274,14 +274,6 @@ fn simulate(
     })
 }
 
-fn pool(threads: Option<usize>) -> PyResult<rayon::ThreadPool> {
-    let mut b = rayon::ThreadPoolBuilder::new();
-    if let Some(n) = threads {
-        b = b.num_threads(n.max(1));
-    }
-    b.build().map_err(err)
-}
-
 /// Runs `scenario` (default the paper's) for every combination of the given significant wave
 /// heights (m), peak periods (s), wave directions (degrees in {n}) and seeds, in parallel on
 /// `threads` cores (default all), without the GIL. Returns one metrics dict per run, in order
@@ -311,7 +303,7 @@ fn sweep<'py>(
         s.validate().map_err(err)?;
     }
     let dir = base_dir.unwrap_or_default();
-    let pool = pool(threads)?;
+    let pool = thread_pool(threads).map_err(err)?;
     let out = py
         .detach(|| pool.install(|| run_all(&runs, &dir, &|_, _| {})))
         .map_err(err)?;
@@ -342,7 +334,7 @@ fn saturation_onset<'py>(
         return Err(crate::TacError::new_err("hs must be strictly increasing"));
     }
     let dir = base_dir.unwrap_or_default();
-    let pool = pool(threads)?;
+    let pool = thread_pool(threads).map_err(err)?;
     let o = py
         .detach(|| pool.install(|| onset(&base, &dir, &hs, tolerance, &|_, _| {})))
         .map_err(err)?;

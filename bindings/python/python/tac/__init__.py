@@ -17,40 +17,5 @@ name says ``_deg``; frames are part of the names (``p_c_t`` is the TCP in the TA
 Errors from the Rust side raise ``TacError`` (a ``ValueError``) with the Rust message.
 """
 
-from ._tac import (
-    Controller,
-    Crane,
-    Geometry,
-    RaoTable,
-    Scenario,
-    SeaState,
-    SimResult,
-    TacError,
-    Workspace,
-    __version__,
-    paper_grid_hull,
-    saturation_onset,
-    simulate,
-    supply_vessel_periods,
-    sweep,
-    vessel_motion,
-)
-
-__all__ = [
-    "Controller",
-    "Crane",
-    "Geometry",
-    "RaoTable",
-    "Scenario",
-    "SeaState",
-    "SimResult",
-    "TacError",
-    "Workspace",
-    "__version__",
-    "paper_grid_hull",
-    "saturation_onset",
-    "simulate",
-    "supply_vessel_periods",
-    "sweep",
-    "vessel_motion",
-]
+from ._tac import *  # noqa: F403  (the names are listed once, in _tac's __all__)
+from ._tac import __all__ as __all__

@@ -4,6 +4,7 @@
 
 mod closed_form;
 mod csv;
+mod import;
 mod motion;
 mod rao;
 mod recorded;
@@ -16,6 +17,7 @@ mod waves;
 
 pub use closed_form::{NaturalPeriods, ShipParticulars};
 pub use csv::{RAO_CSV_HEADER, rao_from_csv, rao_to_csv};
+pub use import::read_rao;
 pub use motion::{G, MotionState, VesselMotion};
 pub use rao::{C64, MIRROR, RaoError, RaoTable};
 pub use recorded::{COLUMNS, RecordedMotion};

@@ -34,6 +34,11 @@ pub enum RaoError {
         /// What was wrong.
         what: String,
     },
+    /// The file name's extension is none of .re1, .4, .csv.
+    UnknownFormat {
+        /// The file.
+        file: String,
+    },
 }
 
 impl fmt::Display for RaoError {
@@ -43,6 +48,9 @@ impl fmt::Display for RaoError {
             RaoError::Axis(s) => write!(f, "RAO table axis: {s}"),
             RaoError::NonFinite(s) => write!(f, "RAO table value not finite: {s}"),
             RaoError::Parse { file, line, what } => write!(f, "{file}:{line}: {what}"),
+            RaoError::UnknownFormat { file } => {
+                write!(f, "{file}: unknown format (expected .re1, .4 or .csv)")
+            }
         }
     }
 }

@@ -23,4 +23,4 @@ pub use scenario::{
 pub use sensors::{Mru, Reading};
 pub use source::{MotionSource, Pose};
 pub use stats::{Accumulator, Stat};
-pub use sweep::{Onset, SweepSpec, run_all, saturation_onset};
+pub use sweep::{Onset, SweepSpec, run_all, saturation_onset, thread_pool};

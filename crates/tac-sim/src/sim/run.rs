@@ -15,7 +15,7 @@ use super::source::{MotionSource, Pose};
 use super::stats::{Accumulator, Stat};
 use crate::sea::{
     CosTwoS, Discretisation, RaoError, RaoTable, RecordedMotion, SeaState, SeaStateError,
-    ShipParticulars, Spectrum, VesselMotion, components, parse_4, parse_re1, rao_from_csv,
+    ShipParticulars, Spectrum, VesselMotion, components, read_rao,
 };
 use core::fmt;
 use nalgebra::{Vector3, Vector6};
@@ -221,26 +221,13 @@ pub fn rao_table(sc: &Scenario, base: &Path) -> Result<RaoTable, SimError> {
         return Ok(ShipParticulars::supply_vessel().standard_table(sc.vessel.speed)?);
     };
     let (name, text) = read(base, file)?;
-    let lower = file.to_ascii_lowercase();
-    let table = if lower.ends_with(".re1") {
-        let (_, mut tables) = parse_re1(&name, &text)?;
-        tables.sort_by(|a, b| {
-            (a.speed - sc.vessel.speed)
-                .abs()
-                .total_cmp(&(b.speed - sc.vessel.speed).abs())
-        });
-        tables.swap_remove(0)
-    } else if lower.ends_with(".4") {
-        parse_4(&name, &text, sc.vessel.wamit_ulen)?
-    } else if lower.ends_with(".csv") {
-        rao_from_csv(&name, &text)?
-    } else {
-        return Err(SimError::Scenario(ScenarioError {
+    read_rao(&name, &text, sc.vessel.wamit_ulen, sc.vessel.speed).map_err(|e| match e {
+        RaoError::UnknownFormat { .. } => SimError::Scenario(ScenarioError {
             key: "vessel.rao_file".into(),
-            message: format!("{file}: unknown format (expected .re1, .4 or .csv)"),
-        }));
-    };
-    Ok(table)
+            message: e.to_string(),
+        }),
+        e => SimError::Rao(e),
+    })
 }
 
 /// The vessel motion source of the scenario.

@@ -7,6 +7,13 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::collections::VecDeque;
 
+/// Standard normal by Box-Muller.
+fn gauss(rng: &mut ChaCha8Rng) -> f64 {
+    let u1: f64 = 1.0 - rng.random::<f64>();
+    let u2: f64 = rng.random();
+    (-2.0 * u1.ln()).sqrt() * (core::f64::consts::TAU * u2).cos()
+}
+
 /// One MRU reading: eta, nu and the sample counter.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Reading {
@@ -58,13 +65,6 @@ impl Mru {
         }
     }
 
-    /// Standard normal by Box-Muller.
-    fn gauss(&mut self) -> f64 {
-        let u1: f64 = 1.0 - self.rng.random::<f64>();
-        let u2: f64 = self.rng.random();
-        (-2.0 * u1.ln()).sqrt() * (core::f64::consts::TAU * u2).cos()
-    }
-
     /// The reading at control tick `tick` (time `t`, s), given the true pose now.
     pub fn read(&mut self, tick: u64, t: f64, truth: Pose) -> Reading {
         self.pipeline.push_back(truth);
@@ -74,7 +74,7 @@ impl Mru {
             // Before the pipeline fills, the oldest pose known.
             self.pipeline.front().copied().unwrap_or(truth)
         };
-        let faults = core::mem::take(&mut self.faults);
+        let faults = &self.faults;
         let active = |k: FaultKind| {
             faults
                 .iter()
@@ -86,7 +86,7 @@ impl Mru {
             let mut nu: [f64; 6] = delayed.nu.into();
             for k in 0..12 {
                 if self.sigma[k] > 0.0 {
-                    let n = self.sigma[k] * self.gauss();
+                    let n = self.sigma[k] * gauss(&mut self.rng);
                     if k < 6 {
                         eta[k] += n;
                     } else {
@@ -111,7 +111,6 @@ impl Mru {
             out.eta = [f64::NAN; 6];
             out.nu = [f64::NAN; 6];
         }
-        self.faults = faults;
         out
     }
 }

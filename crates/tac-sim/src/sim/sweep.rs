@@ -50,6 +50,18 @@ impl SweepSpec {
     }
 }
 
+/// A pool of `threads` workers (at least one; `None`: one per core) to run sweeps on with
+/// `pool.install(|| ...)`.
+pub fn thread_pool(
+    threads: Option<usize>,
+) -> Result<rayon::ThreadPool, rayon::ThreadPoolBuildError> {
+    let mut b = rayon::ThreadPoolBuilder::new();
+    if let Some(n) = threads {
+        b = b.num_threads(n.max(1));
+    }
+    b.build()
+}
+
 /// Runs every scenario on the current rayon pool; `done` is called with (finished, total)
 /// after each run. Results keep the input order.
 pub fn run_all(

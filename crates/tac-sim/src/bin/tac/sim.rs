@@ -7,7 +7,7 @@ use std::time::Instant;
 use tac_sim::plot::{series_figures, sweep_figure};
 use tac_sim::sim::{
     Metrics, Scenario, SweepSpec, metrics_json, run_all, saturation_onset, series_csv, simulate,
-    summary, sweep_csv, sweep_table,
+    summary, sweep_csv, sweep_table, thread_pool,
 };
 
 type Res<T> = Result<T, Box<dyn core::error::Error>>;
@@ -128,14 +128,6 @@ pub fn values(key: &str, text: &str) -> Res<Vec<f64>> {
         .collect()
 }
 
-fn pool(threads: Option<usize>) -> Res<rayon::ThreadPool> {
-    let mut b = rayon::ThreadPoolBuilder::new();
-    if let Some(n) = threads {
-        b = b.num_threads(n.max(1));
-    }
-    Ok(b.build()?)
-}
-
 pub fn sweep_cmd(a: &SweepArgs) -> Res<()> {
     let (sc, dir) = load(&a.file, &a.overrides)?;
     let spec = SweepSpec {
@@ -158,7 +150,7 @@ pub fn sweep_cmd(a: &SweepArgs) -> Res<()> {
     for s in &scenarios {
         s.validate()?;
     }
-    let pool = pool(a.threads)?;
+    let pool = thread_pool(a.threads)?;
     let pb = bar(scenarios.len() as u64, a.quiet, "sweep");
     let start = Instant::now();
     let single_group = spec.tp.len() <= 1 && spec.heading_deg.len() <= 1 && spec.seeds.len() <= 1;
