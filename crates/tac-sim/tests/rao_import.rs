@@ -215,3 +215,31 @@ fn csv_round_trip() {
         Err(RaoError::Parse { line: 2, .. })
     ));
 }
+
+/// `read_rao` picks the format from the name (any case); an unknown extension and a .re1
+/// declaring no speed are typed errors naming the file.
+#[test]
+fn read_rao_dispatch_and_empty_files() {
+    let header = "a\nb\nc\nd\ne\nf\n1025 9.81\n82.8 19.2 6.0\n5.4 7.3\n0 1 1 6\n";
+    match read_rao("empty.re1", header, 1.0, 0.0) {
+        Err(RaoError::Parse { file, what, .. }) => {
+            assert!(file == "empty.re1" && what.contains("NOVEL"), "{what}");
+        }
+        other => panic!("expected a typed error, got {other:?}"),
+    }
+    let e = read_rao("table.txt", "1 2 3", 1.0, 0.0).unwrap_err();
+    assert_eq!(
+        e,
+        RaoError::UnknownFormat {
+            file: "table.txt".into()
+        }
+    );
+    assert!(e.to_string().contains("unknown format"), "{e}");
+    let csv = rao_to_csv(
+        &ShipParticulars::supply_vessel()
+            .rao_table(0.0, &[0.5, 1.0], 90.0)
+            .unwrap(),
+    );
+    let t = read_rao("vessel.CSV", &csv, 1.0, 0.0).unwrap();
+    assert_eq!(t.omega(), &[0.5, 1.0]);
+}
