@@ -4,7 +4,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
-use tac_sim::sea::{
+use tac_sea::{
     C64, CosTwoS, Discretisation, PhasorBank, RaoTable, SeaState, Spectrum, VesselMotion,
     components,
 };

@@ -9,7 +9,7 @@
 
 use std::path::Path;
 use std::time::Instant;
-use tac_sim::sim::{Scenario, SweepSpec, run_all, simulate, thread_pool};
+use tac_sim::{Scenario, SweepSpec, run_all, simulate, thread_pool};
 
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);

@@ -11,7 +11,7 @@ use std::hint::black_box;
 use tac_benches::POSES;
 use tac_kinematics::TacGeometry;
 use tac_kinematics::workspace::table4;
-use tac_sim::workspace::{ConservativeParams, boundary_samples, conservative_hull, grid_hull};
+use tac_workspace::{ConservativeParams, boundary_samples, conservative_hull, grid_hull};
 
 fn faces_hull(g: &TacGeometry<f64>, n: usize) -> usize {
     let s = boundary_samples(g, n).map(|b| b.points).unwrap_or_default();

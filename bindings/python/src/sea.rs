@@ -7,7 +7,7 @@ use numpy::{Complex64, IntoPyArray, PyArray1, PyArray2, PyArray3};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use tac_sim::sea::{
+use tac_sea::{
     CosTwoS, Discretisation, PhasorBank, RaoTable as Table, SeaState as State, ShipParticulars,
     Spectrum, VesselMotion, components, rao_to_csv, read_rao,
 };
@@ -108,7 +108,7 @@ impl SeaState {
     ) -> PyResult<Bound<'py, PyDict>> {
         let c = components(&self.s, &disc(frequencies, directions), seed).map_err(err)?;
         let d = PyDict::new(py);
-        let col = |f: fn(&tac_sim::sea::WaveComponent) -> f64| {
+        let col = |f: fn(&tac_sea::WaveComponent) -> f64| {
             Array1::from_iter(c.iter().map(f)).into_pyarray(py)
         };
         d.set_item("omega", col(|c| c.omega))?;
@@ -326,7 +326,7 @@ fn vessel_motion<'py>(
             })
             .collect::<Vec<_>>()
     });
-    let six = |f: &dyn Fn(&tac_sim::sea::MotionState) -> nalgebra::Vector6<f64>| {
+    let six = |f: &dyn Fn(&tac_sea::MotionState) -> nalgebra::Vector6<f64>| {
         Array2::from_shape_fn((n, 6), |(i, k)| f(&states[i])[k]).into_pyarray(py)
     };
     let d = PyDict::new(py);

@@ -9,7 +9,7 @@ use pyo3::exceptions::PyKeyError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use std::path::PathBuf;
-use tac_sim::sim::{
+use tac_sim::{
     Metrics, Scenario as Core, Series, SweepSpec, run_all, saturation_onset as onset,
     simulate as run, thread_pool,
 };

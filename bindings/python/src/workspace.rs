@@ -9,7 +9,7 @@ use numpy::ndarray::{Array1, Array2};
 use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::prelude::*;
 use tac_kinematics::workspace::{ConvexHull, table4};
-use tac_sim::workspace::{ConservativeParams, Polytope, conservative_hull, grid_hull};
+use tac_workspace::{ConservativeParams, Polytope, conservative_hull, grid_hull};
 
 /// A convex polytope in {t} (m): every point inside is reachable for the conservative hulls.
 #[pyclass(module = "tac._tac", name = "Workspace", frozen)]

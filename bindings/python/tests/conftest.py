@@ -1,4 +1,4 @@
-"""Shared fixtures: the Table 4 geometry and the path of the real RAO files (if present)."""
+"""Shared fixtures: the Table 4 geometry and the path of the real RAO files (data/rao)."""
 
 from pathlib import Path
 
@@ -6,7 +6,7 @@ import pytest
 
 import tac
 
-RAO = Path(__file__).resolve().parents[3].parent / "shared" / "data" / "rao"
+RAO = Path(__file__).resolve().parents[3] / "data" / "rao"
 
 
 @pytest.fixture(scope="session")
@@ -17,6 +17,5 @@ def g() -> tac.Geometry:
 @pytest.fixture(scope="session")
 def veres() -> Path:
     path = RAO / "mss-supply" / "input.re1"
-    if not path.exists():
-        pytest.skip(f"{path} not found (the RAO test data live beside the repository)")
+    assert path.exists(), f"{path} not found (data/rao is part of the repository)"
     return path

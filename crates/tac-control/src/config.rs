@@ -8,6 +8,8 @@ use tac_kinematics::{Real, TacGeometry};
 
 /// PID gains per joint (eq. 57 with diagonal K_p, K_i, K_d).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct PidGains<T: Real = f64> {
     /// Proportional gain, (rad of command) / rad.
     pub kp: T,
@@ -19,6 +21,8 @@ pub struct PidGains<T: Real = f64> {
 
 /// The motor model of eq. (58), alpha / u = K_DC / (T_DC s + 1), for feed-forward.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct MotorModel<T: Real = f64> {
     /// Static gain K_DC.
     pub k_dc: T,
@@ -28,6 +32,8 @@ pub struct MotorModel<T: Real = f64> {
 
 /// Limits on the motor command u_alpha (a position command, rad).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct CommandLimits<T: Real = f64> {
     /// Smallest command, rad.
     pub u_min: T,
@@ -39,6 +45,8 @@ pub struct CommandLimits<T: Real = f64> {
 
 /// When sensor data count as faulty.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct FaultLimits<T: Real = f64> {
     /// A sensor whose sequence number has not changed for more ticks than this is stale.
     pub stale_ticks: u32,

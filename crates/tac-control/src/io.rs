@@ -1,5 +1,7 @@
 //! What goes into and comes out of one control step.
 
+use crate::faults::Faults;
+
 /// What the operator asks for.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Command<T> {
@@ -60,44 +62,18 @@ pub enum Mode {
     Recovering,
 }
 
-/// Sensor and computation faults seen this tick (bit set).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct Faults(pub u16);
-
-impl Faults {
-    /// Vessel data NaN or infinite.
-    pub const MRU_NON_FINITE: u16 = 1;
-    /// Vessel data outside credible ranges.
-    pub const MRU_RANGE: u16 = 1 << 1;
-    /// Vessel data not updated.
-    pub const MRU_STALE: u16 = 1 << 2;
-    /// Joint angles NaN or infinite.
-    pub const ENCODER_NON_FINITE: u16 = 1 << 3;
-    /// Joint angles not updated.
-    pub const ENCODER_STALE: u16 = 1 << 4;
-    /// A joint angle jumped more than `max_alpha_step` in one tick, or left the joint range.
-    pub const ALPHA_JUMP: u16 = 1 << 5;
-    /// Crane angles or rates NaN, infinite or outside the crane's limits.
-    pub const CRANE: u16 = 1 << 6;
-    /// Tracking target NaN or infinite.
-    pub const TARGET: u16 = 1 << 7;
-    /// The TCP reference was not reachable after saturation, or J near singular.
-    pub const KINEMATICS: u16 = 1 << 8;
-
-    /// Whether any fault is set.
-    pub fn any(self) -> bool {
-        self.0 != 0
-    }
-
-    /// Whether the given fault bit is set.
-    pub fn has(self, bit: u16) -> bool {
-        self.0 & bit != 0
-    }
-
-    /// Faults that stop compensation (all but the kinematics flag, which is handled by holding
-    /// the last reference).
-    pub fn blocks_compensation(self) -> bool {
-        self.0 & !Self::KINEMATICS != 0
+impl Mode {
+    /// The mode's name in snake case, as written in series files and given to Python:
+    /// `idle`, `engaging`, `compensating`, `disengaging`, `fault_hold`, `recovering`.
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            Mode::Idle => "idle",
+            Mode::Engaging => "engaging",
+            Mode::Compensating => "compensating",
+            Mode::Disengaging => "disengaging",
+            Mode::FaultHold => "fault_hold",
+            Mode::Recovering => "recovering",
+        }
     }
 }
 

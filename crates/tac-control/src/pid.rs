@@ -30,7 +30,7 @@ pub(crate) struct PidInput<T> {
 }
 
 /// Fixed parameters of one update.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct PidParams<T> {
     pub kp: T,
     pub ki: T,

@@ -170,7 +170,7 @@ fn follow_tracks_a_moving_target() {
                 v_d_n: v.into(),
             },
         ));
-        assert!(!out.status.faults.any(), "{:?}", out.status.faults);
+        assert!(out.status.faults.is_empty(), "{:?}", out.status.faults);
         assert_eq!(
             out.status.saturated_by, 0.0,
             "t {t}: target kept inside the workspace"
@@ -196,7 +196,7 @@ fn follow_tracks_a_moving_target() {
             v_d_n: [f64::NAN, 0.0, 0.0],
         },
     ));
-    assert!(out.status.faults.has(Faults::TARGET));
+    assert!(out.status.faults.intersects(Faults::TARGET));
     assert!(out.u_alpha.iter().all(|u| u.is_finite()));
 }
 
@@ -245,7 +245,7 @@ fn closed_loop_holds_the_tcp_still() {
     for i in 0..ticks {
         let t = i as f64 * DT;
         let out = ctl.step(&inputs(t, amp, alpha, i, Command::Track(target.into())));
-        assert!(!out.status.faults.any(), "{:?} at {t}", out.status.faults);
+        assert!(out.status.faults.is_empty(), "{:?} at {t}", out.status.faults);
         plant(&mut alpha, &out.u_alpha, DT);
         if t > 20.0 {
             late_max = late_max.max(tcp_error_n(&cfg, t + DT, amp, &alpha, &target));
@@ -441,14 +441,14 @@ fn faults_hold_and_recover() {
             modes.push(out.status.mode);
         }
         if (5_000..5_100).contains(&i) {
-            assert!(out.status.faults.has(Faults::MRU_NON_FINITE));
+            assert!(out.status.faults.intersects(Faults::MRU_NON_FINITE));
             assert_eq!(out.status.mode, Mode::FaultHold);
         }
         if i == 10_199 {
-            assert!(out.status.faults.has(Faults::MRU_STALE));
+            assert!(out.status.faults.intersects(Faults::MRU_STALE));
         }
         if i == 15_000 {
-            assert!(out.status.faults.has(Faults::ALPHA_JUMP));
+            assert!(out.status.faults.intersects(Faults::ALPHA_JUMP));
         }
     }
     assert_eq!(ctl.mode(), Mode::Compensating, "modes {modes:?}");

@@ -6,8 +6,8 @@ use nalgebra::Vector3;
 use std::path::Path;
 use tac_kinematics::crane::ElbowCrane;
 use tac_kinematics::workspace::table4;
-use tac_sim::sea::{Discretisation, SeaState, ShipParticulars, Spectrum, VesselMotion, components};
-use tac_sim::sim::*;
+use tac_sea::{Discretisation, SeaState, ShipParticulars, Spectrum, VesselMotion, components};
+use tac_sim::*;
 
 fn short(hs: f64, duration: f64) -> Scenario {
     let mut s = Scenario::paper();

@@ -1,7 +1,7 @@
 //! Sea states against closed forms and independent evaluations.
 
 use std::f64::consts::PI;
-use tac_sim::sea::*;
+use tac_sea::*;
 
 /// Trapezoid integral of f over [a, b] with n intervals.
 fn integrate(f: impl Fn(f64) -> f64, a: f64, b: f64, n: usize) -> f64 {

@@ -4,7 +4,7 @@ use nalgebra::{Vector3, Vector6};
 use std::f64::consts::PI;
 use std::path::PathBuf;
 use tac_kinematics::frames::{euler_rate_matrix, r_b_n};
-use tac_sim::sea::*;
+use tac_sea::*;
 
 /// A smooth synthetic table: resonant heave, roll and pitch with phase lag, some surge, sway
 /// and yaw, over 12 headings.
@@ -132,16 +132,11 @@ fn rms_matches_spectrum(table: &RaoTable, wave_heading: f64, label: &str) {
 #[test]
 fn realised_rms_matches_the_spectral_integral() {
     rms_matches_spectrum(&synthetic(), PI / 3.0, "synthetic");
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../../shared/data/rao/mss-supply/input.re1");
-    match std::fs::read_to_string(&path) {
-        Ok(text) => {
-            let (_, tables) = parse_re1("input.re1", &text).unwrap();
-            // Bow-quartering sea: heave, roll and pitch all excited.
-            rms_matches_spectrum(&tables[0], 2.4, "VERES supply vessel");
-        }
-        Err(_) => eprintln!("SKIPPED: {} not found", path.display()),
-    }
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../data/rao/mss-supply/input.re1");
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let (_, tables) = parse_re1("input.re1", &text).unwrap();
+    // Bow-quartering sea: heave, roll and pitch all excited.
+    rms_matches_spectrum(&tables[0], 2.4, "VERES supply vessel");
 }
 
 #[test]

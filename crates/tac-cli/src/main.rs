@@ -9,6 +9,8 @@ macro_rules! say {
     }};
 }
 
+mod output;
+mod plot;
 mod sim;
 
 use clap::{Parser, Subcommand};
@@ -16,10 +18,10 @@ use std::process::ExitCode;
 use tac_kinematics::TacGeometry;
 use tac_kinematics::crane::ElbowCrane;
 use tac_kinematics::workspace::table4;
-use tac_sim::plot::workspace_figure;
-use tac_sim::report::GeometryReport;
-use tac_sim::workspace::{
-    AnalysisOptions, ConservativeParams, analyse, boundary_samples, conservative_hull, rust_tables,
+use plot::workspace_figure;
+use tac_workspace::{
+    AnalysisOptions, ConservativeParams, GeometryReport, analyse, boundary_samples,
+    conservative_hull, rust_tables,
 };
 
 /// Control software for a three-axis motion-compensated crane head (a Delta robot at a crane's
@@ -245,7 +247,7 @@ fn main() -> ExitCode {
         Command::Simulate(args) => ("simulate", sim::simulate_cmd(args)),
         Command::Sweep(args) => ("sweep", sim::sweep_cmd(args)),
         Command::Preset => {
-            say!("{}", tac_sim::sim::Scenario::paper().to_toml());
+            say!("{}", tac_sim::Scenario::paper().to_toml());
             ("preset", Ok(()))
         }
     };

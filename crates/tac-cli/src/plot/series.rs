@@ -1,7 +1,7 @@
 //! Time-series figures of a simulation, as in the paper's Figs. 8-12, and the sweep figure.
 
 use super::{PlotError, draw_err, ensure_font};
-use crate::sim::{Metrics, Series};
+use tac_sim::{Metrics, Series};
 use plotters::prelude::*;
 use std::path::Path;
 

@@ -1,6 +1,9 @@
 //! Offline workspace analysis (paper section 6): the paper's grid-and-hull method, the exact
-//! reachability test, Monte Carlo volumes, a conservative runtime hull, the home point x_d and
-//! the hull's Rust tables.
+//! reachability test, Monte Carlo volumes, a conservative runtime hull, the home point x_d, the
+//! reach along the x_t axis and the key figures of a geometry, and the code generation of the
+//! committed hull table (`tac_kinematics::workspace::table4`, which the no_std runtime uses).
+//!
+//! Builds on `tac-kinematics` only; it never depends on the simulation.
 
 mod analysis;
 mod boundary;
@@ -11,6 +14,7 @@ mod grid;
 mod home;
 mod montecarlo;
 mod polytope;
+mod report;
 
 pub use analysis::{Analysis, AnalysisOptions, HullRow, analyse};
 pub use boundary::{BoundarySamples, boundary_samples, check_bijective};
@@ -25,3 +29,4 @@ pub use montecarlo::{
     Estimate, box_volume, fraction, reachable_volume, samples, unreachable_inside,
 };
 pub use polytope::Polytope;
+pub use report::{GeometryReport, ReportError, axis_reach};

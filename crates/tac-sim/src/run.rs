@@ -13,7 +13,7 @@ use super::scenario::{Scenario, ScenarioError, SpectrumKind};
 use super::sensors::Mru;
 use super::source::{MotionSource, Pose};
 use super::stats::{Accumulator, Stat};
-use crate::sea::{
+use tac_sea::{
     CosTwoS, Discretisation, RaoError, RaoTable, RecordedMotion, SeaState, SeaStateError,
     ShipParticulars, Spectrum, VesselMotion, components, read_rao,
 };
@@ -466,7 +466,7 @@ pub fn simulate(
             series.alpha.push(alpha);
             series.u.push(out.u_alpha);
             series.mode.push(st.mode);
-            series.faults.push(st.faults.0);
+            series.faults.push(st.faults.bits());
             series.saturated.push(is_saturated);
         }
         motors.step(&out.u_alpha);

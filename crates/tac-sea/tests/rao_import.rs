@@ -1,24 +1,15 @@
-//! RAO importers on the real ShipX/VERES and WAMIT files in ../shared/data/rao (skipped, with a
-//! message, when that folder is absent), checked against wave kinematics.
+//! RAO importers on the real ShipX/VERES and WAMIT files in `data/rao` (MSS toolbox, MIT
+//! licence; see `data/rao/README.md`), checked against wave kinematics.
 
 use std::f64::consts::PI;
 use std::path::PathBuf;
-use tac_sim::sea::*;
+use tac_sea::*;
 
-fn data(rel: &str) -> Option<String> {
+fn data(rel: &str) -> String {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../../shared/data/rao")
+        .join("../../data/rao")
         .join(rel);
-    match std::fs::read_to_string(&path) {
-        Ok(text) => Some(text),
-        Err(_) => {
-            eprintln!(
-                "SKIPPED: {} not found (the RAO test data live beside the repository)",
-                path.display()
-            );
-            None
-        }
-    }
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
 fn close(a: C64, b: C64, tol: f64) -> bool {
@@ -27,9 +18,7 @@ fn close(a: C64, b: C64, tol: f64) -> bool {
 
 #[test]
 fn veres_supply_vessel() {
-    let Some(text) = data("mss-supply/input.re1") else {
-        return;
-    };
+    let text = data("mss-supply/input.re1");
     let (p, tables) = parse_re1("input.re1", &text).unwrap();
     assert!(
         (p.lpp - 82.8).abs() < 1e-4
@@ -121,9 +110,7 @@ fn veres_supply_vessel() {
 
 #[test]
 fn wamit_fpso() {
-    let Some(text) = data("mss-fpso/fpso.4") else {
-        return;
-    };
+    let text = data("mss-fpso/fpso.4");
     let t = parse_4("fpso.4", &text, 1.0).unwrap();
     assert_eq!(t.headings().len(), 36);
     // Longest period: heave follows the surface for every heading.
@@ -186,9 +173,7 @@ fn malformed_files_are_typed_errors() {
 /// The CSV layout round-trips a real table exactly, and rejects incomplete files.
 #[test]
 fn csv_round_trip() {
-    let Some(text) = data("mss-supply/input.re1") else {
-        return;
-    };
+    let text = data("mss-supply/input.re1");
     let (_, tables) = parse_re1("input.re1", &text).unwrap();
     let csv = rao_to_csv(&tables[0]);
     let back = rao_from_csv("supply.csv", &csv).unwrap();

@@ -1,6 +1,12 @@
-//! Sea states (issue: vessel motion): DNV-RP-C205 spectra and spreading, seeded discretisation
-//! into wave components, and their superposition in time by phasor recurrence. RAO tables,
-//! importers and the vessel-motion source build on these.
+//! Sea states and vessel motion (paper section 9, "a supply ship model from the MSS toolbox
+//! driven by a wave spectrum"): DNV-RP-C205 spectra and cos-2s spreading, seeded discretisation
+//! into wave components and their superposition in time by phasor recurrence; RAO tables in one
+//! documented convention with importers for ShipX/VERES `.re1`, WAMIT `.4` and a plain CSV; the
+//! built-in supply vessel from its main particulars; 6-DOF vessel motion (eta, nu, nu_dot) with
+//! encounter frequency; recorded-motion replay.
+//!
+//! Depends on `tac-kinematics` for the frames (R_b^n, T(Theta)) only; it knows nothing of the
+//! TAC, the controller or the simulation.
 
 mod closed_form;
 mod csv;

@@ -6,7 +6,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use tac_kinematics::TacGeometry;
 use tac_kinematics::workspace::{ConvexHull, HullError, Planes, table4};
-use tac_sim::workspace::*;
+use tac_workspace::*;
 
 fn g() -> TacGeometry<f64> {
     TacGeometry::table4()

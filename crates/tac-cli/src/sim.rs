@@ -4,10 +4,10 @@ use crate::{Overrides, SimulateArgs, SweepArgs};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-use tac_sim::plot::{series_figures, sweep_figure};
-use tac_sim::sim::{
-    Metrics, Scenario, SweepSpec, metrics_json, run_all, saturation_onset, series_csv, simulate,
-    summary, sweep_csv, sweep_table, thread_pool,
+use crate::output::{metrics_json, series_csv, summary, sweep_csv, sweep_table};
+use crate::plot::{series_figures, sweep_figure};
+use tac_sim::{
+    Metrics, Scenario, SweepSpec, run_all, saturation_onset, simulate, thread_pool,
 };
 
 type Res<T> = Result<T, Box<dyn core::error::Error>>;

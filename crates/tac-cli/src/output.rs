@@ -1,6 +1,6 @@
 //! Files of a run: the time series as CSV, the metrics as JSON, a one-screen summary.
 
-use super::run::{Metrics, Series};
+use tac_sim::{Metrics, Series};
 use std::fmt::Write as _;
 
 /// The CSV header: names with units.

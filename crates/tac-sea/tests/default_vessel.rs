@@ -1,21 +1,15 @@
 //! The built-in supply vessel (closed-form strip model) against the VERES table of the same
-//! ship (skipped, with a message, when ../shared/data/rao is absent), against wave kinematics at
+//! ship (`data/rao/mss-supply/input.re1`), against wave kinematics at
 //! long waves, and the speed interpolation of RAO tables.
 
 use std::f64::consts::PI;
 use std::path::PathBuf;
-use tac_sim::sea::*;
+use tac_sea::*;
 
-fn shipx() -> Option<RaoTable> {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../../shared/data/rao/mss-supply/input.re1");
-    match std::fs::read_to_string(&path) {
-        Ok(text) => Some(parse_re1("input.re1", &text).unwrap().1.remove(0)),
-        Err(_) => {
-            eprintln!("SKIPPED: {} not found", path.display());
-            None
-        }
-    }
+fn shipx() -> RaoTable {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../data/rao/mss-supply/input.re1");
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    parse_re1("input.re1", &text).unwrap().1.remove(0)
 }
 
 fn model(omega: &[f64]) -> RaoTable {
@@ -25,7 +19,7 @@ fn model(omega: &[f64]) -> RaoTable {
 }
 
 /// Natural periods within 10 % of those computed from the VERES data of this ship (decoupled,
-/// at the centre of gravity: heave 6.4 s, pitch 6.1 s, roll 10.5 s; ../shared/data/rao/README).
+/// at the centre of gravity: heave 6.4 s, pitch 6.1 s, roll 10.5 s; data/rao/README.md).
 #[test]
 fn natural_periods_within_ten_percent_of_veres() {
     let p = ShipParticulars::supply_vessel().natural_periods().unwrap();
@@ -49,9 +43,7 @@ fn natural_periods_within_ten_percent_of_veres() {
 /// RAO over 0.3-1.5 rad/s; the beam-sea roll peak within 30 %.
 #[test]
 fn magnitudes_against_veres() {
-    let Some(veres) = shipx() else {
-        return;
-    };
+    let veres = shipx();
     let omega = veres.omega().to_vec();
     let mine = model(&omega);
     for (name, dof, beta, tol) in [

@@ -1,0 +1,48 @@
+//! The fault bits a step reports, and which of them stop compensation.
+
+bitflags::bitflags! {
+    /// Sensor and computation faults seen this tick (a bit set).
+    ///
+    /// Every bit is judged afresh each tick: none latches. What the controller does while a bit
+    /// is set, and how compensation resumes, is the fault contract in the crate documentation.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+    pub struct Faults: u16 {
+        /// Vessel data NaN or infinite.
+        const MRU_NON_FINITE = 1;
+        /// Vessel data outside credible ranges.
+        const MRU_RANGE = 1 << 1;
+        /// Vessel data not updated.
+        const MRU_STALE = 1 << 2;
+        /// Joint angles NaN or infinite.
+        const ENCODER_NON_FINITE = 1 << 3;
+        /// Joint angles not updated.
+        const ENCODER_STALE = 1 << 4;
+        /// A joint angle jumped more than `max_alpha_step` in one tick, or left the joint range.
+        const ALPHA_JUMP = 1 << 5;
+        /// Crane angles or rates NaN, infinite or outside the crane's limits.
+        const CRANE = 1 << 6;
+        /// Tracking target NaN, infinite or beyond the credible ranges.
+        const TARGET = 1 << 7;
+        /// The TCP reference was not reachable after saturation, or J near singular.
+        const KINEMATICS = 1 << 8;
+    }
+}
+
+impl Faults {
+    /// The faults that make the measured joint angles unusable this tick.
+    pub const ENCODER: Faults = Faults::ENCODER_NON_FINITE
+        .union(Faults::ENCODER_STALE)
+        .union(Faults::ALPHA_JUMP);
+
+    /// The faults that make the live reference (eqs. 49-55) unusable this tick.
+    pub const REFERENCE: Faults = Faults::MRU_NON_FINITE
+        .union(Faults::MRU_RANGE)
+        .union(Faults::MRU_STALE)
+        .union(Faults::CRANE);
+
+    /// Faults that stop compensation: all but the kinematics flag, which is handled by holding
+    /// the last reference.
+    pub fn blocks_compensation(self) -> bool {
+        !self.difference(Faults::KINEMATICS).is_empty()
+    }
+}
