@@ -7,7 +7,6 @@
 //!
 //! Run: `cargo bench -p tac-benches --bench sim` (about 2 minutes).
 
-use std::path::Path;
 use std::time::Instant;
 use tac_sim::{Scenario, SweepSpec, run_all, simulate, thread_pool};
 
@@ -18,7 +17,7 @@ fn median(mut v: Vec<f64>) -> f64 {
 
 fn timed(s: &Scenario) -> f64 {
     let start = Instant::now();
-    let r = simulate(s, Path::new(""), &mut |_| {}).expect("paper scenario runs");
+    let r = simulate(s, &mut |_| {}).expect("paper scenario runs");
     std::hint::black_box(r.metrics);
     start.elapsed().as_secs_f64()
 }
@@ -56,7 +55,7 @@ fn main() {
         let walls: Vec<f64> = (0..3)
             .map(|_| {
                 let start = Instant::now();
-                pool.install(|| run_all(&runs, Path::new(""), &|_, _| {}))
+                pool.install(|| run_all(&runs, &|_, _| {}))
                     .expect("sweep runs");
                 start.elapsed().as_secs_f64()
             })

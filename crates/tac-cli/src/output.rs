@@ -1,43 +1,42 @@
 //! Files of a run: the time series as CSV, the metrics as JSON, a one-screen summary.
 
-use tac_sim::{Metrics, Series};
+use tac_sim::{Metrics, SERIES, Series, Values};
 use std::fmt::Write as _;
 
-/// The CSV header: names with units.
-pub const SERIES_HEADER: &str = "t_s,x_m,y_m,z_m,phi_rad,theta_rad,psi_rad,\
-p_ref_t_x_m,p_ref_t_y_m,p_ref_t_z_m,p_c_t_x_m,p_c_t_y_m,p_c_t_z_m,\
-p_c_n_x_m,p_c_n_y_m,p_c_n_z_m,p_s_n_x_m,p_s_n_y_m,p_s_n_z_m,p_d_n_x_m,p_d_n_y_m,p_d_n_z_m,\
-e_c_m,e_s_m,alpha1_rad,alpha2_rad,alpha3_rad,u1_rad,u2_rad,u3_rad,mode,faults,saturated";
+/// The CSV header: one column per component of each quantity of [`SERIES`], named with its
+/// unit (`t_s`, `eta_x_m`, ..., `p_c_n_z_m`, `e_c_m`, `alpha_1_rad`, `mode`).
+pub fn series_header() -> String {
+    SERIES
+        .iter()
+        .flat_map(|q| q.columns())
+        .collect::<Vec<_>>()
+        .join(",")
+}
 
-/// The series as CSV text (one row per sample, [`SERIES_HEADER`] first).
+/// The series as CSV text (one row per sample, [`series_header`] first; modes by name,
+/// flags 0/1).
 pub fn series_csv(s: &Series) -> String {
-    let mut out = String::with_capacity(s.t.len() * 400 + SERIES_HEADER.len() + 1);
-    out.push_str(SERIES_HEADER);
+    let header = series_header();
+    let mut out = String::with_capacity(s.t.len() * 400 + header.len() + 1);
+    out.push_str(&header);
     out.push('\n');
+    let columns: Vec<Values<'_>> = SERIES.iter().map(|q| (q.values)(s)).collect();
     for i in 0..s.t.len() {
-        let _ = write!(out, "{}", s.t[i]);
-        let rows: [&[f64]; 6] = [
-            &s.eta[i],
-            &s.p_ref_t[i],
-            &s.p_c_t[i],
-            &s.p_c_n[i],
-            &s.p_s_n[i],
-            &s.p_d_n[i],
-        ];
-        for v in rows.iter().flat_map(|r| r.iter()) {
-            let _ = write!(out, ",{v}");
+        for (j, v) in columns.iter().enumerate() {
+            let sep = if j == 0 { "" } else { "," };
+            let _ = match v {
+                Values::Scalar(x) => write!(out, "{sep}{}", x[i]),
+                Values::Vec3(x) => write!(out, "{sep}{},{},{}", x[i][0], x[i][1], x[i][2]),
+                Values::Vec6(x) => {
+                    let r = &x[i];
+                    write!(out, "{sep}{},{},{},{},{},{}", r[0], r[1], r[2], r[3], r[4], r[5])
+                }
+                Values::Mode(x) => write!(out, "{sep}{}", x[i].as_str()),
+                Values::Bits(x) => write!(out, "{sep}{}", x[i]),
+                Values::Flag(x) => write!(out, "{sep}{}", u8::from(x[i])),
+            };
         }
-        let _ = write!(out, ",{},{}", s.e_c[i], s.e_s[i]);
-        for v in s.alpha[i].iter().chain(&s.u[i]) {
-            let _ = write!(out, ",{v}");
-        }
-        let _ = writeln!(
-            out,
-            ",{:?},{},{}",
-            s.mode[i],
-            s.faults[i],
-            u8::from(s.saturated[i])
-        );
+        out.push('\n');
     }
     out
 }

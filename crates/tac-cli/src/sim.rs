@@ -12,17 +12,11 @@ use tac_sim::{
 
 type Res<T> = Result<T, Box<dyn core::error::Error>>;
 
-/// The scenario of FILE (or the paper's) and the folder its relative paths start from.
-fn load(file: &Option<PathBuf>, o: &Overrides) -> Res<(Scenario, PathBuf)> {
-    let (mut sc, dir) = match file {
-        Some(path) => {
-            let text =
-                std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-            let sc = Scenario::from_toml(&path.display().to_string(), &text)?;
-            let dir = path.parent().map_or_else(PathBuf::new, Path::to_path_buf);
-            (sc, dir)
-        }
-        None => (Scenario::paper(), PathBuf::new()),
+/// The scenario of FILE (relative paths in it start from its folder), or the paper's.
+fn load(file: &Option<PathBuf>, o: &Overrides) -> Res<Scenario> {
+    let mut sc = match file {
+        Some(path) => Scenario::from_file(path)?,
+        None => Scenario::paper(),
     };
     if let Some(d) = o.duration {
         sc.duration = d;
@@ -34,7 +28,7 @@ fn load(file: &Option<PathBuf>, o: &Overrides) -> Res<(Scenario, PathBuf)> {
         sc.control.rate_hz = r;
     }
     sc.validate()?;
-    Ok((sc, dir))
+    Ok(sc)
 }
 
 fn bar(len: u64, quiet: bool, what: &str) -> ProgressBar {
@@ -53,10 +47,10 @@ fn bar(len: u64, quiet: bool, what: &str) -> ProgressBar {
 }
 
 /// Runs one scenario, writes its files into `out`, prints the summary.
-pub fn run_one(sc: &Scenario, dir: &Path, out: &Path, figures: bool, quiet: bool) -> Res<Metrics> {
+pub fn run_one(sc: &Scenario, out: &Path, figures: bool, quiet: bool) -> Res<Metrics> {
     let pb = bar(1000, quiet, "simulating");
     let start = Instant::now();
-    let result = simulate(sc, dir, &mut |f| pb.set_position((f * 1000.0) as u64))?;
+    let result = simulate(sc, &mut |f| pb.set_position((f * 1000.0) as u64))?;
     pb.finish_and_clear();
     let wall = start.elapsed().as_secs_f64();
     let m = &result.metrics;
@@ -96,12 +90,12 @@ pub fn run_one(sc: &Scenario, dir: &Path, out: &Path, figures: bool, quiet: bool
 }
 
 pub fn simulate_cmd(a: &SimulateArgs) -> Res<()> {
-    let (mut sc, dir) = load(&a.file, &a.overrides)?;
+    let mut sc = load(&a.file, &a.overrides)?;
     if let Some(hs) = a.hs {
         sc.sea.hs = hs;
         sc.validate()?;
     }
-    run_one(&sc, &dir, &a.out, !a.no_figures, a.quiet).map(|_| ())
+    run_one(&sc, &a.out, !a.no_figures, a.quiet).map(|_| ())
 }
 
 /// "1,2,3" or "start:stop:step" (inclusive of stop within rounding).
@@ -129,7 +123,7 @@ pub fn values(key: &str, text: &str) -> Res<Vec<f64>> {
 }
 
 pub fn sweep_cmd(a: &SweepArgs) -> Res<()> {
-    let (sc, dir) = load(&a.file, &a.overrides)?;
+    let sc = load(&a.file, &a.overrides)?;
     let spec = SweepSpec {
         hs: values("hs", &a.hs)?,
         tp: a
@@ -157,10 +151,10 @@ pub fn sweep_cmd(a: &SweepArgs) -> Res<()> {
     let (onset, rows) = pool.install(|| {
         if single_group && a.refine > 0.0 {
             let base = scenarios.first().cloned().unwrap_or(sc.clone());
-            saturation_onset(&base, &dir, &spec.hs, a.refine, &|_, _| pb.inc(1))
+            saturation_onset(&base, &spec.hs, a.refine, &|_, _| pb.inc(1))
                 .map(|o| (o.bracket, o.runs))
         } else {
-            run_all(&scenarios, &dir, &|_, _| pb.inc(1)).map(|r| (None, r))
+            run_all(&scenarios, &|_, _| pb.inc(1)).map(|r| (None, r))
         }
     })?;
     pb.finish_and_clear();
@@ -198,7 +192,7 @@ pub fn sweep_cmd(a: &SweepArgs) -> Res<()> {
 pub fn paper_cmd(out: &Path, quiet: bool) -> Res<()> {
     let sc = Scenario::paper();
     say!("\n== the paper's scenario (section 10) ==");
-    run_one(&sc, Path::new(""), &out.join("scenario"), true, quiet)?;
+    run_one(&sc, &out.join("scenario"), true, quiet)?;
     say!("\n== sweep: Hs 0.5 .. 5.0 m, saturation onset ==");
     sweep_cmd(&SweepArgs {
         file: None,

@@ -9,7 +9,7 @@ use tac_kinematics::{Real, TacGeometry};
 /// PID gains per joint (eq. 57 with diagonal K_p, K_i, K_d).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields, default))]
 pub struct PidGains<T: Real = f64> {
     /// Proportional gain, (rad of command) / rad.
     pub kp: T,
@@ -22,7 +22,7 @@ pub struct PidGains<T: Real = f64> {
 /// The motor model of eq. (58), alpha / u = K_DC / (T_DC s + 1), for feed-forward.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields, default))]
 pub struct MotorModel<T: Real = f64> {
     /// Static gain K_DC.
     pub k_dc: T,
@@ -33,7 +33,7 @@ pub struct MotorModel<T: Real = f64> {
 /// Limits on the motor command u_alpha (a position command, rad).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields, default))]
 pub struct CommandLimits<T: Real = f64> {
     /// Smallest command, rad.
     pub u_min: T,
@@ -46,7 +46,7 @@ pub struct CommandLimits<T: Real = f64> {
 /// When sensor data count as faulty.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields, default))]
 pub struct FaultLimits<T: Real = f64> {
     /// A sensor whose sequence number has not changed for more ticks than this is stale.
     pub stale_ticks: u32,
@@ -93,68 +93,133 @@ pub struct ControllerConfig<'a, T: Real = f64> {
     pub singularity_threshold: T,
 }
 
+/// Checks that `v` is finite and inside [min, max], naming `field` if not.
+fn range<T: Real>(field: &'static str, v: T, min: f64, max: f64) -> Result<(), ConfigError> {
+    let f = v.to_subset().unwrap_or(f64::NAN);
+    if !f.is_finite() {
+        Err(ConfigError::NonFinite { field })
+    } else if f < min || f > max {
+        Err(ConfigError::OutOfRange {
+            field,
+            value: f,
+            min,
+            max,
+        })
+    } else {
+        Ok(())
+    }
+}
+
+fn feedforward_field(field: &'static str) -> &'static str {
+    match field {
+        "k_dc" => "feedforward.k_dc",
+        "t_dc" => "feedforward.t_dc",
+        f => f,
+    }
+}
+
+/// The paper's Table 4 gains: K_p 10, K_i 60, K_d 1.
+impl<T: Real> Default for PidGains<T> {
+    fn default() -> Self {
+        Self {
+            kp: convert(10.0),
+            ki: convert(60.0),
+            kd: convert(1.0),
+        }
+    }
+}
+
+/// The paper's motor (Table 4, eq. 58): K_DC 1, T_DC 0.2 s.
+impl<T: Real> Default for MotorModel<T> {
+    fn default() -> Self {
+        Self {
+            k_dc: T::one(),
+            t_dc: convert(0.2),
+        }
+    }
+}
+
+impl<T: Real> MotorModel<T> {
+    /// Checks K_DC in [1e-3, 1e3] and T_DC in [0, 100] s (T_DC = 0: no lag).
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        range("k_dc", self.k_dc, 1e-3, 1e3)?;
+        range("t_dc", self.t_dc, 0.0, 1e2)
+    }
+}
+
+/// Commands within the Table 4 joint limits (-40 .. 70 deg), slewing at most 3 rad/s.
+impl<T: Real> Default for CommandLimits<T> {
+    fn default() -> Self {
+        let g = TacGeometry::<T>::table4();
+        Self {
+            u_min: g.alpha_min(),
+            u_max: g.alpha_max(),
+            rate: convert(3.0),
+        }
+    }
+}
+
+/// Thresholds for a 1 kHz controller on a crane-mounted TAC: stale after 50 ticks, a joint
+/// step over 0.05 rad per tick, roll or pitch over 0.6 rad, 20 good ticks to recover.
+impl<T: Real> Default for FaultLimits<T> {
+    fn default() -> Self {
+        Self {
+            stale_ticks: 50,
+            max_alpha_step: convert(0.05),
+            max_roll_pitch: convert(0.6),
+            max_position: convert(1.0e4),
+            max_linear_rate: convert(20.0),
+            max_angular_rate: convert(2.0),
+            recover_ticks: 20,
+        }
+    }
+}
+
 impl<'a, T: Real> ControllerConfig<'a, T> {
     /// The paper's setting (Table 4): TAC and crane of Table 4, PID K_p 10, K_i 60, K_d 1, no
     /// feed-forward, commands within the joint limits, slew 3 rad/s; sample period `dt`, the
     /// given hull (e.g. `tac_kinematics::workspace::table4::hull()`).
     pub fn table4(dt: T, hull: ConvexHull<'a, T>) -> Self {
-        let geometry = TacGeometry::<T>::table4();
         Self {
-            geometry,
+            geometry: TacGeometry::<T>::table4(),
             crane: ElbowCrane::table4(),
             hull,
             dt,
-            gains: PidGains {
-                kp: convert(10.0),
-                ki: convert(60.0),
-                kd: convert(1.0),
-            },
+            gains: PidGains::default(),
             feedforward: None,
-            limits: CommandLimits {
-                u_min: geometry.alpha_min(),
-                u_max: geometry.alpha_max(),
-                rate: convert(3.0),
-            },
+            limits: CommandLimits::default(),
             integral_limit: convert(2.0),
             rate_filter: convert(0.01),
             ramp_time: convert(2.0),
-            faults: FaultLimits {
-                stale_ticks: 50,
-                max_alpha_step: convert(0.05),
-                max_roll_pitch: convert(0.6),
-                max_position: convert(1.0e4),
-                max_linear_rate: convert(20.0),
-                max_angular_rate: convert(2.0),
-                recover_ticks: 20,
-            },
+            faults: FaultLimits::default(),
             singularity_threshold: convert(1e-3),
         }
     }
 
     /// Checks every field; the error names the first bad one.
     pub fn validate(&self) -> Result<(), ConfigError> {
-        let range = |field: &'static str, v: T, min: f64, max: f64| -> Result<(), ConfigError> {
-            let f = v.to_subset().unwrap_or(f64::NAN);
-            if !f.is_finite() {
-                Err(ConfigError::NonFinite { field })
-            } else if f < min || f > max {
-                Err(ConfigError::OutOfRange {
-                    field,
-                    value: f,
-                    min,
-                    max,
-                })
-            } else {
-                Ok(())
-            }
-        };
         range("dt", self.dt, 1e-5, 0.1)?;
         range("gains.kp", self.gains.kp, 0.0, 1e4)?;
         range("gains.ki", self.gains.ki, 0.0, 1e5)?;
         range("gains.kd", self.gains.kd, 0.0, 1e3)?;
         if let Some(m) = self.feedforward {
-            range("feedforward.k_dc", m.k_dc, 1e-3, 1e3)?;
-            range("feedforward.t_dc", m.t_dc, 0.0, 1e2)?;
+            m.validate().map_err(|e| match e {
+                ConfigError::NonFinite { field } => ConfigError::NonFinite {
+                    field: feedforward_field(field),
+                },
+                ConfigError::OutOfRange {
+                    field,
+                    value,
+                    min,
+                    max,
+                } => ConfigError::OutOfRange {
+                    field: feedforward_field(field),
+                    value,
+                    min,
+                    max,
+                },
+                e => e,
+            })?;
         }
         let pi = core::f64::consts::PI;
         range("limits.u_min", self.limits.u_min, -pi, pi)?;
@@ -191,13 +256,13 @@ impl<'a, T: Real> ControllerConfig<'a, T> {
         )?;
         range(
             "faults.stale_ticks",
-            convert(f64::from(self.faults.stale_ticks)),
+            f64::from(self.faults.stale_ticks),
             1.0,
             1e6,
         )?;
         range(
             "faults.recover_ticks",
-            convert(f64::from(self.faults.recover_ticks)),
+            f64::from(self.faults.recover_ticks),
             1.0,
             1e6,
         )?;

@@ -28,6 +28,7 @@ pub use motion::{G, MotionState, VesselMotion};
 pub use rao::{C64, MIRROR, RaoError, RaoTable};
 pub use recorded::{COLUMNS, RecordedMotion};
 pub use spectrum::{CosTwoS, SeaStateError, Spectrum, dnv_gamma};
+pub use table_text::ParseError;
 pub use speeds::RaoSpeeds;
 pub use veres::{VeresParticulars, parse_re1};
 pub use wamit::parse_4;

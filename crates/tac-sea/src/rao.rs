@@ -10,22 +10,26 @@
 //!   moves as Re[H_k a e^{i(omega t + phi)}].
 
 use core::f64::consts::PI;
-use core::fmt;
+use crate::table_text::ParseError;
 use nalgebra::Complex;
 
 /// A complex RAO value.
 pub type C64 = Complex<f64>;
 
 /// Why a table was refused.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum RaoError {
     /// A table dimension is empty or the values do not fill it.
+    #[error("RAO table shape: {0}")]
     Shape(String),
     /// Frequencies or headings are not strictly increasing, or out of range.
+    #[error("RAO table axis: {0}")]
     Axis(String),
     /// A value is NaN or infinite.
+    #[error("RAO table value not finite: {0}")]
     NonFinite(String),
     /// A file could not be read or parsed (file, line and what was wrong).
+    #[error("{file}:{line}: {what}")]
     Parse {
         /// The file.
         file: String,
@@ -35,27 +39,22 @@ pub enum RaoError {
         what: String,
     },
     /// The file name's extension is none of .re1, .4, .csv.
+    #[error("{file}: unknown format (expected .re1, .4 or .csv)")]
     UnknownFormat {
         /// The file.
         file: String,
     },
 }
 
-impl fmt::Display for RaoError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            RaoError::Shape(s) => write!(f, "RAO table shape: {s}"),
-            RaoError::Axis(s) => write!(f, "RAO table axis: {s}"),
-            RaoError::NonFinite(s) => write!(f, "RAO table value not finite: {s}"),
-            RaoError::Parse { file, line, what } => write!(f, "{file}:{line}: {what}"),
-            RaoError::UnknownFormat { file } => {
-                write!(f, "{file}: unknown format (expected .re1, .4 or .csv)")
-            }
+impl From<ParseError> for RaoError {
+    fn from(e: ParseError) -> Self {
+        RaoError::Parse {
+            file: e.file,
+            line: e.line,
+            what: e.what,
         }
     }
 }
-
-impl core::error::Error for RaoError {}
 
 /// A table H_k(omega, beta) for one forward speed.
 #[derive(Debug, Clone, PartialEq)]

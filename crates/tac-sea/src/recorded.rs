@@ -5,8 +5,7 @@
 //! Lines starting with `#` are comments. Between samples every channel is interpolated
 //! linearly; outside the record the query is an error.
 
-use super::rao::RaoError;
-use super::table_text::numeric_rows;
+use super::table_text::{ParseError, numeric_rows};
 use nalgebra::Vector6;
 
 /// The column names, in order.
@@ -23,9 +22,9 @@ pub struct RecordedMotion {
 }
 
 impl RecordedMotion {
-    /// Parses the CSV text (`name` for error messages).
-    pub fn parse(name: &str, text: &str) -> Result<Self, RaoError> {
-        let err = |line: usize, what: String| RaoError::Parse {
+    /// Parses the CSV text (`name`, the file, for error messages).
+    pub fn parse(name: &str, text: &str) -> Result<Self, ParseError> {
+        let err = |line: usize, what: String| ParseError {
             file: name.to_string(),
             line,
             what,

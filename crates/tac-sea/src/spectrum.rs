@@ -2,12 +2,12 @@
 //! directional spreading.
 
 use core::f64::consts::PI;
-use core::fmt;
 
 /// Why a sea state cannot be built.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
 pub enum SeaStateError {
     /// The named parameter is outside its range.
+    #[error("{field} = {value} is outside [{min}, {max}]")]
     OutOfRange {
         /// Parameter name (`hs`, `tp`, `gamma`, `spreading_s`, ...).
         field: &'static str,
@@ -19,20 +19,6 @@ pub enum SeaStateError {
         max: f64,
     },
 }
-
-impl fmt::Display for SeaStateError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let SeaStateError::OutOfRange {
-            field,
-            value,
-            min,
-            max,
-        } = *self;
-        write!(f, "{field} = {value} is outside [{min}, {max}]")
-    }
-}
-
-impl core::error::Error for SeaStateError {}
 
 fn check(field: &'static str, value: f64, min: f64, max: f64) -> Result<f64, SeaStateError> {
     if value.is_finite() && (min..=max).contains(&value) {

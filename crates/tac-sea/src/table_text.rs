@@ -1,7 +1,17 @@
 //! The comma-separated text shared by the CSV formats here: `#` comments and blank lines
 //! skipped, one header line, then rows of numbers.
 
-use super::rao::RaoError;
+/// A text file refused at a line: the file, the 1-based line and what was wrong there.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{file}:{line}: {what}")]
+pub struct ParseError {
+    /// The file.
+    pub file: String,
+    /// 1-based line number.
+    pub line: usize,
+    /// What was wrong.
+    pub what: String,
+}
 
 /// Checks the header against `columns` (spaces around commas ignored) and parses every row
 /// into `columns.len()` numbers, each with its 1-based line number.
@@ -9,8 +19,8 @@ pub(crate) fn numeric_rows(
     name: &str,
     text: &str,
     columns: &[&str],
-) -> Result<Vec<(usize, Vec<f64>)>, RaoError> {
-    let err = |line: usize, what: String| RaoError::Parse {
+) -> Result<Vec<(usize, Vec<f64>)>, ParseError> {
+    let err = |line: usize, what: String| ParseError {
         file: name.to_string(),
         line,
         what,

@@ -55,6 +55,41 @@ pub struct WaveComponent {
     pub phase: f64,
 }
 
+impl Discretisation {
+    /// Checks the counts and the band; returns (frequency, direction) components to make, the
+    /// directions only for a short-crested sea (`spread`).
+    pub fn check(&self, spread: bool) -> Result<(usize, usize), SeaStateError> {
+        let range = |field, v: usize, max| {
+            if (1..=max).contains(&v) {
+                Ok(v)
+            } else {
+                Err(SeaStateError::OutOfRange {
+                    field,
+                    value: v as f64,
+                    min: 1.0,
+                    max: max as f64,
+                })
+            }
+        };
+        let nf = range("frequencies", self.frequencies, 100_000)?;
+        let nd = if spread {
+            range("directions", self.directions, 3_600)?
+        } else {
+            1
+        };
+        if !(self.omega_min > 0.0 && self.omega_max > self.omega_min && self.omega_max.is_finite())
+        {
+            return Err(SeaStateError::OutOfRange {
+                field: "omega_min",
+                value: self.omega_min,
+                min: 0.0,
+                max: self.omega_max,
+            });
+        }
+        Ok((nf, nd))
+    }
+}
+
 /// Cuts `sea` into components. Each frequency bin's component sits at a random frequency
 /// inside the bin (so the frequencies are incommensurate and the record does not repeat), each
 /// direction bin's at a random direction inside it; amplitudes a = sqrt(2 S(omega) D(theta)
@@ -64,32 +99,7 @@ pub fn components(
     d: &Discretisation,
     seed: u64,
 ) -> Result<Vec<WaveComponent>, SeaStateError> {
-    let range = |field, v: usize, max| {
-        if (1..=max).contains(&v) {
-            Ok(v)
-        } else {
-            Err(SeaStateError::OutOfRange {
-                field,
-                value: v as f64,
-                min: 1.0,
-                max: max as f64,
-            })
-        }
-    };
-    let nf = range("frequencies", d.frequencies, 100_000)?;
-    let nd = if sea.spreading.is_some() {
-        range("directions", d.directions, 3_600)?
-    } else {
-        1
-    };
-    if !(d.omega_min > 0.0 && d.omega_max > d.omega_min && d.omega_max.is_finite()) {
-        return Err(SeaStateError::OutOfRange {
-            field: "omega_min",
-            value: d.omega_min,
-            min: 0.0,
-            max: d.omega_max,
-        });
-    }
+    let (nf, nd) = d.check(sea.spreading.is_some())?;
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let wp = sea.spectrum.omega_p();
     let (lo, hi) = (d.omega_min * wp, d.omega_max * wp);

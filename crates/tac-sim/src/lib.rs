@@ -2,26 +2,42 @@
 //! (motors of eq. 58, TAC, crane, vessel motion from `tac-sea`, MRU), the controller of
 //! `tac-control` at its fixed rate, the metrics of eq. (61), and parallel sweeps.
 //!
+//! A [`Scenario`] is read and validated ([`Scenario::from_toml`], [`Scenario::from_file`]),
+//! resolved once into a ready-to-run [`Simulation`] ([`Scenario::resolve`]: files read, the
+//! controller prepared), and stepped tick by tick ([`Simulation::step`] gives a [`Tick`]) into
+//! separate recorders for the metrics ([`MetricsRecorder`]) and the time series
+//! ([`SeriesRecorder`], described by [`SERIES`]); [`simulate`] does all of that.
+//!
 //! It writes no files, draws no figures and parses no arguments: that is the `tac` program's
 //! (`tac-cli`) and the Python module's work.
 
+mod error;
 mod plant;
+mod record;
 mod run;
 mod scenario;
 mod sensors;
+mod series;
+mod setup;
+mod simulation;
 mod source;
 mod stats;
 mod sweep;
+mod validate;
 
+pub use error::SimError;
 pub use plant::Motors;
-pub use run::{
-    ErrorStats, Metrics, Series, SimError, SimResult, motion_source, rao_table, simulate,
-};
+pub use record::{ErrorStats, Metrics, MetricsRecorder, RunLabel, Series, SeriesRecorder, SimResult};
+pub use run::simulate;
 pub use scenario::{
-    Control, Crane, CranePoint, EtaChannel, Fault, FaultKind, Motor, Noise, Output, Scenario,
-    ScenarioError, Sea, Sensors, SpectrumKind, Vessel,
+    Control, Crane, CranePoint, EtaChannel, Fault, FaultKind, Motor, Noise, Output, Scenario, Sea,
+    Sensors, SpectrumKind, Vessel,
 };
 pub use sensors::{Mru, Reading};
+pub use series::{Quantity, SERIES, Values, quantity};
+pub use setup::{motion_source, rao_table};
+pub use simulation::{Simulation, Tick};
 pub use source::{MotionSource, Pose};
 pub use stats::{Accumulator, Stat};
 pub use sweep::{Onset, SweepSpec, run_all, saturation_onset, thread_pool};
+pub use validate::ScenarioError;

@@ -4,25 +4,10 @@
 //!
 //! Units are SI and radians inside; fields in degrees say so in their name (`heading_deg`).
 
-use core::fmt;
 use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+use tac_control::{CommandLimits, FaultLimits, MotorModel, PidGains};
 
-/// Why a scenario was refused: the key (dotted path, e.g. `sea.hs`) and what is wrong.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ScenarioError {
-    /// The offending key, or the file for a syntax error.
-    pub key: String,
-    /// What is wrong, with the bound.
-    pub message: String,
-}
-
-impl fmt::Display for ScenarioError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "scenario key `{}`: {}", self.key, self.message)
-    }
-}
-
-impl core::error::Error for ScenarioError {}
 
 /// A complete simulation set-up.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -52,6 +37,11 @@ pub struct Scenario {
     pub faults: Vec<Fault>,
     /// What is recorded.
     pub output: Output,
+    /// The folder that relative file paths (`vessel.rao_file`, `vessel.motion_file`) start
+    /// from: the scenario file's folder when read with [`Scenario::from_file`], else the
+    /// working directory. Not part of the TOML.
+    #[serde(skip)]
+    pub base_dir: PathBuf,
 }
 
 /// Spectrum family.
@@ -131,40 +121,39 @@ pub struct Crane {
     pub path: Vec<CranePoint>,
 }
 
-/// The controller (tac-control) settings.
+/// The controller (tac-control) settings. The gains, command limits and fault thresholds are
+/// tac-control's own types (`[control.gains]`, `[control.limits]`, `[control.faults]`), checked
+/// by `ControllerConfig::validate`; the rest of the controller is the Table 4 preset.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Control {
-    /// Control rate, Hz.
+    /// Control rate, Hz (the controller's dt = 1 / rate_hz).
     pub rate_hz: f64,
-    /// Proportional gain K_p.
-    pub kp: f64,
-    /// Integral gain K_i, 1/s.
-    pub ki: f64,
-    /// Derivative gain K_d, s.
-    pub kd: f64,
-    /// Model feed-forward through the motor model (not in the paper).
+    /// Model feed-forward through the plant's motor model `[motor.model]` (not in the paper).
     pub feedforward: bool,
-    /// Engage blend duration, s.
+    /// Duration of the engage, disengage and recovery blends, s.
     pub ramp_time: f64,
-    /// Command slew limit, rad/s.
-    pub command_rate: f64,
+    /// PID gains of eq. (57): K_p, K_i (1/s), K_d (s).
+    pub gains: PidGains,
+    /// Motor command limits: u_min, u_max (rad) and the slew rate (rad/s).
+    pub limits: CommandLimits,
+    /// Sensor fault thresholds (the stale limit is raised to three MRU sample intervals when
+    /// the MRU is slower than the control rate).
+    pub faults: FaultLimits,
 }
 
-/// The joint motors: eq. (58), alpha / u = K_DC / (T_DC s + 1), per joint.
+/// The joint motors (plant): eq. (58), alpha / u = K_DC / (T_DC s + 1), per joint.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Motor {
-    /// Static gain K_DC.
-    pub k_dc: f64,
-    /// Time constant T_DC, s.
-    pub t_dc: f64,
     /// Largest joint speed, rad/s; absent: unlimited.
     pub rate_limit: Option<f64>,
     /// Mechanical stops at the joint limits of Table 4.
     pub angle_limits: bool,
     /// Plant integration steps per control tick.
     pub substeps: u32,
+    /// K_DC and T_DC (s) of eq. (58).
+    pub model: MotorModel,
 }
 
 /// Standard deviations of white measurement noise on eta and nu.
@@ -300,12 +289,11 @@ impl Default for Control {
     fn default() -> Self {
         Self {
             rate_hz: 1000.0,
-            kp: 10.0,
-            ki: 60.0,
-            kd: 1.0,
+            gains: PidGains::default(),
             feedforward: false,
             ramp_time: 2.0,
-            command_rate: 3.0,
+            limits: CommandLimits::default(),
+            faults: FaultLimits::default(),
         }
     }
 }
@@ -313,8 +301,7 @@ impl Default for Control {
 impl Default for Motor {
     fn default() -> Self {
         Self {
-            k_dc: 1.0,
-            t_dc: 0.2,
+            model: MotorModel::default(),
             rate_limit: None,
             angle_limits: true,
             substeps: 1,
@@ -396,160 +383,7 @@ impl Scenario {
             sensors: Sensors::default(),
             faults: Vec::new(),
             output: Output::default(),
+            base_dir: PathBuf::new(),
         }
-    }
-
-    /// Parses a TOML scenario (`name` for messages) and validates it.
-    pub fn from_toml(name: &str, text: &str) -> Result<Self, ScenarioError> {
-        let s: Scenario = toml::from_str(text).map_err(|e| {
-            // The key: the field the message quotes, under the table header above it.
-            let table = e.span().map_or("", |span| {
-                text[..span.start.min(text.len())]
-                    .lines()
-                    .rev()
-                    .map(str::trim)
-                    .find(|l| l.starts_with('['))
-                    .map_or("", |l| l.trim_matches(|c| c == '[' || c == ']').trim())
-            });
-            let key = e.message().split('`').nth(1).map_or_else(
-                || name.to_string(),
-                |field| {
-                    if table.is_empty() {
-                        field.to_string()
-                    } else {
-                        format!("{table}.{field}")
-                    }
-                },
-            );
-            ScenarioError {
-                key,
-                message: format!("{name}: {}", e.to_string().trim_end()),
-            }
-        })?;
-        s.validate()?;
-        Ok(s)
-    }
-
-    /// The scenario as TOML (every key, so that a run can be reproduced from it).
-    pub fn to_toml(&self) -> String {
-        toml::to_string(self).unwrap_or_else(|e| format!("# not serialisable: {e}\n"))
-    }
-
-    /// Checks every value; the error names the first bad key and its bound.
-    pub fn validate(&self) -> Result<(), ScenarioError> {
-        let range = |key: &str, v: f64, lo: f64, hi: f64| {
-            if v.is_finite() && v >= lo && v <= hi {
-                Ok(())
-            } else {
-                Err(ScenarioError {
-                    key: key.into(),
-                    message: format!("{v} is outside [{lo}, {hi}]"),
-                })
-            }
-        };
-        let count =
-            |key: &str, v: usize, lo: usize, hi: usize| range(key, v as f64, lo as f64, hi as f64);
-        range("duration", self.duration, 0.0, 1e6)?;
-        range("settle", self.settle, 0.0, self.duration)?;
-        let sea = &self.sea;
-        range("sea.hs", sea.hs, 0.0, 20.0)?;
-        range("sea.tp", sea.tp, 2.0, 30.0)?;
-        if let Some(g) = sea.gamma {
-            range("sea.gamma", g, 1.0, 10.0)?;
-        }
-        range("sea.heading_deg", sea.heading_deg, -360.0, 360.0)?;
-        if let Some(s) = sea.spreading_s {
-            range("sea.spreading_s", s, 1.0, 100.0)?;
-        }
-        count("sea.frequencies", sea.frequencies, 1, 10_000)?;
-        count("sea.directions", sea.directions, 1, 360)?;
-        let v = &self.vessel;
-        range("vessel.wamit_ulen", v.wamit_ulen, 1e-3, 1e3)?;
-        range("vessel.heading_deg", v.heading_deg, -360.0, 360.0)?;
-        range("vessel.speed", v.speed, -15.0, 15.0)?;
-        range("vessel.motion_rate_hz", v.motion_rate_hz, 1.0, 1e4)?;
-        if v.rao_file.is_some() && v.motion_file.is_some() {
-            return Err(ScenarioError {
-                key: "vessel.motion_file".into(),
-                message: "give either rao_file or motion_file, not both".into(),
-            });
-        }
-        for (j, b) in self.crane.beta_deg.iter().enumerate() {
-            range(&format!("crane.beta_deg[{j}]"), *b, -360.0, 360.0)?;
-        }
-        let mut last = f64::NEG_INFINITY;
-        for (i, p) in self.crane.path.iter().enumerate() {
-            range(&format!("crane.path[{i}].t"), p.t, 0.0, 1e6)?;
-            if p.t <= last {
-                return Err(ScenarioError {
-                    key: format!("crane.path[{i}].t"),
-                    message: format!("{} must be later than the previous point's {last}", p.t),
-                });
-            }
-            last = p.t;
-            for (j, b) in p.beta_deg.iter().enumerate() {
-                range(&format!("crane.path[{i}].beta_deg[{j}]"), *b, -360.0, 360.0)?;
-            }
-        }
-        let c = &self.control;
-        range("control.rate_hz", c.rate_hz, 10.0, 1e5)?;
-        range("control.kp", c.kp, 0.0, 1e4)?;
-        range("control.ki", c.ki, 0.0, 1e5)?;
-        range("control.kd", c.kd, 0.0, 1e3)?;
-        range("control.ramp_time", c.ramp_time, 0.0, 600.0)?;
-        range("control.command_rate", c.command_rate, 1e-3, 1e3)?;
-        let m = &self.motor;
-        range("motor.k_dc", m.k_dc, 1e-3, 1e3)?;
-        range("motor.t_dc", m.t_dc, 1e-4, 100.0)?;
-        if let Some(r) = m.rate_limit {
-            range("motor.rate_limit", r, 1e-3, 1e3)?;
-        }
-        count("motor.substeps", m.substeps as usize, 1, 1000)?;
-        let s = &self.sensors;
-        if let Some(r) = s.mru_rate_hz {
-            range("sensors.mru_rate_hz", r, 0.1, c.rate_hz)?;
-        }
-        range("sensors.delay", s.delay, 0.0, 10.0)?;
-        let n = &s.noise;
-        range("sensors.noise.horizontal_m", n.horizontal_m, 0.0, 10.0)?;
-        range("sensors.noise.heave_m", n.heave_m, 0.0, 10.0)?;
-        range("sensors.noise.roll_pitch_deg", n.roll_pitch_deg, 0.0, 10.0)?;
-        range("sensors.noise.yaw_deg", n.yaw_deg, 0.0, 10.0)?;
-        range("sensors.noise.velocity_m_s", n.velocity_m_s, 0.0, 10.0)?;
-        range("sensors.noise.rate_deg_s", n.rate_deg_s, 0.0, 100.0)?;
-        for (i, f) in self.faults.iter().enumerate() {
-            range(&format!("faults[{i}].start"), f.start, 0.0, 1e6)?;
-            range(&format!("faults[{i}].duration"), f.duration, 0.0, 1e6)?;
-            match (f.kind, f.channel, f.bias) {
-                (FaultKind::Bias, Some(_), Some(b)) => {
-                    range(&format!("faults[{i}].bias"), b, -1e3, 1e3)?;
-                }
-                (FaultKind::Bias, None, _) => {
-                    return Err(ScenarioError {
-                        key: format!("faults[{i}].channel"),
-                        message: "a bias fault needs a channel (x, y, z, roll, pitch, yaw)".into(),
-                    });
-                }
-                (FaultKind::Bias, _, None) => {
-                    return Err(ScenarioError {
-                        key: format!("faults[{i}].bias"),
-                        message: "a bias fault needs a bias value".into(),
-                    });
-                }
-                (_, Some(_), _) | (_, _, Some(_)) => {
-                    return Err(ScenarioError {
-                        key: format!("faults[{i}].channel"),
-                        message: "channel and bias belong to bias faults only".into(),
-                    });
-                }
-                _ => {}
-            }
-        }
-        range("output.series_hz", self.output.series_hz, 0.0, c.rate_hz)?;
-        if let Some([a, b]) = self.output.plot_window {
-            range("output.plot_window[0]", a, 0.0, self.duration)?;
-            range("output.plot_window[1]", b, a, self.duration)?;
-        }
-        Ok(())
     }
 }

@@ -2,10 +2,11 @@
 //! run in parallel on the machine's cores (rayon), and the search for the H_s at which the
 //! workspace saturates.
 
-use super::run::{Metrics, SimError, simulate};
+use crate::error::SimError;
+use crate::record::Metrics;
+use crate::run::simulate;
 use super::scenario::Scenario;
 use rayon::prelude::*;
-use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// The values to vary; an empty list keeps the scenario's value.
@@ -66,14 +67,13 @@ pub fn thread_pool(
 /// after each run. Results keep the input order.
 pub fn run_all(
     scenarios: &[Scenario],
-    base_dir: &Path,
     done: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Vec<Metrics>, SimError> {
     let finished = AtomicUsize::new(0);
     scenarios
         .par_iter()
         .map(|s| {
-            let r = simulate(s, base_dir, &mut |_| {}).map(|r| r.metrics);
+            let r = simulate(s, &mut |_| {}).map(|r| r.metrics);
             done(
                 finished.fetch_add(1, Ordering::Relaxed) + 1,
                 scenarios.len(),
@@ -97,7 +97,6 @@ pub struct Onset {
 /// below it that does not, to `tolerance` m.
 pub fn saturation_onset(
     base: &Scenario,
-    base_dir: &Path,
     hs: &[f64],
     tolerance: f64,
     done: &(dyn Fn(usize, usize) + Sync),
@@ -106,7 +105,7 @@ pub fn saturation_onset(
         hs: hs.to_vec(),
         ..SweepSpec::default()
     };
-    let mut runs = run_all(&spec.scenarios(base), base_dir, done)?;
+    let mut runs = run_all(&spec.scenarios(base), done)?;
     let Some(first) = runs.iter().position(|m| m.saturated_time > 0.0) else {
         return Ok(Onset {
             bracket: None,
@@ -122,7 +121,7 @@ pub fn saturation_onset(
             hs: probes.to_vec(),
             ..SweepSpec::default()
         };
-        let r = run_all(&spec.scenarios(base), base_dir, done)?;
+        let r = run_all(&spec.scenarios(base), done)?;
         match (r[0].saturated_time > 0.0, r[1].saturated_time > 0.0) {
             (true, _) => hi = probes[0],
             (false, true) => {

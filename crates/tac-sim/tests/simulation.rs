@@ -20,7 +20,7 @@ fn short(hs: f64, duration: f64) -> Scenario {
 }
 
 fn run(s: &Scenario) -> SimResult {
-    simulate(s, Path::new(""), &mut |_| {}).unwrap()
+    simulate(s, &mut |_| {}).unwrap()
 }
 
 /// The scenario's vessel motion (long-crested JONSWAP, built-in vessel, heading 0, zero
@@ -121,7 +121,7 @@ fn feedforward_and_delay_change_the_error_as_expected() {
     let pid = run(&base).metrics.e_c.norm.rms;
     let mut ff = base.clone();
     ff.control.feedforward = true;
-    ff.control.kd = 0.0;
+    ff.control.gains.kd = 0.0;
     let with_ff = run(&ff).metrics.e_c.norm.rms;
     assert!(with_ff < 0.05 * pid, "{with_ff} vs {pid}");
     let mut late = ff.clone();
@@ -220,7 +220,7 @@ fn scenario_files_are_validated() {
 fn missing_files_are_reported() {
     let mut s = short(1.0, 10.0);
     s.vessel.rao_file = Some("no/such/table.re1".into());
-    let e = simulate(&s, Path::new(""), &mut |_| {})
+    let e = simulate(&s, &mut |_| {})
         .unwrap_err()
         .to_string();
     assert!(e.contains("no/such/table.re1"), "{e}");
@@ -324,15 +324,16 @@ fn sweep_is_deterministic() {
     };
     let scenarios = spec.scenarios(&base);
     assert_eq!(scenarios.len(), 6);
-    let par = run_all(&scenarios, Path::new(""), &|_, _| {}).unwrap();
+    let par = run_all(&scenarios, &|_, _| {}).unwrap();
     for (s, m) in scenarios.iter().zip(&par) {
         assert_eq!(&run(s).metrics, m);
     }
     assert!(par[0].e_s.norm.rms < par[1].e_s.norm.rms);
 }
 
-/// The example scenarios in scenarios/ parse; the faults example runs clean of non-finite and
-/// unreachable commands and flags its dropout and NaN burst.
+/// The example scenarios in scenarios/ parse and resolve from a fresh clone (their files are in
+/// the repository, found relative to the scenario file); the faults example runs clean of
+/// non-finite and unreachable commands and flags its dropout and NaN burst.
 #[test]
 fn example_scenarios() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
@@ -340,13 +341,12 @@ fn example_scenarios() {
     for entry in std::fs::read_dir(&dir).unwrap() {
         let path = entry.unwrap().path();
         if path.extension().is_some_and(|e| e == "toml") {
-            let text = std::fs::read_to_string(&path).unwrap();
-            let s = Scenario::from_toml(&path.display().to_string(), &text)
-                .unwrap_or_else(|e| panic!("{e}"));
+            let s = Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}"));
+            s.resolve().unwrap_or_else(|e| panic!("{}: {e}", path.display()));
             if s.name == "faults" {
                 let mut s = s;
                 s.control.rate_hz = 500.0;
-                let m = simulate(&s, &dir, &mut |_| {}).unwrap().metrics;
+                let m = simulate(&s, &mut |_| {}).unwrap().metrics;
                 assert_eq!((m.non_finite_commands, m.unreachable_commands), (0, 0));
                 assert!(m.fault_time > 3.0, "{}", m.fault_time);
             }
@@ -415,8 +415,9 @@ fn recorded_motion_replays() {
     std::fs::write(dir.join("motion.csv"), csv).unwrap();
     let mut rec = s.clone();
     rec.vessel.motion_file = Some("motion.csv".into());
+    rec.base_dir = dir.clone();
     let a = run(&s).metrics;
-    let b = simulate(&rec, &dir, &mut |_| {}).unwrap().metrics;
+    let b = simulate(&rec, &mut |_| {}).unwrap().metrics;
     assert!(
         (a.e_s.norm.rms - b.e_s.norm.rms).abs() < 1e-3 * a.e_s.norm.rms,
         "{} vs {}",
@@ -426,6 +427,6 @@ fn recorded_motion_replays() {
     // Too short a record is refused, naming the span.
     let mut long = rec.clone();
     long.duration = 100.0;
-    let e = simulate(&long, &dir, &mut |_| {}).unwrap_err().to_string();
+    let e = simulate(&long, &mut |_| {}).unwrap_err().to_string();
     assert!(e.contains("motion_file covers"), "{e}");
 }

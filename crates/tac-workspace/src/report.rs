@@ -7,11 +7,15 @@ use nalgebra::Vector3;
 use tac_kinematics::{KinematicsError, TacGeometry};
 
 /// Why a report could not be made.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ReportError {
     /// No point of the x_t axis is reachable.
+    #[error("no point of the x_t axis is reachable")]
     AxisUnreachable,
     /// The reachable part of the axis is not one interval (reported as found, m).
+    #[error(
+        "the reachable part of the x_t axis is not one interval (reachable from {first} m, gap at {gap} m)"
+    )]
     AxisReachSplit {
         /// First reachable x found, m.
         first: f64,
@@ -19,28 +23,8 @@ pub enum ReportError {
         gap: f64,
     },
     /// A kinematic computation failed at the reported point.
-    Kinematics(KinematicsError),
-}
-
-impl fmt::Display for ReportError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            ReportError::AxisUnreachable => write!(f, "no point of the x_t axis is reachable"),
-            ReportError::AxisReachSplit { first, gap } => write!(
-                f,
-                "the reachable part of the x_t axis is not one interval (reachable from {first} m, gap at {gap} m)"
-            ),
-            ReportError::Kinematics(e) => write!(f, "{e}"),
-        }
-    }
-}
-
-impl core::error::Error for ReportError {}
-
-impl From<KinematicsError> for ReportError {
-    fn from(e: KinematicsError) -> Self {
-        ReportError::Kinematics(e)
-    }
+    #[error(transparent)]
+    Kinematics(#[from] KinematicsError),
 }
 
 /// The reachable interval [x_lo, x_hi] of the x_t axis, m, found by scanning x over the paper's

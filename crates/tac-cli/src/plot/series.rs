@@ -1,7 +1,17 @@
 //! Time-series figures of a simulation, as in the paper's Figs. 8-12, and the sweep figure.
 
 use super::{PlotError, draw_err, ensure_font};
-use tac_sim::{Metrics, Series};
+use tac_sim::{Metrics, Series, quantity};
+
+/// The paper's symbol of a series quantity (from the one series description, `tac_sim::SERIES`).
+fn sym(name: &'static str) -> &'static str {
+    quantity(name).map_or(name, |q| q.symbol)
+}
+
+/// `symbol: description` of a series quantity.
+fn legend(name: &'static str) -> String {
+    quantity(name).map_or_else(|| name.to_string(), |q| format!("{}: {}", q.symbol, q.description))
+}
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -215,13 +225,13 @@ pub fn series_figures(
             log_y: false,
             lines: vec![
                 line(
-                    &format!("p_c^t {}", axes[k]),
+                    &format!("{} {}", sym("p_c_t"), axes[k]),
                     BLUE,
                     false,
                     pick(s, &idx, |i| s.p_c_t[i][k]),
                 ),
                 line(
-                    &format!("p_ref^t {}", axes[k]),
+                    &format!("{} {}", sym("p_ref_t"), axes[k]),
                     ORANGE,
                     true,
                     pick(s, &idx, |i| s.p_ref_t[i][k]),
@@ -242,19 +252,19 @@ pub fn series_figures(
             log_y: false,
             lines: vec![
                 line(
-                    &format!("p_s^n {} (uncompensated)", axes[k]),
+                    &format!("{} {} (uncompensated)", sym("p_s_n"), axes[k]),
                     ORANGE,
                     false,
                     pick(s, &idx, |i| s.p_s_n[i][k]),
                 ),
                 line(
-                    &format!("p_c^n {} (compensated)", axes[k]),
+                    &format!("{} {} (compensated)", sym("p_c_n"), axes[k]),
                     BLUE,
                     false,
                     pick(s, &idx, |i| s.p_c_n[i][k]),
                 ),
                 line(
-                    &format!("p_d^n {}", axes[k]),
+                    &format!("{} {}", sym("p_d_n"), axes[k]),
                     GREY,
                     true,
                     pick(s, &idx, |i| s.p_d_n[i][k]),
@@ -275,13 +285,13 @@ pub fn series_figures(
             log_y: false,
             lines: vec![
                 line(
-                    "e_s = |p_d^n - p_s^n| (uncompensated)",
+                    &legend("e_s"),
                     ORANGE,
                     false,
                     pick(s, &idx, |i| s.e_s[i]),
                 ),
                 line(
-                    "e_c = |p_d^n - p_c^n| (compensated)",
+                    &legend("e_c"),
                     BLUE,
                     false,
                     pick(s, &idx, |i| s.e_c[i]),

@@ -1,0 +1,291 @@
+//! What a run keeps of its ticks: the metrics of eq. (61) and the rest (from `settle` on),
+//! accumulated every tick, and the time series at their output rate. Both are fed the same
+//! [`Tick`]s, separately, so a caller stepping the loop itself can keep either.
+
+use crate::simulation::Tick;
+use crate::stats::{Accumulator, Stat};
+use serde::Serialize;
+use tac_control::Mode;
+
+/// Error statistics per axis of {n} and of the norm (eq. 61), m.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ErrorStats {
+    /// North component.
+    pub x: Stat,
+    /// East component.
+    pub y: Stat,
+    /// Down component.
+    pub z: Stat,
+    /// Norm: e_c or e_s of eq. (61).
+    pub norm: Stat,
+}
+
+/// What one run measured (from `settle` on).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Metrics {
+    /// Scenario name.
+    pub name: String,
+    /// H_s, m; T_p, s; relative wave heading, degrees; seed.
+    pub hs: f64,
+    /// Peak period, s.
+    pub tp: f64,
+    /// Wave direction relative to the vessel, degrees (180 head sea).
+    pub relative_heading_deg: f64,
+    /// Seed.
+    pub seed: u64,
+    /// Simulated time evaluated, s.
+    pub evaluated: f64,
+    /// Control ticks evaluated.
+    pub ticks: u64,
+    /// Compensated error p_d^n - p_c^n.
+    pub e_c: ErrorStats,
+    /// Uncompensated error p_d^n - p_s^n.
+    pub e_s: ErrorStats,
+    /// 100 (1 - rms e_c / rms e_s), percent.
+    pub reduction_percent: f64,
+    /// Smallest distance of the unsaturated reference inside the hull, m (negative: it
+    /// was outside by that much).
+    pub min_margin: f64,
+    /// Time the reference was moved back into the workspace, s.
+    pub saturated_time: f64,
+    /// The same as a fraction of `evaluated`.
+    pub saturated_fraction: f64,
+    /// Time some motor command was clipped by the command limits, s.
+    pub clipped_time: f64,
+    /// Time the controller flagged a sensor fault, s.
+    pub fault_time: f64,
+    /// Time outside compensation (engaging, fault hold, recovering), s.
+    pub not_compensating_time: f64,
+    /// Ticks whose command or reference was not finite (must be 0).
+    pub non_finite_commands: u64,
+    /// Ticks whose reference lay outside the hull or whose command left the joint range (must
+    /// be 0).
+    pub unreachable_commands: u64,
+    /// Vessel motion (true, at the origin of {b}): heave RMS m, roll and pitch RMS degrees.
+    pub heave_rms: f64,
+    /// Roll RMS, degrees.
+    pub roll_rms_deg: f64,
+    /// Pitch RMS, degrees.
+    pub pitch_rms_deg: f64,
+}
+
+/// The labels of a run's metrics: the scenario's name, sea, heading and seed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunLabel {
+    /// Scenario name.
+    pub name: String,
+    /// H_s, m.
+    pub hs: f64,
+    /// T_p, s.
+    pub tp: f64,
+    /// Wave direction relative to the vessel, degrees.
+    pub relative_heading_deg: f64,
+    /// Seed.
+    pub seed: u64,
+}
+
+/// Accumulates the metrics tick by tick (constant memory).
+#[derive(Debug, Clone)]
+pub struct MetricsRecorder {
+    label: RunLabel,
+    dt: f64,
+    settle_tick: u64,
+    e_c: [Accumulator; 4],
+    e_s: [Accumulator; 4],
+    heave: f64,
+    roll: f64,
+    pitch: f64,
+    saturated: u64,
+    clipped: u64,
+    faulted: u64,
+    not_compensating: u64,
+    non_finite: u64,
+    unreachable: u64,
+    min_margin: f64,
+}
+
+impl MetricsRecorder {
+    /// Metrics of ticks `settle_tick` on, at the control period `dt` (s).
+    pub fn new(label: RunLabel, dt: f64, settle_tick: u64) -> Self {
+        Self {
+            label,
+            dt,
+            settle_tick,
+            e_c: Default::default(),
+            e_s: Default::default(),
+            heave: 0.0,
+            roll: 0.0,
+            pitch: 0.0,
+            saturated: 0,
+            clipped: 0,
+            faulted: 0,
+            not_compensating: 0,
+            non_finite: 0,
+            unreachable: 0,
+            min_margin: f64::INFINITY,
+        }
+    }
+
+    /// Takes one tick into account (ticks before `settle_tick` are ignored).
+    pub fn record(&mut self, k: &Tick) {
+        if k.k < self.settle_tick {
+            return;
+        }
+        let st = &k.status;
+        for i in 0..3 {
+            self.e_c[i].add(k.e_c_n[i]);
+            self.e_s[i].add(k.e_s_n[i]);
+        }
+        self.e_c[3].add(k.e_c);
+        self.e_s[3].add(k.e_s);
+        self.heave += k.eta[2] * k.eta[2];
+        self.roll += k.eta[3] * k.eta[3];
+        self.pitch += k.eta[4] * k.eta[4];
+        self.saturated += u64::from(k.saturated());
+        self.clipped += u64::from(st.command_clipped.iter().any(|&c| c != 0.0));
+        self.faulted += u64::from(st.faults.blocks_compensation());
+        self.not_compensating += u64::from(st.mode != Mode::Compensating);
+        self.non_finite += u64::from(!k.finite);
+        self.unreachable += u64::from(!k.reachable);
+        if st.workspace_distance.is_finite() {
+            self.min_margin = self.min_margin.min(-st.workspace_distance);
+        }
+    }
+
+    /// The metrics of the ticks recorded.
+    pub fn finish(&self) -> Metrics {
+        let n = self.e_c[3].count();
+        let time = |c: u64| c as f64 * self.dt;
+        let rms = |s: f64| if n > 0 { (s / n as f64).sqrt() } else { 0.0 };
+        let stats = |a: &[Accumulator; 4]| ErrorStats {
+            x: a[0].stat(),
+            y: a[1].stat(),
+            z: a[2].stat(),
+            norm: a[3].stat(),
+        };
+        let (e_c, e_s) = (stats(&self.e_c), stats(&self.e_s));
+        let l = &self.label;
+        Metrics {
+            name: l.name.clone(),
+            hs: l.hs,
+            tp: l.tp,
+            relative_heading_deg: l.relative_heading_deg,
+            seed: l.seed,
+            evaluated: time(n),
+            ticks: n,
+            reduction_percent: if e_s.norm.rms > 0.0 {
+                100.0 * (1.0 - e_c.norm.rms / e_s.norm.rms)
+            } else {
+                0.0
+            },
+            e_c,
+            e_s,
+            min_margin: if self.min_margin.is_finite() {
+                self.min_margin
+            } else {
+                0.0
+            },
+            saturated_time: time(self.saturated),
+            saturated_fraction: if n > 0 {
+                self.saturated as f64 / n as f64
+            } else {
+                0.0
+            },
+            clipped_time: time(self.clipped),
+            fault_time: time(self.faulted),
+            not_compensating_time: time(self.not_compensating),
+            non_finite_commands: self.non_finite,
+            unreachable_commands: self.unreachable,
+            heave_rms: rms(self.heave),
+            roll_rms_deg: rms(self.roll).to_degrees(),
+            pitch_rms_deg: rms(self.pitch).to_degrees(),
+        }
+    }
+}
+
+/// The recorded time series (SI; one row per output sample). [`crate::SERIES`] describes each
+/// field: name, unit, frame.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Series {
+    /// Time, s.
+    pub t: Vec<f64>,
+    /// True vessel eta, m and rad.
+    pub eta: Vec<[f64; 6]>,
+    /// TCP reference p_ref^t, m.
+    pub p_ref_t: Vec<[f64; 3]>,
+    /// TCP p_c^t (FPK of the joint angles), m.
+    pub p_c_t: Vec<[f64; 3]>,
+    /// TCP p_c^n, m.
+    pub p_c_n: Vec<[f64; 3]>,
+    /// Uncompensated TCP p_s^n, m.
+    pub p_s_n: Vec<[f64; 3]>,
+    /// Target p_d^n, m.
+    pub p_d_n: Vec<[f64; 3]>,
+    /// e_c of eq. (61), m.
+    pub e_c: Vec<f64>,
+    /// e_s of eq. (61), m.
+    pub e_s: Vec<f64>,
+    /// Joint angles alpha, rad.
+    pub alpha: Vec<[f64; 3]>,
+    /// Motor commands u_alpha, rad.
+    pub u: Vec<[f64; 3]>,
+    /// Controller mode.
+    pub mode: Vec<Mode>,
+    /// Fault bits.
+    pub faults: Vec<u16>,
+    /// Whether the reference was saturated.
+    pub saturated: Vec<bool>,
+}
+
+/// Keeps every `every`-th tick (none if `every` is `None`).
+#[derive(Debug, Clone, Default)]
+pub struct SeriesRecorder {
+    every: Option<u64>,
+    series: Series,
+}
+
+impl SeriesRecorder {
+    /// A recorder keeping ticks 0, every, 2 every, ...
+    pub fn new(every: Option<u64>) -> Self {
+        Self {
+            every: every.map(|e| e.max(1)),
+            series: Series::default(),
+        }
+    }
+
+    /// Keeps the tick if it falls on the output rate.
+    pub fn record(&mut self, k: &Tick) {
+        if !self.every.is_some_and(|e| k.k.is_multiple_of(e)) {
+            return;
+        }
+        let s = &mut self.series;
+        s.t.push(k.t);
+        s.eta.push(k.eta);
+        s.p_ref_t.push(k.p_ref_t);
+        s.p_c_t.push(k.p_c_t);
+        s.p_c_n.push(k.p_c_n);
+        s.p_s_n.push(k.p_s_n);
+        s.p_d_n.push(k.p_d_n);
+        s.e_c.push(k.e_c);
+        s.e_s.push(k.e_s);
+        s.alpha.push(k.alpha);
+        s.u.push(k.u);
+        s.mode.push(k.status.mode);
+        s.faults.push(k.status.faults.bits());
+        s.saturated.push(k.saturated());
+    }
+
+    /// The series recorded.
+    pub fn finish(self) -> Series {
+        self.series
+    }
+}
+
+/// A run's metrics and time series.
+#[derive(Debug, Clone)]
+pub struct SimResult {
+    /// The metrics.
+    pub metrics: Metrics,
+    /// The time series at `output.series_hz`.
+    pub series: Series,
+}

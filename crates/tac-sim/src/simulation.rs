@@ -1,0 +1,277 @@
+//! The closed loop (paper sections 9-10, Fig. 6), one tick at a time: vessel motion -> MRU ->
+//! controller at its fixed rate -> motors (eq. 58) -> TAC (FPK) -> TCP in {n}, with the errors
+//! of eq. (61).
+//!
+//! Timing per control tick k (t_k = k dt): the vessel pose and the joint angles at t_k give the
+//! TCP p_c^n(t_k) and the uncompensated p_s^n(t_k) (joints held at the home angles); the MRU
+//! reading and encoders at t_k go to the controller, whose command is held by the motors over
+//! [t_k, t_k+1). The target p_d^n is the home TCP [x_d, 0, 0]^t with the vessel in calm water
+//! at its mean position: fixed for a parked crane (`Command::Track`), moving with the crane's
+//! pose along a path (`Command::Follow`, with its velocity from the crane Jacobian).
+
+use crate::error::SimError;
+use crate::plant::Motors;
+use crate::record::{MetricsRecorder, RunLabel, SeriesRecorder};
+use crate::scenario::Scenario;
+use crate::sensors::Mru;
+use crate::setup::{crane_at, motion_source};
+use crate::source::MotionSource;
+use nalgebra::{Matrix3, Vector3};
+use tac_control::{Command, Inputs, Prepared, State, Status};
+use tac_kinematics::crane::ElbowCrane;
+use tac_kinematics::frames::r_b_n;
+use tac_kinematics::workspace::{ConvexHull, table4};
+use tac_kinematics::{TacGeometry, Transform};
+
+/// Everything one tick produced, SI, frames in the names.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tick {
+    /// Tick number k.
+    pub k: u64,
+    /// Time t_k = k dt, s.
+    pub t: f64,
+    /// True vessel eta, m and rad.
+    pub eta: [f64; 6],
+    /// TCP reference p_ref^t after saturation, m.
+    pub p_ref_t: [f64; 3],
+    /// TCP p_c^t (FPK of the joint angles), m.
+    pub p_c_t: [f64; 3],
+    /// TCP p_c^n, m.
+    pub p_c_n: [f64; 3],
+    /// Uncompensated TCP p_s^n (joints at home), m.
+    pub p_s_n: [f64; 3],
+    /// Target p_d^n, m.
+    pub p_d_n: [f64; 3],
+    /// p_d^n - p_c^n, m.
+    pub e_c_n: [f64; 3],
+    /// p_d^n - p_s^n, m.
+    pub e_s_n: [f64; 3],
+    /// e_c = |p_d^n - p_c^n| (eq. 61), m.
+    pub e_c: f64,
+    /// e_s = |p_d^n - p_s^n| (eq. 61), m.
+    pub e_s: f64,
+    /// Joint angles alpha, rad.
+    pub alpha: [f64; 3],
+    /// Motor commands u_alpha, rad.
+    pub u: [f64; 3],
+    /// The controller's status.
+    pub status: Status<f64>,
+    /// Whether the command and the reference were finite.
+    pub finite: bool,
+    /// Whether the reference lay in the hull and the command in the joint range.
+    pub reachable: bool,
+}
+
+impl Tick {
+    /// Whether the reference was moved back into the workspace.
+    pub fn saturated(&self) -> bool {
+        self.status.saturated_by > 0.0
+    }
+}
+
+/// A resolved scenario, ready to run or to step: the motion source, the controller, the plant
+/// and the sensors built once from a validated [`Scenario`].
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    scenario: Scenario,
+    source: MotionSource,
+    controller: Prepared<'static, f64>,
+    state: State<f64>,
+    motors: Motors,
+    mru: Mru,
+    geometry: TacGeometry<f64>,
+    crane: ElbowCrane<f64>,
+    hull: ConvexHull<'static, f64>,
+    home_t: Vector3<f64>,
+    r_calm: Matrix3<f64>,
+    t_t_b: Transform<f64>,
+    p_d_n: Vector3<f64>,
+    v_d_n: Vector3<f64>,
+    dt: f64,
+    k: u64,
+    ticks: u64,
+}
+
+impl Scenario {
+    /// Validates the scenario once, reads its files (relative to `base_dir`) and builds the
+    /// simulation.
+    pub fn resolve(&self) -> Result<Simulation, SimError> {
+        self.validate()?;
+        let source = motion_source(self)?;
+        let controller = self.controller()?;
+        let dt = controller.config().dt;
+        let geometry = controller.config().geometry;
+        let crane = controller.config().crane;
+        let home_t = controller.config().home(table4::X_D)?;
+        let alpha_home: [f64; 3] = geometry
+            .ipk(&home_t)
+            .map_err(SimError::kinematics("home point"))?
+            .into();
+        let state = controller.state_at(alpha_home)?;
+        let m = &self.motor;
+        let motors = Motors::new(
+            alpha_home,
+            m.model.k_dc,
+            m.model.t_dc,
+            dt,
+            m.substeps,
+            m.rate_limit,
+            m.angle_limits
+                .then_some((geometry.alpha_min(), geometry.alpha_max())),
+        );
+        let mru = Mru::new(
+            self.mru_every(),
+            (self.sensors.delay / dt).round() as usize,
+            &self.sensors.noise,
+            self.seed,
+            &self.faults,
+        );
+        let t_t_b = crane
+            .forward(&crane_at(self, 0.0).0)
+            .map_err(SimError::crane("crane pose"))?;
+        let r_calm = r_b_n(0.0, 0.0, self.vessel.heading_deg.to_radians());
+        Ok(Simulation {
+            p_d_n: r_calm * t_t_b.apply(&home_t),
+            v_d_n: Vector3::zeros(),
+            scenario: self.clone(),
+            source,
+            controller,
+            state,
+            motors,
+            mru,
+            geometry,
+            crane,
+            hull: table4::hull(),
+            home_t,
+            r_calm,
+            t_t_b,
+            dt,
+            k: 0,
+            ticks: (self.duration / dt).round() as u64,
+        })
+    }
+}
+
+impl Simulation {
+    /// The scenario it runs.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// Control ticks in the run, and ticks done.
+    pub fn progress(&self) -> (u64, u64) {
+        (self.k, self.ticks)
+    }
+
+    /// A metrics recorder for this run (from `settle` on).
+    pub fn metrics_recorder(&self) -> MetricsRecorder {
+        let sc = &self.scenario;
+        let label = RunLabel {
+            name: sc.name.clone(),
+            hs: sc.sea.hs,
+            tp: sc.sea.tp,
+            relative_heading_deg: (sc.sea.heading_deg - sc.vessel.heading_deg).rem_euclid(360.0),
+            seed: sc.seed,
+        };
+        MetricsRecorder::new(label, self.dt, (sc.settle / self.dt).round() as u64)
+    }
+
+    /// A series recorder at the scenario's `output.series_hz` (none at 0).
+    pub fn series_recorder(&self) -> SeriesRecorder {
+        let sc = &self.scenario;
+        SeriesRecorder::new(
+            (sc.output.series_hz > 0.0)
+                .then(|| ((sc.control.rate_hz / sc.output.series_hz).round() as u64).max(1)),
+        )
+    }
+
+    /// The crane's pose and the target p_d^n, v_d^n at t.
+    fn crane_and_target(&mut self, t: f64) -> Result<(Vector3<f64>, Vector3<f64>), SimError> {
+        let (beta, beta_dot) = crane_at(&self.scenario, t);
+        if !self.scenario.crane.path.is_empty() {
+            let (tb, jac) = self
+                .crane
+                .forward_and_jacobian(&beta)
+                .map_err(SimError::crane(format!("crane path at t = {t} s")))?;
+            self.t_t_b = tb;
+            self.p_d_n = self.r_calm * self.t_t_b.apply(&self.home_t);
+            // d/dt (o_t^b + R_t^b p_home) = v_t^b + w_t^b x (R_t^b p_home), [v; w] = J beta_dot.
+            let tw = jac * beta_dot;
+            let (v, w) = (tw.fixed_rows::<3>(0), tw.fixed_rows::<3>(3));
+            self.v_d_n = self.r_calm * (v + w.cross(&(self.t_t_b.r * self.home_t)));
+        }
+        Ok((beta, beta_dot))
+    }
+
+    /// Advances one control tick; `None` once the scenario's duration is done.
+    pub fn step(&mut self) -> Result<Option<Tick>, SimError> {
+        if self.k >= self.ticks {
+            return Ok(None);
+        }
+        let (k, t) = (self.k, self.k as f64 * self.dt);
+        let truth = self.source.at(t).ok_or(SimError::MotionSpan {
+            record: (0.0, t),
+            duration: self.scenario.duration,
+        })?;
+        let (beta, beta_dot) = self.crane_and_target(t)?;
+        // True TCP and uncompensated TCP in {n}.
+        let r = r_b_n(truth.eta[3], truth.eta[4], truth.eta[5]);
+        let o_t_n = r * self.t_t_b.o + Vector3::new(truth.eta[0], truth.eta[1], truth.eta[2]);
+        let r_t_n = r * self.t_t_b.r;
+        let alpha = self.motors.alpha();
+        let p_c_t = self
+            .geometry
+            .fpk(&Vector3::from(alpha))
+            .unwrap_or(self.home_t);
+        let p_c_n = o_t_n + r_t_n * p_c_t;
+        let p_s_n = o_t_n + r_t_n * self.home_t;
+        let (e_c, e_s) = (self.p_d_n - p_c_n, self.p_d_n - p_s_n);
+
+        let reading = self.mru.read(k, t, truth);
+        let command = if self.scenario.crane.path.is_empty() {
+            Command::Track(self.p_d_n.into())
+        } else {
+            Command::Follow {
+                p_d_n: self.p_d_n.into(),
+                v_d_n: self.v_d_n.into(),
+            }
+        };
+        let out = self.controller.process(
+            &mut self.state,
+            &Inputs {
+                eta: reading.eta,
+                nu: reading.nu,
+                mru_sequence: reading.sequence,
+                beta: beta.into(),
+                beta_dot: beta_dot.into(),
+                alpha,
+                encoder_sequence: k as u32,
+                command,
+            },
+        );
+        let (a_lo, a_hi) = (self.geometry.alpha_min(), self.geometry.alpha_max());
+        let tick = Tick {
+            k,
+            t,
+            eta: truth.eta.into(),
+            p_ref_t: out.p_ref_t,
+            p_c_t: p_c_t.into(),
+            p_c_n: p_c_n.into(),
+            p_s_n: p_s_n.into(),
+            p_d_n: self.p_d_n.into(),
+            e_c_n: e_c.into(),
+            e_s_n: e_s.into(),
+            e_c: e_c.norm(),
+            e_s: e_s.norm(),
+            alpha,
+            u: out.u_alpha,
+            status: out.status,
+            finite: out.u_alpha.iter().chain(&out.p_ref_t).all(|x| x.is_finite()),
+            reachable: out.u_alpha.iter().all(|&u| (a_lo..=a_hi).contains(&u))
+                && self.hull.signed_distance(&Vector3::from(out.p_ref_t)) <= 1e-9,
+        };
+        self.motors.step(&out.u_alpha);
+        self.k += 1;
+        Ok(Some(tick))
+    }
+}

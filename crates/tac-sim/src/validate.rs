@@ -1,0 +1,276 @@
+//! Reading and checking a scenario. Each bound lives with what it bounds: the controller's in
+//! `ControllerConfig::validate`, the sea's in the spectrum, spreading and discretisation
+//! constructors of tac-sea, the plant motor's in `MotorModel::validate`; only what belongs to
+//! the scenario itself (duration, vessel, crane path, sensors, faults, output) is checked here.
+//! Every error names the dotted key (`sea.hs`, `control.gains.kp`, `faults[2].bias`).
+
+use crate::scenario::{FaultKind, Scenario, Sea, SpectrumKind};
+use std::path::Path;
+use tac_control::{ConfigError, ControllerConfig, Prepared};
+use tac_kinematics::workspace::table4;
+use tac_sea::{CosTwoS, Discretisation, SeaState, SeaStateError, Spectrum};
+
+/// Why a scenario was refused: the key (dotted path, e.g. `sea.hs`) and what is wrong.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("scenario key `{key}`: {message}")]
+pub struct ScenarioError {
+    /// The offending key, or the file for a syntax error.
+    pub key: String,
+    /// What is wrong, with the bound (and the file and line for a file's error).
+    pub message: String,
+}
+
+impl ScenarioError {
+    fn new(key: impl Into<String>, message: impl Into<String>) -> Self {
+        Self {
+            key: key.into(),
+            message: message.into(),
+        }
+    }
+}
+
+/// `prefix.field` for a controller or sea error.
+fn config_error(prefix: &str, e: ConfigError) -> ScenarioError {
+    let field = match e {
+        ConfigError::NonFinite { field } | ConfigError::OutOfRange { field, .. } => field,
+        _ => "",
+    };
+    ScenarioError::new(format!("{prefix}{field}"), e.to_string())
+}
+
+fn sea_error(prefix: &str, e: SeaStateError) -> ScenarioError {
+    let SeaStateError::OutOfRange { field, .. } = e;
+    ScenarioError::new(format!("{prefix}{field}"), e.to_string())
+}
+
+/// The line (1-based) and column of a byte offset.
+fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text[..offset.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let col = before.rfind('\n').map_or(before.len(), |i| before.len() - i - 1) + 1;
+    (line, col)
+}
+
+impl Sea {
+    /// The sea state: spectrum, direction and spreading, checked by their constructors.
+    pub fn sea_state(&self) -> Result<SeaState, ScenarioError> {
+        let spectrum = match self.spectrum {
+            SpectrumKind::Jonswap => Spectrum::jonswap(self.hs, self.tp, self.gamma),
+            SpectrumKind::PiersonMoskowitz => Spectrum::pierson_moskowitz(self.hs, self.tp),
+        }
+        .map_err(|e| sea_error("sea.", e))?;
+        let spreading = self
+            .spreading_s
+            .map(CosTwoS::new)
+            .transpose()
+            .map_err(|e| sea_error("sea.", e))?;
+        Ok(SeaState {
+            spectrum,
+            heading: self.heading_deg.to_radians(),
+            spreading,
+        })
+    }
+
+    /// The discretisation into wave components, checked.
+    pub fn discretisation(&self) -> Result<Discretisation, ScenarioError> {
+        let d = Discretisation {
+            frequencies: self.frequencies,
+            directions: self.directions,
+            ..Discretisation::default()
+        };
+        d.check(self.spreading_s.is_some())
+            .map_err(|e| sea_error("sea.", e))?;
+        Ok(d)
+    }
+}
+
+impl Scenario {
+    /// Parses a TOML scenario (`name`, the file, for messages) and validates it. A type error
+    /// names the key's full path and the line: ``scenario key `sea.hs`: my.toml:4:6: invalid
+    /// type: string "3", expected f64``.
+    pub fn from_toml(name: &str, text: &str) -> Result<Self, ScenarioError> {
+        let de = toml::Deserializer::parse(text).map_err(|e| {
+            let at = e
+                .span()
+                .map(|s| line_col(text, s.start))
+                .map_or(String::new(), |(l, c)| format!(":{l}:{c}"));
+            ScenarioError::new(name, format!("{name}{at}: {}", e.message()))
+        })?;
+        let s: Scenario = serde_path_to_error::deserialize(de).map_err(|e| {
+            let key = e.path().to_string();
+            let inner = e.into_inner();
+            let at = inner
+                .span()
+                .map(|s| line_col(text, s.start))
+                .map_or(String::new(), |(l, c)| format!(":{l}:{c}"));
+            let key = if key == "." { name.to_string() } else { key };
+            ScenarioError::new(key, format!("{name}{at}: {}", inner.message()))
+        })?;
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// Reads and validates a TOML file; relative file paths in it start from its folder.
+    pub fn from_file(path: &Path) -> Result<Self, crate::SimError> {
+        let text = std::fs::read_to_string(path).map_err(|error| crate::SimError::Io {
+            path: path.display().to_string(),
+            error,
+        })?;
+        let mut s = Self::from_toml(&path.display().to_string(), &text)?;
+        s.base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        Ok(s)
+    }
+
+    /// The scenario as TOML (every key, so that a run can be reproduced from it).
+    pub fn to_toml(&self) -> String {
+        toml::to_string(self).unwrap_or_else(|e| format!("# not serialisable: {e}\n"))
+    }
+
+    /// The MRU's sample interval in control ticks (1: a sample every tick).
+    pub fn mru_every(&self) -> u64 {
+        self.sensors
+            .mru_rate_hz
+            .map_or(1, |r| ((self.control.rate_hz / r).round() as u64).max(1))
+    }
+
+    /// The controller of the scenario: Table 4 TAC, crane and committed hull with the
+    /// scenario's rate, gains, limits, fault thresholds and feed-forward, validated.
+    pub fn controller(&self) -> Result<Prepared<'static, f64>, ScenarioError> {
+        let c = &self.control;
+        let mut cfg = ControllerConfig::table4(1.0 / c.rate_hz, table4::hull());
+        cfg.gains = c.gains;
+        cfg.feedforward = c.feedforward.then_some(self.motor.model);
+        cfg.ramp_time = c.ramp_time;
+        cfg.limits = c.limits;
+        cfg.faults = c.faults;
+        // The MRU's own sample interval is not staleness.
+        let every = u32::try_from(self.mru_every()).unwrap_or(u32::MAX);
+        cfg.faults.stale_ticks = cfg.faults.stale_ticks.max(every.saturating_mul(3));
+        cfg.prepare().map_err(|e| match e {
+            ConfigError::OutOfRange { field: "dt", .. } | ConfigError::NonFinite { field: "dt" } => {
+                ScenarioError::new("control.rate_hz", format!("gives the controller's {e}"))
+            }
+            e => match e {
+                ConfigError::OutOfRange { field, .. } | ConfigError::NonFinite { field }
+                    if field.starts_with("feedforward.") =>
+                {
+                    config_error("motor.model.", self.motor.model.validate().err().unwrap_or(e))
+                }
+                e => config_error("control.", e),
+            },
+        })
+    }
+
+    /// Checks every value; the error names the first bad key and its bound.
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        self.validate_own()?;
+        self.sea.sea_state()?;
+        self.sea.discretisation()?;
+        self.motor
+            .model
+            .validate()
+            .map_err(|e| config_error("motor.model.", e))?;
+        self.controller()?;
+        Ok(())
+    }
+
+    /// The checks of the scenario's own keys (those no constructor elsewhere checks).
+    fn validate_own(&self) -> Result<(), ScenarioError> {
+        let range = |key: &str, v: f64, lo: f64, hi: f64| {
+            if v.is_finite() && v >= lo && v <= hi {
+                Ok(())
+            } else {
+                Err(ScenarioError::new(key, format!("{v} is outside [{lo}, {hi}]")))
+            }
+        };
+        let count =
+            |key: &str, v: usize, lo: usize, hi: usize| range(key, v as f64, lo as f64, hi as f64);
+        range("duration", self.duration, 0.0, 1e6)?;
+        range("settle", self.settle, 0.0, self.duration)?;
+        let sea = &self.sea;
+        range("sea.heading_deg", sea.heading_deg, -360.0, 360.0)?;
+        let v = &self.vessel;
+        range("vessel.wamit_ulen", v.wamit_ulen, 1e-3, 1e3)?;
+        range("vessel.heading_deg", v.heading_deg, -360.0, 360.0)?;
+        range("vessel.speed", v.speed, -15.0, 15.0)?;
+        range("vessel.motion_rate_hz", v.motion_rate_hz, 1.0, 1e4)?;
+        if v.rao_file.is_some() && v.motion_file.is_some() {
+            return Err(ScenarioError {
+                key: "vessel.motion_file".into(),
+                message: "give either rao_file or motion_file, not both".into(),
+            });
+        }
+        for (j, b) in self.crane.beta_deg.iter().enumerate() {
+            range(&format!("crane.beta_deg[{j}]"), *b, -360.0, 360.0)?;
+        }
+        let mut last = f64::NEG_INFINITY;
+        for (i, p) in self.crane.path.iter().enumerate() {
+            range(&format!("crane.path[{i}].t"), p.t, 0.0, 1e6)?;
+            if p.t <= last {
+                return Err(ScenarioError {
+                    key: format!("crane.path[{i}].t"),
+                    message: format!("{} must be later than the previous point's {last}", p.t),
+                });
+            }
+            last = p.t;
+            for (j, b) in p.beta_deg.iter().enumerate() {
+                range(&format!("crane.path[{i}].beta_deg[{j}]"), *b, -360.0, 360.0)?;
+            }
+        }
+        let c = &self.control;
+        // Bounds of rate_hz itself are the controller's (its dt); it must be positive here
+        // because the sensors and the output are set against it.
+        range("control.rate_hz", c.rate_hz, f64::MIN_POSITIVE, f64::MAX)?;
+        let m = &self.motor;
+        if let Some(r) = m.rate_limit {
+            range("motor.rate_limit", r, 1e-3, 1e3)?;
+        }
+        count("motor.substeps", m.substeps as usize, 1, 1000)?;
+        let s = &self.sensors;
+        if let Some(r) = s.mru_rate_hz {
+            range("sensors.mru_rate_hz", r, 0.1, c.rate_hz)?;
+        }
+        range("sensors.delay", s.delay, 0.0, 10.0)?;
+        let n = &s.noise;
+        range("sensors.noise.horizontal_m", n.horizontal_m, 0.0, 10.0)?;
+        range("sensors.noise.heave_m", n.heave_m, 0.0, 10.0)?;
+        range("sensors.noise.roll_pitch_deg", n.roll_pitch_deg, 0.0, 10.0)?;
+        range("sensors.noise.yaw_deg", n.yaw_deg, 0.0, 10.0)?;
+        range("sensors.noise.velocity_m_s", n.velocity_m_s, 0.0, 10.0)?;
+        range("sensors.noise.rate_deg_s", n.rate_deg_s, 0.0, 100.0)?;
+        for (i, f) in self.faults.iter().enumerate() {
+            range(&format!("faults[{i}].start"), f.start, 0.0, 1e6)?;
+            range(&format!("faults[{i}].duration"), f.duration, 0.0, 1e6)?;
+            match (f.kind, f.channel, f.bias) {
+                (FaultKind::Bias, Some(_), Some(b)) => {
+                    range(&format!("faults[{i}].bias"), b, -1e3, 1e3)?;
+                }
+                (FaultKind::Bias, None, _) => {
+                    return Err(ScenarioError {
+                        key: format!("faults[{i}].channel"),
+                        message: "a bias fault needs a channel (x, y, z, roll, pitch, yaw)".into(),
+                    });
+                }
+                (FaultKind::Bias, _, None) => {
+                    return Err(ScenarioError {
+                        key: format!("faults[{i}].bias"),
+                        message: "a bias fault needs a bias value".into(),
+                    });
+                }
+                (_, Some(_), _) | (_, _, Some(_)) => {
+                    return Err(ScenarioError {
+                        key: format!("faults[{i}].channel"),
+                        message: "channel and bias belong to bias faults only".into(),
+                    });
+                }
+                _ => {}
+            }
+        }
+        range("output.series_hz", self.output.series_hz, 0.0, c.rate_hz)?;
+        if let Some([a, b]) = self.output.plot_window {
+            range("output.plot_window[0]", a, 0.0, self.duration)?;
+            range("output.plot_window[1]", b, a, self.duration)?;
+        }
+        Ok(())
+    }
+}
