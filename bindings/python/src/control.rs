@@ -7,34 +7,9 @@ use numpy::{IntoPyArray, PyArray1};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use tac_control::{
-    Command, Controller as Core, ControllerConfig, Faults, Inputs, Mode, MotorModel,
-};
+use tac_control::{Command, Controller as Core, ControllerConfig, Inputs, MotorModel};
 use tac_kinematics::crane::ElbowCrane;
 use tac_kinematics::workspace::table4;
-
-const FAULT_NAMES: [(u16, &str); 9] = [
-    (Faults::MRU_NON_FINITE, "mru_non_finite"),
-    (Faults::MRU_RANGE, "mru_range"),
-    (Faults::MRU_STALE, "mru_stale"),
-    (Faults::ENCODER_NON_FINITE, "encoder_non_finite"),
-    (Faults::ENCODER_STALE, "encoder_stale"),
-    (Faults::ALPHA_JUMP, "alpha_jump"),
-    (Faults::CRANE, "crane"),
-    (Faults::TARGET, "target"),
-    (Faults::KINEMATICS, "kinematics"),
-];
-
-pub(crate) fn mode_name(m: Mode) -> &'static str {
-    match m {
-        Mode::Idle => "idle",
-        Mode::Engaging => "engaging",
-        Mode::Compensating => "compensating",
-        Mode::Disengaging => "disengaging",
-        Mode::FaultHold => "fault_hold",
-        Mode::Recovering => "recovering",
-    }
-}
 
 /// The TAC controller: sensors -> reference (eqs. 49-55) -> workspace saturation -> IPK and
 /// J^-1 -> PID (eq. 57). Every output is finite and within its limits whatever the inputs;
@@ -66,10 +41,7 @@ impl Controller {
         cfg.gains.kp = kp;
         cfg.gains.ki = ki;
         cfg.gains.kd = kd;
-        cfg.feedforward = feedforward.then_some(MotorModel {
-            k_dc: 1.0,
-            t_dc: 0.2,
-        });
+        cfg.feedforward = feedforward.then_some(MotorModel::default());
         cfg.ramp_time = ramp_time;
         cfg.validate().map_err(err)?;
         let alpha = match alpha_now {
@@ -96,7 +68,7 @@ impl Controller {
     /// "recovering".
     #[getter]
     fn mode(&self) -> &'static str {
-        mode_name(self.core.mode())
+        self.core.mode().as_str()
     }
 
     /// One control tick. `eta` (6,) vessel position and Euler angles in {n} (m, rad); `nu`
@@ -176,11 +148,11 @@ impl Controller {
         d.set_item("alpha_dot_ref", arr(out.alpha_dot_ref))?;
         d.set_item("p_ref_t", arr(out.p_ref_t))?;
         let st = out.status;
-        d.set_item("mode", mode_name(st.mode))?;
-        let names: Vec<&str> = FAULT_NAMES
-            .iter()
-            .filter(|(bit, _)| st.faults.has(*bit))
-            .map(|(_, n)| *n)
+        d.set_item("mode", st.mode.as_str())?;
+        let names: Vec<String> = st
+            .faults
+            .iter_names()
+            .map(|(n, _)| n.to_ascii_lowercase())
             .collect();
         d.set_item("faults", names)?;
         d.set_item("workspace_distance", st.workspace_distance)?;
@@ -197,7 +169,7 @@ impl Controller {
             g.kp,
             g.ki,
             g.kd,
-            mode_name(self.core.mode())
+            self.core.mode().as_str()
         )
     }
 }

@@ -1,7 +1,6 @@
 //! Scenarios and the closed-loop simulation: `tac.Scenario`, `tac.simulate`, `tac.sweep`,
 //! `tac.saturation_onset`.
 
-use crate::control::mode_name;
 use crate::err;
 use numpy::ndarray::{Array1, Array2};
 use numpy::{IntoPyArray, PyArray2};
@@ -10,7 +9,8 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use std::path::PathBuf;
 use tac_sim::{
-    Metrics, Scenario as Core, Series, SweepSpec, run_all, saturation_onset as onset,
+    Metrics, MetricsRecorder, SERIES, Scenario as Core, Series, SeriesRecorder,
+    Simulation as CoreSimulation, SweepSpec, Tick, Values, run_all, saturation_onset as onset,
     simulate as run, thread_pool,
 };
 
@@ -47,15 +47,16 @@ impl Scenario {
             .map_err(err)
     }
 
-    /// Reads a TOML file.
+    /// Reads a TOML file; relative file paths in it start from the file's folder.
     #[staticmethod]
     fn from_file(path: PathBuf) -> PyResult<Self> {
-        let name = path.display().to_string();
-        let text = std::fs::read_to_string(&path)
-            .map_err(|e| pyo3::exceptions::PyOSError::new_err(format!("{name}: {e}")))?;
-        Core::from_toml(&name, &text)
-            .map(|s| Self { s })
-            .map_err(err)
+        match Core::from_file(&path) {
+            Ok(s) => Ok(Self { s }),
+            Err(e @ tac_sim::SimError::Io { .. }) => {
+                Err(pyo3::exceptions::PyOSError::new_err(e.to_string()))
+            }
+            Err(e) => Err(err(e)),
+        }
     }
 
     /// Every key as TOML.
@@ -88,7 +89,9 @@ impl Scenario {
             t.insert(last.to_string(), value);
         }
         let text = toml::to_string(&table).map_err(err)?;
-        Self::from_toml(&text)
+        let mut s = Core::from_toml("<replace>", &text).map_err(err)?;
+        s.base_dir = self.s.base_dir.clone();
+        Ok(Self { s })
     }
 
     /// Scenario name.
@@ -159,23 +162,24 @@ pub struct SimResult {
     series: Series,
 }
 
-const UNITS: [(&str, &str); 15] = [
-    ("t", "s"),
-    ("eta", "m, m, m, rad, rad, rad (x y z phi theta psi in {n})"),
-    ("p_ref_t", "m ({t})"),
-    ("p_c_t", "m ({t})"),
-    ("p_c_n", "m ({n})"),
-    ("p_s_n", "m ({n}, joints held at home)"),
-    ("p_d_n", "m ({n})"),
-    ("e_c", "m (|p_d^n - p_c^n|, eq. 61)"),
-    ("e_s", "m (|p_d^n - p_s^n|, eq. 61)"),
-    ("alpha", "rad"),
-    ("u", "rad (motor commands u_alpha)"),
-    ("mode", "controller mode name"),
-    ("faults", "fault bit set (see tac-control Faults)"),
-    ("saturated", "bool: reference moved into the workspace"),
-    ("metrics", "SI units; the key names say which"),
-];
+/// The series as a dict of numpy arrays, one per quantity of `tac_sim::SERIES`.
+fn series_dict<'py>(py: Python<'py>, s: &Series) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for q in &SERIES {
+        match (q.values)(s) {
+            Values::Scalar(x) => d.set_item(q.name, Array1::from(x.to_vec()).into_pyarray(py))?,
+            Values::Vec3(x) => d.set_item(q.name, rows(py, x))?,
+            Values::Vec6(x) => d.set_item(q.name, rows(py, x))?,
+            Values::Mode(x) => {
+                let modes: Vec<&str> = x.iter().map(|m| m.as_str()).collect();
+                d.set_item(q.name, PyList::new(py, modes)?)?
+            }
+            Values::Bits(x) => d.set_item(q.name, Array1::from(x.to_vec()).into_pyarray(py))?,
+            Values::Flag(x) => d.set_item(q.name, Array1::from(x.to_vec()).into_pyarray(py))?,
+        }
+    }
+    Ok(d)
+}
 
 fn rows<'py, const N: usize>(py: Python<'py>, v: &[[f64; N]]) -> Bound<'py, PyArray2<f64>> {
     Array2::from_shape_fn((v.len(), N), |(i, k)| v[i][k]).into_pyarray(py)
@@ -192,39 +196,28 @@ impl SimResult {
     /// The time series as a dict of numpy arrays (see `units`).
     #[getter]
     fn series<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let s = &self.series;
-        let d = PyDict::new(py);
-        d.set_item("t", Array1::from(s.t.clone()).into_pyarray(py))?;
-        d.set_item("eta", rows(py, &s.eta))?;
-        d.set_item("p_ref_t", rows(py, &s.p_ref_t))?;
-        d.set_item("p_c_t", rows(py, &s.p_c_t))?;
-        d.set_item("p_c_n", rows(py, &s.p_c_n))?;
-        d.set_item("p_s_n", rows(py, &s.p_s_n))?;
-        d.set_item("p_d_n", rows(py, &s.p_d_n))?;
-        d.set_item("e_c", Array1::from(s.e_c.clone()).into_pyarray(py))?;
-        d.set_item("e_s", Array1::from(s.e_s.clone()).into_pyarray(py))?;
-        d.set_item("alpha", rows(py, &s.alpha))?;
-        d.set_item("u", rows(py, &s.u))?;
-        let modes: Vec<&str> = s.mode.iter().map(|m| mode_name(*m)).collect();
-        d.set_item("mode", PyList::new(py, modes)?)?;
-        d.set_item(
-            "faults",
-            Array1::from_iter(s.faults.iter().copied()).into_pyarray(py),
-        )?;
-        d.set_item(
-            "saturated",
-            Array1::from(s.saturated.clone()).into_pyarray(py),
-        )?;
-        Ok(d)
+        series_dict(py, &self.series)
     }
 
-    /// Units of each series and of the metrics.
+    /// Units of each series (per component, e.g. eta's "m, m, m, rad, rad, rad", with its
+    /// frame) and of the metrics.
     #[getter]
     fn units<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let d = PyDict::new(py);
-        for (k, v) in UNITS {
-            d.set_item(k, v)?;
+        for q in &SERIES {
+            let frame = if q.frame.is_empty() {
+                String::new()
+            } else {
+                format!(" in {}", q.frame)
+            };
+            let units = if q.units.is_empty() {
+                q.description.to_string()
+            } else {
+                format!("{}{frame}: {}", q.units.join(", "), q.description)
+            };
+            d.set_item(q.name, units)?;
         }
+        d.set_item("metrics", "SI units; the key names say which")?;
         Ok(d)
     }
 
@@ -244,6 +237,14 @@ fn scenario_of(s: Option<&Scenario>) -> Core {
     s.map_or_else(Core::paper, |s| s.s.clone())
 }
 
+/// The scenario with its relative file paths starting from `base_dir`, if given.
+fn with_base(mut s: Core, base_dir: Option<PathBuf>) -> Core {
+    if let Some(dir) = base_dir {
+        s.base_dir = dir;
+    }
+    s
+}
+
 /// Runs a scenario (default: the paper's) without the GIL; file paths in it are relative to
 /// `base_dir`. `progress`, if given, is called with the fraction done (0..1) about a hundred
 /// times.
@@ -255,8 +256,7 @@ fn simulate(
     base_dir: Option<PathBuf>,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<SimResult> {
-    let s = scenario_of(scenario);
-    let dir = base_dir.unwrap_or_default();
+    let s = with_base(scenario_of(scenario), base_dir);
     let r = py.detach(|| {
         let mut report = |f: f64| {
             if let Some(cb) = &progress {
@@ -265,7 +265,7 @@ fn simulate(
                 });
             }
         };
-        run(&s, &dir, &mut report)
+        run(&s, &mut report)
     });
     let r = r.map_err(err)?;
     Ok(SimResult {
@@ -291,7 +291,7 @@ fn sweep<'py>(
     threads: Option<usize>,
     base_dir: Option<PathBuf>,
 ) -> PyResult<Vec<Bound<'py, PyAny>>> {
-    let base = scenario_of(scenario);
+    let base = with_base(scenario_of(scenario), base_dir);
     let spec = SweepSpec {
         hs: hs.unwrap_or_default(),
         tp: tp.unwrap_or_default(),
@@ -302,10 +302,9 @@ fn sweep<'py>(
     for s in &runs {
         s.validate().map_err(err)?;
     }
-    let dir = base_dir.unwrap_or_default();
     let pool = thread_pool(threads).map_err(err)?;
     let out = py
-        .detach(|| pool.install(|| run_all(&runs, &dir, &|_, _| {})))
+        .detach(|| pool.install(|| run_all(&runs, &|_, _| {})))
         .map_err(err)?;
     out.iter().map(|m| metrics_dict(py, m)).collect()
 }
@@ -323,7 +322,7 @@ fn saturation_onset<'py>(
     threads: Option<usize>,
     base_dir: Option<PathBuf>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let base = scenario_of(scenario);
+    let base = with_base(scenario_of(scenario), base_dir);
     let hs = hs.unwrap_or_else(|| (1..=10).map(|i| 0.5 * f64::from(i)).collect());
     if !(tolerance > 0.0 && tolerance.is_finite()) {
         return Err(crate::TacError::new_err(format!(
@@ -333,10 +332,9 @@ fn saturation_onset<'py>(
     if hs.windows(2).any(|w| w[1] <= w[0]) {
         return Err(crate::TacError::new_err("hs must be strictly increasing"));
     }
-    let dir = base_dir.unwrap_or_default();
     let pool = thread_pool(threads).map_err(err)?;
     let o = py
-        .detach(|| pool.install(|| onset(&base, &dir, &hs, tolerance, &|_, _| {})))
+        .detach(|| pool.install(|| onset(&base, &hs, tolerance, &|_, _| {})))
         .map_err(err)?;
     let d = PyDict::new(py);
     d.set_item("bracket", o.bracket)?;
@@ -345,8 +343,84 @@ fn saturation_onset<'py>(
     Ok(d)
 }
 
+/// A scenario resolved once (files read, controller prepared), stepped tick by tick:
+/// `step()` returns one tick's values as a dict (None at the end), `finish()` the metrics and
+/// series of the ticks stepped so far.
+#[pyclass(module = "tac._tac", name = "Simulation")]
+pub struct Simulation {
+    sim: CoreSimulation,
+    metrics: MetricsRecorder,
+    series: SeriesRecorder,
+}
+
+fn tick_dict<'py>(py: Python<'py>, k: &Tick) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("k", k.k)?;
+    d.set_item("t", k.t)?;
+    let arr = |v: &[f64]| Array1::from(v.to_vec()).into_pyarray(py);
+    d.set_item("eta", arr(&k.eta))?;
+    d.set_item("p_ref_t", arr(&k.p_ref_t))?;
+    d.set_item("p_c_t", arr(&k.p_c_t))?;
+    d.set_item("p_c_n", arr(&k.p_c_n))?;
+    d.set_item("p_s_n", arr(&k.p_s_n))?;
+    d.set_item("p_d_n", arr(&k.p_d_n))?;
+    d.set_item("e_c", k.e_c)?;
+    d.set_item("e_s", k.e_s)?;
+    d.set_item("alpha", arr(&k.alpha))?;
+    d.set_item("u", arr(&k.u))?;
+    d.set_item("mode", k.status.mode.as_str())?;
+    d.set_item("faults", k.status.faults.bits())?;
+    d.set_item("saturated", k.saturated())?;
+    Ok(d)
+}
+
+#[pymethods]
+impl Simulation {
+    /// Resolves `scenario` (default the paper's); relative file paths start from `base_dir`
+    /// if given, else from the scenario file's folder.
+    #[new]
+    #[pyo3(signature = (scenario = None, base_dir = None))]
+    fn new(scenario: Option<&Scenario>, base_dir: Option<PathBuf>) -> PyResult<Self> {
+        let sim = with_base(scenario_of(scenario), base_dir)
+            .resolve()
+            .map_err(err)?;
+        Ok(Self {
+            metrics: sim.metrics_recorder(),
+            series: sim.series_recorder(),
+            sim,
+        })
+    }
+
+    /// Advances one control tick and records it; the tick's values, or None when done.
+    fn step<'py>(&mut self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
+        match self.sim.step().map_err(err)? {
+            Some(tick) => {
+                self.metrics.record(&tick);
+                self.series.record(&tick);
+                tick_dict(py, &tick).map(Some)
+            }
+            None => Ok(None),
+        }
+    }
+
+    /// (ticks done, ticks in the run).
+    #[getter]
+    fn progress(&self) -> (u64, u64) {
+        self.sim.progress()
+    }
+
+    /// The metrics and series of the ticks stepped so far.
+    fn finish(&self) -> SimResult {
+        SimResult {
+            metrics: self.metrics.finish(),
+            series: self.series.clone().finish(),
+        }
+    }
+}
+
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Scenario>()?;
+    m.add_class::<Simulation>()?;
     m.add_class::<SimResult>()?;
     m.add_function(wrap_pyfunction!(simulate, m)?)?;
     m.add_function(wrap_pyfunction!(sweep, m)?)?;

@@ -72,3 +72,31 @@ def test_sweep_and_onset():
     assert all(r["saturated_time"] == 0.0 for r in clean)
     with pytest.raises(tac.TacError, match="increasing"):
         tac.saturation_onset(base, hs=[2.0, 1.0])
+
+
+def test_stepping_the_loop_gives_what_simulate_gives():
+    sc = short(**{"sea.hs": 2.0, "duration": 12.0})
+    sim = tac.Simulation(sc)
+    ticks = []
+    while (tick := sim.step()) is not None:
+        ticks.append(tick)
+    done, total = sim.progress
+    assert done == total == len(ticks) == 6000
+    stepped, whole = sim.finish(), tac.simulate(sc)
+    assert stepped.metrics == whole.metrics
+    for k in ("t", "e_c", "p_c_n", "faults"):
+        assert np.array_equal(stepped.series[k], whole.series[k])
+    # One tick's e_c is the distance of the TCP from its target.
+    last = ticks[-1]
+    assert np.linalg.norm(last["p_d_n"] - last["p_c_n"]) == pytest.approx(last["e_c"], abs=1e-12)
+    assert last["mode"] == "compensating"
+
+
+def test_scenario_file_paths_start_from_the_file(tmp_path):
+    (tmp_path / "sub").mkdir()
+    motion = tmp_path / "sub" / "m.csv"
+    motion.write_text("t,x,y,z,phi,theta,psi,u,v,w,p,q,r\n0,0,0,0,0,0,0,0,0,0,0,0,0\n20,0,0,0,0,0,0,0,0,0,0,0,0\n")
+    f = tmp_path / "sub" / "s.toml"
+    f.write_text('duration = 5.0\n[vessel]\nmotion_file = "m.csv"\n')
+    r = tac.simulate(tac.Scenario.from_file(f))
+    assert r.metrics["e_s"]["norm"]["max"] < 1e-9

@@ -14,11 +14,11 @@ mod plot;
 mod sim;
 
 use clap::{Parser, Subcommand};
+use plot::workspace_figure;
 use std::process::ExitCode;
 use tac_kinematics::TacGeometry;
 use tac_kinematics::crane::ElbowCrane;
 use tac_kinematics::workspace::table4;
-use plot::workspace_figure;
 use tac_workspace::{
     AnalysisOptions, ConservativeParams, GeometryReport, analyse, boundary_samples,
     conservative_hull, rust_tables,

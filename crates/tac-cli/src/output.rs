@@ -1,7 +1,7 @@
 //! Files of a run: the time series as CSV, the metrics as JSON, a one-screen summary.
 
-use tac_sim::{Metrics, SERIES, Series, Values};
 use std::fmt::Write as _;
+use tac_sim::{Metrics, SERIES, Series, Values};
 
 /// The CSV header: one column per component of each quantity of [`SERIES`], named with its
 /// unit (`t_s`, `eta_x_m`, ..., `p_c_n_z_m`, `e_c_m`, `alpha_1_rad`, `mode`).
@@ -29,7 +29,11 @@ pub fn series_csv(s: &Series) -> String {
                 Values::Vec3(x) => write!(out, "{sep}{},{},{}", x[i][0], x[i][1], x[i][2]),
                 Values::Vec6(x) => {
                     let r = &x[i];
-                    write!(out, "{sep}{},{},{},{},{},{}", r[0], r[1], r[2], r[3], r[4], r[5])
+                    write!(
+                        out,
+                        "{sep}{},{},{},{},{},{}",
+                        r[0], r[1], r[2], r[3], r[4], r[5]
+                    )
                 }
                 Values::Mode(x) => write!(out, "{sep}{}", x[i].as_str()),
                 Values::Bits(x) => write!(out, "{sep}{}", x[i]),

@@ -1,14 +1,12 @@
 //! The `simulate`, `sweep`, `preset` commands and the simulation part of `paper`.
 
+use crate::output::{metrics_json, series_csv, summary, sweep_csv, sweep_table};
+use crate::plot::{series_figures, sweep_figure};
 use crate::{Overrides, SimulateArgs, SweepArgs};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-use crate::output::{metrics_json, series_csv, summary, sweep_csv, sweep_table};
-use crate::plot::{series_figures, sweep_figure};
-use tac_sim::{
-    Metrics, Scenario, SweepSpec, run_all, saturation_onset, simulate, thread_pool,
-};
+use tac_sim::{Metrics, Scenario, SweepSpec, run_all, saturation_onset, simulate, thread_pool};
 
 type Res<T> = Result<T, Box<dyn core::error::Error>>;
 

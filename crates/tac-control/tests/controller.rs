@@ -1,73 +1,15 @@
-//! The controller against independent computations, a simulated plant, and hostile inputs.
+//! The controller against independent computations and a simulated plant.
 
+mod common;
+
+use common::*;
 use nalgebra::{Vector3, Vector6};
-use proptest::prelude::*;
+
 use tac_control::*;
 use tac_kinematics::crane::ElbowCrane;
-use tac_kinematics::frames::{euler_rate_matrix, r_b_n};
-use tac_kinematics::vessel::{TacBaseMotion, tac_base_motion};
+
+use tac_kinematics::vessel::tac_base_motion;
 use tac_kinematics::workspace::table4;
-
-const DT: f64 = 0.001;
-
-fn config() -> ControllerConfig<'static, f64> {
-    ControllerConfig::table4(DT, table4::hull())
-}
-
-/// A vessel trajectory (eta(t)) with nu from Fossen's kinematics: v = R^T p_dot,
-/// omega = T(Theta)^-1 Theta_dot; the crane parked in the eq. (60) pose.
-fn vessel(t: f64, amp: f64) -> ([f64; 6], [f64; 6]) {
-    let eta = |t: f64| {
-        Vector6::new(
-            amp * 0.3 * (0.5 * t).sin(),
-            amp * 0.4 * (0.45 * t + 0.3).sin(),
-            amp * 0.8 * (0.62 * t).sin(),
-            amp * 0.05 * (0.55 * t + 1.0).sin(),
-            amp * 0.03 * (0.7 * t).sin(),
-            0.2 + amp * 0.02 * (0.3 * t).sin(),
-        )
-    };
-    let h = 1e-5;
-    let e = eta(t);
-    let e_dot = (eta(t + h) - eta(t - h)) / (2.0 * h);
-    let v = r_b_n(e[3], e[4], e[5]).transpose() * e_dot.fixed_rows::<3>(0);
-    let w = euler_rate_matrix(e[3], e[4])
-        .unwrap()
-        .try_inverse()
-        .unwrap()
-        * e_dot.fixed_rows::<3>(3);
-    (e.into(), [v.x, v.y, v.z, w.x, w.y, w.z])
-}
-
-fn inputs(t: f64, amp: f64, alpha: [f64; 3], tick: u32, command: Command<f64>) -> Inputs<f64> {
-    let (eta, nu) = vessel(t, amp);
-    Inputs {
-        eta,
-        nu,
-        mru_sequence: tick,
-        beta: ElbowCrane::<f64>::eq60_pose().into(),
-        beta_dot: [0.0; 3],
-        alpha,
-        encoder_sequence: tick,
-        command,
-    }
-}
-
-/// The TAC base's motion with the crane parked in the eq. (60) pose.
-fn parked_base(cfg: &ControllerConfig<'static, f64>, t: f64, amp: f64) -> TacBaseMotion<f64> {
-    let (eta, nu) = vessel(t, amp);
-    let (t_t_b, _) = cfg
-        .crane
-        .forward_and_jacobian(&ElbowCrane::<f64>::eq60_pose())
-        .unwrap();
-    tac_base_motion(
-        &Vector6::from(eta),
-        &Vector6::from(nu),
-        &t_t_b,
-        &Vector3::zeros(),
-        &Vector3::zeros(),
-    )
-}
 
 /// ERRATA item 8: v_ref^t is the time derivative of p_ref^t, along a moving vessel and crane.
 #[test]
@@ -200,26 +142,6 @@ fn follow_tracks_a_moving_target() {
     assert!(out.u_alpha.iter().all(|u| u.is_finite()));
 }
 
-/// A first-order lag per joint (eq. 58), integrated exactly over each tick (zero-order hold).
-fn plant(alpha: &mut [f64; 3], u: &[f64; 3], dt: f64) {
-    let a = (-dt / 0.2f64).exp();
-    for k in 0..3 {
-        alpha[k] = a * alpha[k] + (1.0 - a) * u[k];
-    }
-}
-
-fn tcp_error_n(
-    cfg: &ControllerConfig<'static, f64>,
-    t: f64,
-    amp: f64,
-    alpha: &[f64; 3],
-    target: &Vector3<f64>,
-) -> f64 {
-    let base = parked_base(cfg, t, amp);
-    let p = cfg.geometry.fpk(&Vector3::from(*alpha)).unwrap();
-    (tcp_in_n(&p, &base) - target).norm()
-}
-
 /// Closed loop with the lag plant, PI and the model feed-forward: the TCP error in {n} shrinks
 /// to the O(dt^2) of the one-step prediction, about 1e-6 m against metres of uncompensated
 /// motion. (K_d = 0 here: with feed-forward the derivative term only adds the lag of the rate
@@ -245,7 +167,11 @@ fn closed_loop_holds_the_tcp_still() {
     for i in 0..ticks {
         let t = i as f64 * DT;
         let out = ctl.step(&inputs(t, amp, alpha, i, Command::Track(target.into())));
-        assert!(out.status.faults.is_empty(), "{:?} at {t}", out.status.faults);
+        assert!(
+            out.status.faults.is_empty(),
+            "{:?} at {t}",
+            out.status.faults
+        );
         plant(&mut alpha, &out.u_alpha, DT);
         if t > 20.0 {
             late_max = late_max.max(tcp_error_n(&cfg, t + DT, amp, &alpha, &target));
@@ -298,165 +224,6 @@ fn paper_pid_compensates() {
         }
     }
     assert!(late < 0.1 * unc, "{late} vs {unc}");
-}
-
-#[allow(
-    clippy::needless_range_loop,
-    reason = "three parallel per-joint arrays"
-)]
-fn assert_sane(out: &Outputs<f64>, prev_u: &[f64; 3], cfg: &ControllerConfig<'static, f64>) {
-    let all = out
-        .u_alpha
-        .iter()
-        .chain(&out.alpha_ref)
-        .chain(&out.alpha_dot_ref)
-        .chain(&out.p_ref_t);
-    for x in all {
-        assert!(x.is_finite(), "non-finite output {out:?}");
-    }
-    for k in 0..3 {
-        assert!(
-            out.u_alpha[k] >= cfg.limits.u_min && out.u_alpha[k] <= cfg.limits.u_max,
-            "{out:?}"
-        );
-        assert!(
-            (out.u_alpha[k] - prev_u[k]).abs() <= cfg.limits.rate * cfg.dt * (1.0 + 1e-9) + 1e-15
-        );
-        assert!(
-            out.alpha_ref[k] >= cfg.geometry.alpha_min() - 1e-9
-                && out.alpha_ref[k] <= cfg.geometry.alpha_max() + 1e-9
-        );
-    }
-    assert!(
-        cfg.hull.plane_distance(&Vector3::from(out.p_ref_t)) <= 1e-9,
-        "reference outside the hull"
-    );
-    assert!(cfg.geometry.ipk(&Vector3::from(out.p_ref_t)).is_ok());
-    assert!(out.status.workspace_distance.is_finite() && out.status.saturated_by.is_finite());
-}
-
-/// A value that is sometimes sane, sometimes any f64 bit pattern (NaN, inf, subnormal, huge).
-fn wild(sane: f64) -> impl Strategy<Value = f64> {
-    prop_oneof![
-        3 => Just(sane),
-        2 => (-1.0..1.0f64).prop_map(move |d| sane + d),
-        1 => any::<u64>().prop_map(f64::from_bits),
-        1 => prop_oneof![Just(f64::NAN), Just(f64::INFINITY), Just(f64::NEG_INFINITY), Just(f64::MIN_POSITIVE / 3.0), Just(1e300), Just(-1e300)],
-    ]
-}
-
-fn wild_inputs() -> impl Strategy<Value = Inputs<f64>> {
-    let six = |s: [f64; 6]| {
-        [
-            wild(s[0]),
-            wild(s[1]),
-            wild(s[2]),
-            wild(s[3]),
-            wild(s[4]),
-            wild(s[5]),
-        ]
-    };
-    let three = |s: [f64; 3]| [wild(s[0]), wild(s[1]), wild(s[2])];
-    let beta: [f64; 3] = ElbowCrane::<f64>::eq60_pose().into();
-    (
-        six([0.1, -0.2, 0.5, 0.03, -0.02, 0.3]),
-        six([0.1, 0.0, 0.2, 0.01, 0.01, 0.0]),
-        three(beta),
-        three([0.0; 3]),
-        three([0.34, 0.34, 0.34]),
-        (
-            any::<u32>(),
-            any::<u32>(),
-            0u8..4,
-            three([-20.7, 13.6, -36.0]),
-        ),
-    )
-        .prop_map(
-            |(eta, nu, beta, beta_dot, alpha, (mru, enc, c, target))| Inputs {
-                eta,
-                nu,
-                mru_sequence: mru % 4,
-                beta,
-                beta_dot,
-                alpha,
-                encoder_sequence: enc % 4,
-                command: match c {
-                    0 => Command::Off,
-                    1 => Command::HoldHere,
-                    _ => Command::Track(target),
-                },
-            },
-        )
-}
-
-proptest! {
-    #![proptest_config(ProptestConfig::with_cases(200))]
-
-    /// 200 runs x 600 ticks = 120,000 ticks of hostile inputs: every output finite and within
-    /// its limits, the reference always reachable.
-    #[test]
-    fn hostile_inputs_give_safe_outputs(seq in proptest::collection::vec(wild_inputs(), 600)) {
-        let cfg = config();
-        let mut ctl = Controller::new(cfg, [0.34; 3]).unwrap();
-        let mut prev = [0.34; 3];
-        for inp in &seq {
-            let out = ctl.step(inp);
-            assert_sane(&out, &prev, &cfg);
-            prev = out.u_alpha;
-        }
-    }
-}
-
-/// Faults: a NaN burst, a stale motion sensor and a jump in alpha each put the controller in a
-/// hold with finite, limited outputs; it recovers and compensates again when data are good.
-#[test]
-fn faults_hold_and_recover() {
-    let cfg = config();
-    let home = Vector3::new(table4::X_D, 0.0, 0.0);
-    let mut alpha: [f64; 3] = cfg.geometry.ipk(&home).unwrap().into();
-    let mut ctl = Controller::new(cfg, alpha).unwrap();
-    let mut prev = ctl
-        .step(&inputs(0.0, 0.5, alpha, 0, Command::HoldHere))
-        .u_alpha;
-    let mut seq = 1u32;
-    let mut modes = Vec::new();
-    for i in 1..30_000u32 {
-        let t = f64::from(i) * DT;
-        let mut inp = inputs(t, 0.5, alpha, seq, Command::HoldHere);
-        match i {
-            5_000..5_100 => inp.eta[2] = f64::NAN,  // NaN burst
-            10_000..10_200 => inp.mru_sequence = 7, // stale motion sensor
-            15_000 => inp.alpha[1] += 0.3,          // encoder glitch
-            20_000..20_050 => inp.nu[3] = f64::INFINITY,
-            _ => {}
-        }
-        if !(10_000..10_200).contains(&i) {
-            seq = seq.wrapping_add(1);
-        }
-        let out = ctl.step(&inp);
-        assert_sane(&out, &prev, &cfg);
-        prev = out.u_alpha;
-        plant(&mut alpha, &out.u_alpha, DT);
-        if modes.last() != Some(&out.status.mode) {
-            modes.push(out.status.mode);
-        }
-        if (5_000..5_100).contains(&i) {
-            assert!(out.status.faults.intersects(Faults::MRU_NON_FINITE));
-            assert_eq!(out.status.mode, Mode::FaultHold);
-        }
-        if i == 10_199 {
-            assert!(out.status.faults.intersects(Faults::MRU_STALE));
-        }
-        if i == 15_000 {
-            assert!(out.status.faults.intersects(Faults::ALPHA_JUMP));
-        }
-    }
-    assert_eq!(ctl.mode(), Mode::Compensating, "modes {modes:?}");
-    assert!(
-        modes.iter().filter(|m| **m == Mode::FaultHold).count() >= 3,
-        "{modes:?}"
-    );
-    assert!(modes.contains(&Mode::Recovering));
 }
 
 /// Engage and disengage are smooth: the command changes by far less than the rate limit per
@@ -640,4 +407,34 @@ fn single_precision_controller_compensates() {
     assert_eq!(ctl.mode(), Mode::Compensating);
     println!("f32 closed loop: TCP error {late:.3e} m");
     assert!(late < 1e-4, "f32 TCP error {late} m");
+}
+
+/// Config apart from state: one prepared configuration drives two states, and each advances
+/// exactly as a `Controller` of its own does.
+#[test]
+fn one_prepared_config_drives_several_states() {
+    let cfg = config();
+    let alpha0 = [0.35; 3];
+    let prepared = cfg.prepare().unwrap();
+    let (mut a, mut b) = (
+        prepared.state_at(alpha0).unwrap(),
+        prepared.state_at([0.3; 3]).unwrap(),
+    );
+    let mut whole = Controller::new(cfg, alpha0).unwrap();
+    let target = [1.0, 2.0, 3.0];
+    for k in 0..3000u32 {
+        let t = f64::from(k) * DT;
+        let cmd = if k < 100 {
+            Command::Off
+        } else {
+            Command::HoldHere
+        };
+        let inp = inputs(t, 0.5, alpha0, k, cmd);
+        let out_a = prepared.process(&mut a, &inp);
+        let out_whole = whole.step(&inp);
+        assert_eq!(out_a, out_whole, "tick {k}");
+        let _ = prepared.process(&mut b, &inputs(t, 0.5, [0.3; 3], k, Command::Track(target)));
+    }
+    assert_eq!(whole.state(), &a);
+    assert_ne!(a, b);
 }

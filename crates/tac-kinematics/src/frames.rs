@@ -77,6 +77,15 @@ pub fn euler_rate_matrix<T: Real>(phi: T, theta: T) -> Result<Matrix3<T>, Kinema
     ))
 }
 
+/// T(Theta)^-1 of Fossen (2011, eq. 2.42): omega_b^n = T(Theta)^-1 Theta_dot, the body rates
+/// from the zyx Euler-angle rates. Unlike T(Theta) it is defined at every attitude.
+pub fn euler_rate_matrix_inverse<T: Real>(phi: T, theta: T) -> Matrix3<T> {
+    let (sf, cf) = phi.sin_cos();
+    let (st, ct) = theta.sin_cos();
+    let (o, l) = (T::zero(), T::one());
+    Matrix3::new(l, o, -st, o, cf, ct * sf, o, -sf, ct * cf)
+}
+
 /// S(v), the skew-symmetric matrix with S(v) w = v x w (used in eq. 53).
 pub fn skew<T: Real>(v: &Vector3<T>) -> Matrix3<T> {
     let o = T::zero();

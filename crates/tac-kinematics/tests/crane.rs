@@ -3,7 +3,7 @@
 use nalgebra::{Matrix3, Matrix4, SVector, Vector3, Vector6};
 use proptest::prelude::*;
 use tac_kinematics::crane::{CraneError, DhChain, DhLink, Elbow, ElbowCrane, JointKind};
-use tac_kinematics::frames::{euler_rate_matrix, r_b_n, skew};
+use tac_kinematics::frames::{euler_rate_matrix_inverse, r_b_n, skew};
 use tac_kinematics::vessel::tac_base_motion;
 
 /// eq. (38) typed in as printed (with Rot_x as the last factor), a plain 4 x 4 matrix.
@@ -339,11 +339,7 @@ fn tac_base_velocity_is_the_time_derivative() {
         // nu from eta_dot: v = R^T p_dot, omega = T(Theta)^-1 Theta_dot.
         let r = r_b_n(e[3], e[4], e[5]);
         let v = r.transpose() * e_dot.fixed_rows::<3>(0);
-        let w = euler_rate_matrix(e[3], e[4])
-            .unwrap()
-            .try_inverse()
-            .unwrap()
-            * e_dot.fixed_rows::<3>(3);
+        let w = euler_rate_matrix_inverse(e[3], e[4]) * e_dot.fixed_rows::<3>(3);
         let nu = Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z);
         let twist = crane.jacobian(&b).unwrap() * b_dot;
         tac_base_motion(

@@ -60,3 +60,18 @@ fn euler_rate_map_refuses_gimbal_lock() {
     assert!(euler_rate_matrix(0.1, f64::NAN).is_err());
     assert!(euler_rate_matrix(0.1, 1.5).is_ok());
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(10_000))]
+
+    /// The closed-form T(Theta)^-1 (Fossen eq. 2.42) is the inverse of T(Theta) (eq. 2.41).
+    #[test]
+    fn euler_rate_inverse_inverts(phi in -3.1f64..3.1, theta in -1.5f64..1.5) {
+        let t = euler_rate_matrix(phi, theta).unwrap();
+        let t_inv = euler_rate_matrix_inverse(phi, theta);
+        let err = (t * t_inv - Matrix3::identity()).abs().max();
+        prop_assert!(err < 1e-12, "|T T^-1 - I| = {err}");
+        let lu = t.try_inverse().unwrap();
+        prop_assert!((lu - t_inv).abs().max() < 1e-9 * lu.abs().max());
+    }
+}

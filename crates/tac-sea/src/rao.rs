@@ -9,8 +9,8 @@
 //! - Phase: with the wave elevation at the reference point zeta(t) = a cos(omega t + phi), DOF k
 //!   moves as Re[H_k a e^{i(omega t + phi)}].
 
-use core::f64::consts::PI;
 use crate::table_text::ParseError;
+use core::f64::consts::PI;
 use nalgebra::Complex;
 
 /// A complex RAO value.

@@ -7,7 +7,8 @@ use std::path::PathBuf;
 use tac_sea::*;
 
 fn shipx() -> RaoTable {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../data/rao/mss-supply/input.re1");
+    let path =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../data/rao/mss-supply/input.re1");
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     parse_re1("input.re1", &text).unwrap().1.remove(0)
 }

@@ -3,7 +3,7 @@
 use nalgebra::{Vector3, Vector6};
 use std::f64::consts::PI;
 use std::path::PathBuf;
-use tac_kinematics::frames::{euler_rate_matrix, r_b_n};
+use tac_kinematics::frames::{euler_rate_matrix_inverse, r_b_n};
 use tac_sea::*;
 
 /// A smooth synthetic table: resonant heave, roll and pitch with phase lag, some surge, sway
@@ -63,10 +63,7 @@ fn nu_is_the_time_derivative_of_eta() {
         let eta_dot = (b.eta - a.eta) / (2.0 * dt);
         let r = r_b_n(s.eta[3], s.eta[4], s.eta[5]);
         let v = r.transpose() * Vector3::new(eta_dot[0], eta_dot[1], eta_dot[2]);
-        let w = euler_rate_matrix(s.eta[3], s.eta[4])
-            .unwrap()
-            .try_inverse()
-            .unwrap()
+        let w = euler_rate_matrix_inverse(s.eta[3], s.eta[4])
             * Vector3::new(eta_dot[3], eta_dot[4], eta_dot[5]);
         let nu_fd = Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z);
         assert!(
@@ -132,7 +129,8 @@ fn rms_matches_spectrum(table: &RaoTable, wave_heading: f64, label: &str) {
 #[test]
 fn realised_rms_matches_the_spectral_integral() {
     rms_matches_spectrum(&synthetic(), PI / 3.0, "synthetic");
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../data/rao/mss-supply/input.re1");
+    let path =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../data/rao/mss-supply/input.re1");
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let (_, tables) = parse_re1("input.re1", &text).unwrap();
     // Bow-quartering sea: heave, roll and pitch all excited.

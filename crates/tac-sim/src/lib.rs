@@ -27,7 +27,9 @@ mod validate;
 
 pub use error::SimError;
 pub use plant::Motors;
-pub use record::{ErrorStats, Metrics, MetricsRecorder, RunLabel, Series, SeriesRecorder, SimResult};
+pub use record::{
+    ErrorStats, Metrics, MetricsRecorder, RunLabel, Series, SeriesRecorder, SimResult,
+};
 pub use run::simulate;
 pub use scenario::{
     Control, Crane, CranePoint, EtaChannel, Fault, FaultKind, Motor, Noise, Output, Scenario, Sea,

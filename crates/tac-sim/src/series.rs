@@ -44,7 +44,11 @@ pub struct Quantity {
 impl Quantity {
     /// The unit of component `i` (the shared unit if there is one).
     pub fn unit(&self, i: usize) -> &'static str {
-        self.units.get(i).or(self.units.first()).copied().unwrap_or("")
+        self.units
+            .get(i)
+            .or(self.units.first())
+            .copied()
+            .unwrap_or("")
     }
 
     /// The CSV column names: `name_component_unit` (`p_c_n_x_m`, `eta_phi_rad`, `e_c_m`,

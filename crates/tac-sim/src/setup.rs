@@ -7,7 +7,9 @@ use crate::source::MotionSource;
 use crate::validate::ScenarioError;
 use nalgebra::Vector3;
 use tac_control::smoothstep;
-use tac_sea::{RaoError, RaoTable, RecordedMotion, ShipParticulars, VesselMotion, components, read_rao};
+use tac_sea::{
+    RaoError, RaoTable, RecordedMotion, ShipParticulars, VesselMotion, components, read_rao,
+};
 
 fn read(sc: &Scenario, file: &str) -> Result<(String, String), SimError> {
     let path = sc.base_dir.join(file);

@@ -266,7 +266,11 @@ impl Simulation {
             alpha,
             u: out.u_alpha,
             status: out.status,
-            finite: out.u_alpha.iter().chain(&out.p_ref_t).all(|x| x.is_finite()),
+            finite: out
+                .u_alpha
+                .iter()
+                .chain(&out.p_ref_t)
+                .all(|x| x.is_finite()),
             reachable: out.u_alpha.iter().all(|&u| (a_lo..=a_hi).contains(&u))
                 && self.hull.signed_distance(&Vector3::from(out.p_ref_t)) <= 1e-9,
         };

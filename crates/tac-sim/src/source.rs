@@ -1,9 +1,9 @@
 //! The vessel's true motion at any control tick: wave synthesis at a coarse rate with cubic
 //! Hermite interpolation in between, or a recorded time series.
 
-use tac_sea::{MotionState, RecordedMotion, VesselMotion};
 use nalgebra::{Vector3, Vector6};
 use tac_kinematics::frames::{euler_rate_matrix, r_b_n, skew};
+use tac_sea::{MotionState, RecordedMotion, VesselMotion};
 
 /// eta (in {n}) and nu (in {b}) at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]

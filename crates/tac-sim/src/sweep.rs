@@ -2,10 +2,10 @@
 //! run in parallel on the machine's cores (rayon), and the search for the H_s at which the
 //! workspace saturates.
 
+use super::scenario::Scenario;
 use crate::error::SimError;
 use crate::record::Metrics;
 use crate::run::simulate;
-use super::scenario::Scenario;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
 

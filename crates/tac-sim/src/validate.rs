@@ -47,7 +47,10 @@ fn sea_error(prefix: &str, e: SeaStateError) -> ScenarioError {
 fn line_col(text: &str, offset: usize) -> (usize, usize) {
     let before = &text[..offset.min(text.len())];
     let line = before.matches('\n').count() + 1;
-    let col = before.rfind('\n').map_or(before.len(), |i| before.len() - i - 1) + 1;
+    let col = before
+        .rfind('\n')
+        .map_or(before.len(), |i| before.len() - i - 1)
+        + 1;
     (line, col)
 }
 
@@ -147,14 +150,18 @@ impl Scenario {
         let every = u32::try_from(self.mru_every()).unwrap_or(u32::MAX);
         cfg.faults.stale_ticks = cfg.faults.stale_ticks.max(every.saturating_mul(3));
         cfg.prepare().map_err(|e| match e {
-            ConfigError::OutOfRange { field: "dt", .. } | ConfigError::NonFinite { field: "dt" } => {
+            ConfigError::OutOfRange { field: "dt", .. }
+            | ConfigError::NonFinite { field: "dt" } => {
                 ScenarioError::new("control.rate_hz", format!("gives the controller's {e}"))
             }
             e => match e {
                 ConfigError::OutOfRange { field, .. } | ConfigError::NonFinite { field }
                     if field.starts_with("feedforward.") =>
                 {
-                    config_error("motor.model.", self.motor.model.validate().err().unwrap_or(e))
+                    config_error(
+                        "motor.model.",
+                        self.motor.model.validate().err().unwrap_or(e),
+                    )
                 }
                 e => config_error("control.", e),
             },
@@ -180,7 +187,10 @@ impl Scenario {
             if v.is_finite() && v >= lo && v <= hi {
                 Ok(())
             } else {
-                Err(ScenarioError::new(key, format!("{v} is outside [{lo}, {hi}]")))
+                Err(ScenarioError::new(
+                    key,
+                    format!("{v} is outside [{lo}, {hi}]"),
+                ))
             }
         };
         let count =

@@ -176,9 +176,23 @@ fn scenario_files_are_validated() {
     let e = Scenario::from_toml("x.toml", "[sea]\nhs = 3.0\nheigth = 2\n").unwrap_err();
     assert_eq!(e.key, "sea.heigth", "{e}");
     assert!(e.to_string().contains("heigth"), "{e}");
+    // The bound is the spectrum constructor's, named with the scenario key.
     let e = Scenario::from_toml("x.toml", "[sea]\nhs = 31.0\n").unwrap_err();
     assert_eq!(e.key, "sea.hs");
-    assert!(e.message.contains("20"), "{e}");
+    assert!(e.message.contains("[0, 30]"), "{e}");
+    // Type errors name the key's full path and the line, not a value or the file.
+    let e = Scenario::from_toml("x.toml", "[control.gains]\nkp = \"ten\"\n").unwrap_err();
+    assert_eq!(e.key, "control.gains.kp", "{e}");
+    assert!(e.message.contains("x.toml:2"), "{e}");
+    let e = Scenario::from_toml("x.toml", "[sea]\nhs = true\n").unwrap_err();
+    assert_eq!(e.key, "sea.hs", "{e}");
+    // The controller's bounds are its own (ControllerConfig::validate), under the scenario key.
+    let e = Scenario::from_toml("x.toml", "[control.gains]\nki = -1.0\n").unwrap_err();
+    assert_eq!(e.key, "control.gains.ki", "{e}");
+    let e = Scenario::from_toml("x.toml", "[control.faults]\nrecover_ticks = 0\n").unwrap_err();
+    assert_eq!(e.key, "control.faults.recover_ticks", "{e}");
+    let e = Scenario::from_toml("x.toml", "[motor.model]\nk_dc = 0.0\n").unwrap_err();
+    assert_eq!(e.key, "motor.model.k_dc", "{e}");
     let e = Scenario::from_toml("x.toml", "duration = -1.0\n").unwrap_err();
     assert_eq!(e.key, "duration");
     let e = Scenario::from_toml("x.toml", "[control]\nrate_hz = 1e9\n").unwrap_err();
@@ -220,9 +234,7 @@ fn scenario_files_are_validated() {
 fn missing_files_are_reported() {
     let mut s = short(1.0, 10.0);
     s.vessel.rao_file = Some("no/such/table.re1".into());
-    let e = simulate(&s, &mut |_| {})
-        .unwrap_err()
-        .to_string();
+    let e = simulate(&s, &mut |_| {}).unwrap_err().to_string();
     assert!(e.contains("no/such/table.re1"), "{e}");
 }
 
@@ -342,7 +354,8 @@ fn example_scenarios() {
         let path = entry.unwrap().path();
         if path.extension().is_some_and(|e| e == "toml") {
             let s = Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}"));
-            s.resolve().unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+            s.resolve()
+                .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
             if s.name == "faults" {
                 let mut s = s;
                 s.control.rate_hz = 500.0;

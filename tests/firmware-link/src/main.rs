@@ -78,13 +78,16 @@ fn hull_pass(far: Vector3<f64>, home: Vector3<f64>) -> bool {
 }
 
 /// 100 control steps with the vessel rolling, cycling through the commands; the outputs must
-/// be finite.
+/// be finite. Half the ticks go through `Controller::step`, half through the split API
+/// (`Prepared::process` on a `State` of its own), so both link.
 #[inline(never)]
 fn control_pass(roll: f64) -> bool {
     let cfg = ControllerConfig::table4(0.001, table4::hull());
     let home = Vector3::new(table4::X_D, 0.0, 0.0);
     let Ok(alpha) = cfg.geometry.ipk(&home) else { return false };
     let Ok(mut ctl) = Controller::new(cfg, alpha.into()) else { return false };
+    let Ok(prepared) = cfg.prepare() else { return false };
+    let Ok(mut state) = prepared.state_at(alpha.into()) else { return false };
     let beta = ElbowCrane::<f64>::eq60_pose();
     let mut ok = true;
     for i in 0..100u32 {
@@ -108,7 +111,7 @@ fn control_pass(roll: f64) -> bool {
                 _ => Command::Off,
             },
         };
-        let out = ctl.step(&inp);
+        let out = if i % 2 == 0 { ctl.step(&inp) } else { prepared.process(&mut state, &inp) };
         ok &= out.u_alpha.iter().chain(&out.p_ref_t).all(|x| x.is_finite());
     }
     ok

@@ -224,6 +224,18 @@ class SimResult:
     @property
     def units(self) -> dict[str, str]: ...
 
+@final
+class Simulation:
+    def __init__(
+        self,
+        scenario: Optional[Scenario] = None,
+        base_dir: Union[str, PathLike[str], None] = None,
+    ) -> None: ...
+    def step(self) -> Optional[dict[str, Any]]: ...
+    @property
+    def progress(self) -> tuple[int, int]: ...
+    def finish(self) -> SimResult: ...
+
 def simulate(
     scenario: Optional[Scenario] = None,
     base_dir: Union[str, PathLike[str], None] = None,

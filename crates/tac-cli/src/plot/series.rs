@@ -10,7 +10,10 @@ fn sym(name: &'static str) -> &'static str {
 
 /// `symbol: description` of a series quantity.
 fn legend(name: &'static str) -> String {
-    quantity(name).map_or_else(|| name.to_string(), |q| format!("{}: {}", q.symbol, q.description))
+    quantity(name).map_or_else(
+        || name.to_string(),
+        |q| format!("{}: {}", q.symbol, q.description),
+    )
 }
 use plotters::prelude::*;
 use std::path::Path;
@@ -284,18 +287,8 @@ pub fn series_figures(
             y_label: "error (m)".into(),
             log_y: false,
             lines: vec![
-                line(
-                    &legend("e_s"),
-                    ORANGE,
-                    false,
-                    pick(s, &idx, |i| s.e_s[i]),
-                ),
-                line(
-                    &legend("e_c"),
-                    BLUE,
-                    false,
-                    pick(s, &idx, |i| s.e_c[i]),
-                ),
+                line(&legend("e_s"), ORANGE, false, pick(s, &idx, |i| s.e_s[i])),
+                line(&legend("e_c"), BLUE, false, pick(s, &idx, |i| s.e_c[i])),
             ],
         },
         Panel {
