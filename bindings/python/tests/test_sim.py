@@ -97,6 +97,6 @@ def test_scenario_file_paths_start_from_the_file(tmp_path):
     motion = tmp_path / "sub" / "m.csv"
     motion.write_text("t,x,y,z,phi,theta,psi,u,v,w,p,q,r\n0,0,0,0,0,0,0,0,0,0,0,0,0\n20,0,0,0,0,0,0,0,0,0,0,0,0\n")
     f = tmp_path / "sub" / "s.toml"
-    f.write_text('duration = 5.0\n[vessel]\nmotion_file = "m.csv"\n')
+    f.write_text('duration = 5.0\nsettle = 1.0\n[vessel]\nmotion_file = "m.csv"\n')
     r = tac.simulate(tac.Scenario.from_file(f))
     assert r.metrics["e_s"]["norm"]["max"] < 1e-9

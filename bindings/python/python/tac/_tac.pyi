@@ -16,6 +16,7 @@ __all__ = [
     "Scenario",
     "SeaState",
     "SimResult",
+    "Simulation",
     "TacError",
     "Workspace",
     "__version__",
@@ -226,11 +227,11 @@ class SimResult:
 
 @final
 class Simulation:
-    def __init__(
-        self,
+    def __new__(
+        cls,
         scenario: Optional[Scenario] = None,
         base_dir: Union[str, PathLike[str], None] = None,
-    ) -> None: ...
+    ) -> Simulation: ...
     def step(self) -> Optional[dict[str, Any]]: ...
     @property
     def progress(self) -> tuple[int, int]: ...
