@@ -25,7 +25,7 @@ fn load(file: &Option<PathBuf>, o: &Overrides) -> Res<Scenario> {
     if let Some(r) = o.rate_hz {
         sc.control.rate_hz = r;
     }
-    sc.validate()?;
+    // Validated once, when the run resolves it (Scenario::resolve).
     Ok(sc)
 }
 
@@ -91,7 +91,6 @@ pub fn simulate_cmd(a: &SimulateArgs) -> Res<()> {
     let mut sc = load(&a.file, &a.overrides)?;
     if let Some(hs) = a.hs {
         sc.sea.hs = hs;
-        sc.validate()?;
     }
     run_one(&sc, &a.out, !a.no_figures, a.quiet).map(|_| ())
 }
