@@ -27,10 +27,9 @@ pub fn rao_table(sc: &Scenario) -> Result<RaoTable, SimError> {
     };
     let (name, text) = read(sc, file)?;
     read_rao(&name, &text, sc.vessel.wamit_ulen, sc.vessel.speed).map_err(|e| match e {
-        RaoError::UnknownFormat { .. } => SimError::Scenario(ScenarioError {
-            key: "vessel.rao_file".into(),
-            message: e.to_string(),
-        }),
+        RaoError::UnknownFormat { .. } => {
+            SimError::Scenario(ScenarioError::new("vessel.rao_file", e.to_string()))
+        }
         e => SimError::Rao(e),
     })
 }

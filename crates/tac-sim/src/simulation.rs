@@ -18,10 +18,9 @@ use crate::setup::{crane_at, motion_source};
 use crate::source::MotionSource;
 use nalgebra::{Matrix3, Vector3};
 use tac_control::{Command, Inputs, Prepared, State, Status};
-use tac_kinematics::crane::ElbowCrane;
+use tac_kinematics::Transform;
 use tac_kinematics::frames::r_b_n;
-use tac_kinematics::workspace::{ConvexHull, table4};
-use tac_kinematics::{TacGeometry, Transform};
+use tac_kinematics::workspace::table4;
 
 /// Everything one tick produced, SI, frames in the names.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -79,9 +78,6 @@ pub struct Simulation {
     state: State<f64>,
     motors: Motors,
     mru: Mru,
-    geometry: TacGeometry<f64>,
-    crane: ElbowCrane<f64>,
-    hull: ConvexHull<'static, f64>,
     home_t: Vector3<f64>,
     r_calm: Matrix3<f64>,
     t_t_b: Transform<f64>,
@@ -100,8 +96,7 @@ impl Scenario {
         let source = motion_source(self)?;
         let controller = self.controller()?;
         let dt = controller.config().dt;
-        let geometry = controller.config().geometry;
-        let crane = controller.config().crane;
+        let (geometry, crane) = (controller.config().geometry, controller.config().crane);
         let home_t = controller.config().home(table4::X_D)?;
         let alpha_home: [f64; 3] = geometry
             .ipk(&home_t)
@@ -139,9 +134,6 @@ impl Scenario {
             state,
             motors,
             mru,
-            geometry,
-            crane,
-            hull: table4::hull(),
             home_t,
             r_calm,
             t_t_b,
@@ -190,6 +182,8 @@ impl Simulation {
         let (beta, beta_dot) = crane_at(&self.scenario, t);
         if !self.scenario.crane.path.is_empty() {
             let (tb, jac) = self
+                .controller
+                .config()
                 .crane
                 .forward_and_jacobian(&beta)
                 .map_err(SimError::crane(format!("crane path at t = {t} s")))?;
@@ -219,10 +213,8 @@ impl Simulation {
         let o_t_n = r * self.t_t_b.o + Vector3::new(truth.eta[0], truth.eta[1], truth.eta[2]);
         let r_t_n = r * self.t_t_b.r;
         let alpha = self.motors.alpha();
-        let p_c_t = self
-            .geometry
-            .fpk(&Vector3::from(alpha))
-            .unwrap_or(self.home_t);
+        let g = self.controller.config().geometry;
+        let p_c_t = g.fpk(&Vector3::from(alpha)).unwrap_or(self.home_t);
         let p_c_n = o_t_n + r_t_n * p_c_t;
         let p_s_n = o_t_n + r_t_n * self.home_t;
         let (e_c, e_s) = (self.p_d_n - p_c_n, self.p_d_n - p_s_n);
@@ -249,7 +241,7 @@ impl Simulation {
                 command,
             },
         );
-        let (a_lo, a_hi) = (self.geometry.alpha_min(), self.geometry.alpha_max());
+        let (a_lo, a_hi) = (g.alpha_min(), g.alpha_max());
         let tick = Tick {
             k,
             t,
@@ -272,7 +264,12 @@ impl Simulation {
                 .chain(&out.p_ref_t)
                 .all(|x| x.is_finite()),
             reachable: out.u_alpha.iter().all(|&u| (a_lo..=a_hi).contains(&u))
-                && self.hull.signed_distance(&Vector3::from(out.p_ref_t)) <= 1e-9,
+                && self
+                    .controller
+                    .config()
+                    .hull
+                    .signed_distance(&Vector3::from(out.p_ref_t))
+                    <= 1e-9,
         };
         self.motors.step(&out.u_alpha);
         self.k += 1;

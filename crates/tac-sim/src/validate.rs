@@ -21,7 +21,7 @@ pub struct ScenarioError {
 }
 
 impl ScenarioError {
-    fn new(key: impl Into<String>, message: impl Into<String>) -> Self {
+    pub(crate) fn new(key: impl Into<String>, message: impl Into<String>) -> Self {
         Self {
             key: key.into(),
             message: message.into(),
@@ -29,13 +29,27 @@ impl ScenarioError {
     }
 }
 
-/// `prefix.field` for a controller or sea error.
-fn config_error(prefix: &str, e: ConfigError) -> ScenarioError {
-    let field = match e {
+/// The field a controller configuration error names ("" for none).
+fn config_field(e: &ConfigError) -> &'static str {
+    match *e {
         ConfigError::NonFinite { field } | ConfigError::OutOfRange { field, .. } => field,
         _ => "",
-    };
-    ScenarioError::new(format!("{prefix}{field}"), e.to_string())
+    }
+}
+
+/// `prefix.field` for a controller configuration error.
+fn config_error(prefix: &str, e: ConfigError) -> ScenarioError {
+    ScenarioError::new(format!("{prefix}{}", config_field(&e)), e.to_string())
+}
+
+/// The scenario key of a `ControllerConfig` field: dt comes from `control.rate_hz`, the
+/// feed-forward model is the plant's `[motor.model]`, the rest sits under `[control]`.
+fn controller_key(field: &str) -> String {
+    match (field, field.strip_prefix("feedforward.")) {
+        ("dt", _) => "control.rate_hz".into(),
+        (_, Some(m)) => format!("motor.model.{m}"),
+        (f, None) => format!("control.{f}"),
+    }
 }
 
 fn sea_error(prefix: &str, e: SeaStateError) -> ScenarioError {
@@ -149,22 +163,14 @@ impl Scenario {
         // The MRU's own sample interval is not staleness.
         let every = u32::try_from(self.mru_every()).unwrap_or(u32::MAX);
         cfg.faults.stale_ticks = cfg.faults.stale_ticks.max(every.saturating_mul(3));
-        cfg.prepare().map_err(|e| match e {
-            ConfigError::OutOfRange { field: "dt", .. }
-            | ConfigError::NonFinite { field: "dt" } => {
-                ScenarioError::new("control.rate_hz", format!("gives the controller's {e}"))
-            }
-            e => match e {
-                ConfigError::OutOfRange { field, .. } | ConfigError::NonFinite { field }
-                    if field.starts_with("feedforward.") =>
-                {
-                    config_error(
-                        "motor.model.",
-                        self.motor.model.validate().err().unwrap_or(e),
-                    )
-                }
-                e => config_error("control.", e),
-            },
+        cfg.prepare().map_err(|e| {
+            let key = controller_key(config_field(&e));
+            let message = if key == "control.rate_hz" {
+                format!("gives the controller's {e}")
+            } else {
+                e.to_string()
+            };
+            ScenarioError::new(key, message)
         })
     }
 
