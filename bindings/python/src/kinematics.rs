@@ -96,6 +96,44 @@ impl Geometry {
         .map_err(err)
     }
 
+    /// Rebuilds a geometry from its lengths (m) and joint limits (rad): the pickle's state.
+    #[staticmethod]
+    fn _from_state(
+        l_k: f64,
+        l_a: f64,
+        l_r: f64,
+        l_p: f64,
+        alpha_min: f64,
+        alpha_max: f64,
+    ) -> PyResult<Self> {
+        TacGeometry::new(l_k, l_a, l_r, l_p, alpha_min, alpha_max)
+            .map(|g| Self { g })
+            .map_err(err)
+    }
+
+    /// Pickles as its lengths and joint limits (exact: radians, no degree round trip).
+    #[allow(clippy::type_complexity)]
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyAny>, (f64, f64, f64, f64, f64, f64))> {
+        let g = slf.get().g;
+        Ok((
+            slf.get_type().getattr("_from_state")?,
+            (
+                g.l_k(),
+                g.l_a(),
+                g.l_r(),
+                g.l_p(),
+                g.alpha_min(),
+                g.alpha_max(),
+            ),
+        ))
+    }
+
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other.cast::<Self>().is_ok_and(|o| o.get().g == self.g)
+    }
+
     /// The paper's TAC (Table 4): l_k 2.00, l_a 3.25, l_r 7.00, l_p 1.25 m, alpha -40..70 deg.
     #[staticmethod]
     fn table4() -> Self {

@@ -12,6 +12,7 @@ use std::time::Duration;
 mod control;
 mod crane;
 mod kinematics;
+mod operability;
 mod sea;
 mod sim;
 mod workspace;
@@ -150,5 +151,6 @@ fn _tac(m: &Bound<'_, PyModule>) -> PyResult<()> {
     sea::register(m)?;
     control::register(m)?;
     sim::register(m)?;
+    operability::register(m)?;
     Ok(())
 }

@@ -214,6 +214,71 @@ impl RaoTable {
         Ok(Self { t })
     }
 
+    /// Rebuilds a table from frequencies (rad/s), headings (rad), the real and imaginary parts
+    /// in the layout of `values` flattened, speed and description: the pickle's state.
+    #[staticmethod]
+    fn _from_state(
+        omega: Vec<f64>,
+        heading: Vec<f64>,
+        re: Vec<f64>,
+        im: Vec<f64>,
+        speed: f64,
+        description: String,
+    ) -> PyResult<Self> {
+        if re.len() != im.len() || !re.len().is_multiple_of(6) {
+            return Err(err(
+                "RaoTable state: re and im must have the same length, a multiple of 6",
+            ));
+        }
+        let values = re
+            .chunks(6)
+            .zip(im.chunks(6))
+            .map(|(r, i)| core::array::from_fn(|k| Complex64::new(r[k], i[k])))
+            .collect();
+        Table::new(omega, heading, values, speed, description)
+            .map(|t| Self { t })
+            .map_err(err)
+    }
+
+    /// Pickles as its axes, values, speed and description (exact).
+    #[allow(clippy::type_complexity)]
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(
+        Bound<'py, PyAny>,
+        (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, f64, String),
+    )> {
+        let t = &slf.get().t;
+        let (nh, nw) = (t.headings().len(), t.omega().len());
+        let (mut re, mut im) = (
+            Vec::with_capacity(6 * nh * nw),
+            Vec::with_capacity(6 * nh * nw),
+        );
+        for h in 0..nh {
+            for w in 0..nw {
+                for c in t.at(h, w).unwrap_or_default() {
+                    re.push(c.re);
+                    im.push(c.im);
+                }
+            }
+        }
+        Ok((
+            slf.get_type().getattr("_from_state")?,
+            (
+                t.omega().to_vec(),
+                t.headings().to_vec(),
+                re,
+                im,
+                t.speed,
+                t.description.clone(),
+            ),
+        ))
+    }
+
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other.cast::<Self>().is_ok_and(|o| o.get().t == self.t)
+    }
+
     /// Frequencies, rad/s.
     #[getter]
     fn omega<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {

@@ -66,6 +66,30 @@ impl Scenario {
         self.s.to_toml()
     }
 
+    /// Rebuilds a scenario from its TOML and the folder its file paths start from: the
+    /// pickle's state.
+    #[staticmethod]
+    fn _from_state(toml: &str, base_dir: String) -> PyResult<Self> {
+        let mut s = Core::from_toml("<pickle>", toml).map_err(err)?;
+        s.base_dir = PathBuf::from(base_dir);
+        Ok(Self { s })
+    }
+
+    /// Pickles as its TOML and base folder (a worker on another machine needs the scenario's
+    /// files at the same paths). The folder goes as text: pathlib would turn "" into ".".
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String, String))> {
+        let s = &slf.get().s;
+        Ok((
+            slf.get_type().getattr("_from_state")?,
+            (s.to_toml(), s.base_dir.to_string_lossy().into_owned()),
+        ))
+    }
+
+    /// Equal when every key and the base folder are.
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other.cast::<Self>().is_ok_and(|o| o.get().s == self.s)
+    }
+
     /// Every key as a (nested) dict.
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         json_to_py(py, &serde_json::to_string(&self.s).map_err(err)?)
@@ -298,7 +322,7 @@ fn values<T>(name: &str, v: Option<Vec<T>>) -> PyResult<Vec<T>> {
 }
 
 /// The worker pool for `threads` (None: one per core; at least 1).
-fn worker_pool(threads: Option<usize>) -> PyResult<rayon::ThreadPool> {
+pub(crate) fn worker_pool(threads: Option<usize>) -> PyResult<rayon::ThreadPool> {
     if threads == Some(0) {
         return Err(crate::TacError::new_err(
             "threads = 0: give at least 1, or None for one per core",

@@ -13,6 +13,7 @@ macro_rules! say {
     }};
 }
 
+mod operability;
 mod outdir;
 mod output;
 mod plot;
@@ -64,6 +65,11 @@ enum Command {
     /// headings and seeds in parallel; prints the metrics table and finds the H_s at which the
     /// workspace saturates. Writes sweep.csv, sweep.json and sweep.png.
     Sweep(SweepArgs),
+    /// Operability of a scenario (the paper's, or FILE) at a site: every cell of the scatter
+    /// diagram at every heading screened in the frequency domain, the cells near a limit
+    /// simulated with several seeds; prints the percentage of time operable per heading and
+    /// writes cells.csv, limits.csv, operability.json and the figures.
+    Operability(operability::OperabilityArgs),
     /// Prints the paper's scenario as TOML: a template for your own.
     Preset,
 }
@@ -265,6 +271,7 @@ fn main() -> ExitCode {
         Command::Paper { out, quiet } => ("paper", paper(out, *quiet)),
         Command::Simulate(args) => ("simulate", sim::simulate_cmd(args)),
         Command::Sweep(args) => ("sweep", sim::sweep_cmd(args)),
+        Command::Operability(args) => ("operability", operability::operability_cmd(args)),
         Command::Preset => {
             say!("{}", tac_sim::Scenario::paper().to_toml());
             ("preset", Ok(()))

@@ -35,7 +35,7 @@ fn load(file: &Option<PathBuf>, o: &Overrides) -> Res<Scenario> {
     Ok(sc)
 }
 
-fn bar(len: u64, quiet: bool, what: &str) -> ProgressBar {
+pub(crate) fn bar(len: u64, quiet: bool, what: &str) -> ProgressBar {
     let pb = if quiet {
         ProgressBar::hidden()
     } else {

@@ -15,6 +15,7 @@ mod motion;
 mod rao;
 mod rao_rows;
 mod recorded;
+mod scatter;
 mod spectrum;
 mod speeds;
 mod table_text;
@@ -28,6 +29,9 @@ pub use import::read_rao;
 pub use motion::{G, MotionState, VesselMotion};
 pub use rao::{C64, MIRROR, RaoError, RaoTable};
 pub use recorded::{COLUMNS, RecordedMotion};
+pub use scatter::{
+    DnvJointModel, PeriodKind, ScatterDiagram, ScatterError, tp_from_tz, tz_over_tp,
+};
 pub use spectrum::{CosTwoS, SeaStateError, Spectrum, dnv_gamma};
 pub use speeds::RaoSpeeds;
 pub use table_text::ParseError;

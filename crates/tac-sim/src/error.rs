@@ -70,13 +70,13 @@ pub enum SimError {
 
 impl SimError {
     /// A kinematics error with where it happened.
-    pub(crate) fn kinematics(context: impl Into<String>) -> impl FnOnce(KinematicsError) -> Self {
+    pub fn kinematics(context: impl Into<String>) -> impl FnOnce(KinematicsError) -> Self {
         let context = context.into();
         move |source| SimError::Kinematics { context, source }
     }
 
     /// A crane kinematics error with where it happened.
-    pub(crate) fn crane(context: impl Into<String>) -> impl FnOnce(CraneError) -> Self {
+    pub fn crane(context: impl Into<String>) -> impl FnOnce(CraneError) -> Self {
         let context = context.into();
         move |source| SimError::Crane { context, source }
     }

@@ -6,11 +6,11 @@ use crate::scenario::Scenario;
 use crate::simulation::{LoadTick, Tick};
 use crate::stats::{Accumulator, Stat};
 use crate::validate::ScenarioError;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use tac_control::Mode;
 
 /// Error statistics per axis of {n} and of the norm (eq. 61), m.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ErrorStats {
     /// North component.
     pub x: Stat,
@@ -23,7 +23,7 @@ pub struct ErrorStats {
 }
 
 /// What one run measured (from `settle` on).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Metrics {
     /// Scenario name.
     pub name: String,
@@ -76,7 +76,7 @@ pub struct Metrics {
 }
 
 /// What the hanging load did (zeros without one).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct LoadMetrics {
     /// Whether a load hung from the TCP.
     pub present: bool,
@@ -91,7 +91,7 @@ pub struct LoadMetrics {
 }
 
 /// What the crane did in the loop (zeros when it is parked or on a prescribed path).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
 pub struct CraneMetrics {
     /// Whether the crane was in the loop.
     pub in_loop: bool,

@@ -1,10 +1,10 @@
 //! Streaming error statistics: RMS, 95th percentile (from a log-binned histogram) and maximum,
 //! in constant memory however long the run.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// RMS, p95 and maximum of |x|.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Stat {
     /// Root mean square.
     pub rms: f64,

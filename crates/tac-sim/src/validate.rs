@@ -42,7 +42,8 @@ impl core::fmt::Display for ScenarioError {
 impl std::error::Error for ScenarioError {}
 
 impl ScenarioError {
-    pub(crate) fn new(key: impl Into<String>, message: impl Into<String>) -> Self {
+    /// An error of the scenario key `key` (e.g. `sea.hs`), without a file position.
+    pub fn new(key: impl Into<String>, message: impl Into<String>) -> Self {
         Self {
             file: String::new(),
             line: None,

@@ -19,3 +19,6 @@ Errors from the Rust side raise ``TacError`` (a ``ValueError``) with the Rust me
 
 from ._tac import *  # noqa: F403  (the names are listed once, in _tac's __all__)
 from ._tac import __all__ as __all__
+from .operability import Operability, operability
+
+__all__ = [*__all__, "Operability", "operability"]

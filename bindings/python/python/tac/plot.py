@@ -171,3 +171,75 @@ def save_run_figures(
 
 
 __all__ = ["run_figures", "save_run_figures", "sweep_figure"]
+
+
+def operability_figure(result: Any, headings_deg: Optional[Sequence[float]] = None) -> Figure:
+    """The scatter diagram per heading (``result`` from ``tac.operability``), cells green where
+    operable and red where not, darker where more frequent, simulated cells dotted; the
+    limiting H_s as a black step line and the screen's estimate dashed. ``headings_deg``: the
+    panels to draw (default all)."""
+    from .operability import Operability
+
+    if not isinstance(result, Operability):
+        raise TypeError(f"operability_figure: expected tac.Operability, got {type(result).__name__}")
+    ds = result.to_xarray()
+    period = result.period_kind
+    heads = list(result.headings_deg if headings_deg is None else headings_deg)
+    cols = min(len(heads), 4)
+    rows = -(-len(heads) // cols)
+    fig = Figure(figsize=(3.6 * cols, 3.3 * rows + 0.6), layout="constrained")
+    axes = np.atleast_1d(fig.subplots(rows, cols, squeeze=False)).ravel()
+    hs, per = result.hs, result.period
+
+    def edges(c: np.ndarray) -> np.ndarray:
+        mid = 0.5 * (c[1:] + c[:-1])
+        return np.concatenate([[c[0] - (mid[0] - c[0])], mid, [c[-1] + (c[-1] - mid[-1])]])
+
+    he, pe = edges(hs), edges(per)
+    p = ds.probability.values
+    shade = np.clip(np.log10(np.where(p > 0, p / p.max(), 1e-6)) / 4.0 + 1.0, 0.0, 1.0)
+    for ax, h in zip(axes, heads):
+        cell = ds.sel(heading_deg=h)
+        ok = cell.operable.values == 1
+        rgb = np.empty(ok.shape + (3,))
+        green, red = np.array([30, 140, 60]) / 255, np.array([190, 40, 40]) / 255
+        light = np.array([0.96, 0.96, 0.96])
+        for mask, dark in ((ok, green), (~ok, red)):
+            rgb[mask] = light + (dark - light) * shade[mask][:, None]
+        ax.pcolormesh(pe, he, rgb)
+        sim = cell.source.values == 1
+        jj, ii = np.meshgrid(per, hs)
+        ax.plot(jj[sim], ii[sim], "k.", ms=3)
+        top = np.interp(cell.limit_hs.values, hs, he[1:], left=he[0])
+        top = np.where(np.isnan(cell.limit_hs.values), he[0], top)
+        ax.stairs(top, pe, color="k", lw=1.8, baseline=None)
+        screen = np.clip(cell.screen_limit_hs.values, he[0], he[-1])
+        ax.stairs(screen, pe, color="0.3", lw=1, ls="--", baseline=None)
+        ax.set_title(f"heading {h:g}°: {float(cell.percent_operable):.1f} % operable", fontsize=9)
+        ax.set_xlabel("$T_z$ (s)" if period == "tz_s" else "$T_p$ (s)")
+        ax.set_ylabel("$H_s$ (m)")
+    for ax in axes[len(heads):]:
+        ax.set_visible(False)
+    fig.suptitle(f"Operability of '{result.table['scenario']}': {', '.join(result.criteria)}")
+    return fig
+
+
+def polar_figure(result: Any) -> Figure:
+    """Percent of time operable against relative wave heading (180° head seas at the top,
+    90° on the right, as the command line draws it)."""
+    from .operability import Operability
+
+    if not isinstance(result, Operability):
+        raise TypeError(f"polar_figure: expected tac.Operability, got {type(result).__name__}")
+    fig = Figure(figsize=(5.5, 5.5), layout="constrained")
+    ax: Any = fig.add_subplot(projection="polar")  # a PolarAxes
+    order = np.argsort(np.mod(result.headings_deg, 360.0))
+    th = np.radians(np.mod(result.headings_deg[order], 360.0))
+    pct = result.percent_operable[order]
+    closed = len(th) > 2
+    ax.plot(np.append(th, th[0]) if closed else th, np.append(pct, pct[0]) if closed else pct, "o-")
+    ax.set_theta_zero_location("S")
+    ax.set_theta_direction(1)  # counter-clockwise: 90° (waves towards starboard) on the right, as the CLI
+    ax.set_ylim(0, 100)
+    ax.set_title(f"Time operable (%) by relative wave heading: '{result.table['scenario']}'")
+    return fig

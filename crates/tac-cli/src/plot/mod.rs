@@ -2,9 +2,11 @@
 //! `$TAC_FONT` if set, else DejaVu Sans from the usual system folders (Debian package
 //! `fonts-dejavu-core`).
 
+mod operability;
 mod series;
 mod workspace;
 
+pub use operability::{operability_figure, polar_figure};
 pub use series::{series_figures, sweep_figure};
 pub use workspace::workspace_figure;
 

@@ -1,0 +1,110 @@
+"""Operability studies from Python: pickling of what a distributed run sends, the scatter
+diagram's checks, labelled results (xarray, pandas, netCDF) and a real Dask LocalCluster with
+two worker processes giving the same table as the local run."""
+
+import pickle
+
+import numpy as np
+import pytest
+
+import tac
+
+
+def small_study_args():
+    scenario = tac.Scenario.paper().replace({"duration": 130.0})
+    scatter = tac.ScatterDiagram(
+        hs=[0.5, 1.5, 2.5, 3.5],
+        period=[8.0, 10.0],
+        occurrence=[[5, 4], [8, 6], [5, 6], [2, 3]],
+        kind="tp",
+        source="test site",
+    )
+    return dict(
+        scenario=scenario,
+        scatter=scatter,
+        headings_deg=[135.0, 180.0],
+        criteria={"e_c_max": 0.05, "exit_probability": 0.5},
+        seeds=[1, 2],
+    )
+
+
+def test_what_a_distributed_run_sends_pickles_exactly():
+    s = tac.Scenario.paper().replace({"sea.hs": 2.25, "duration": 61.0})
+    for obj in (
+        s,
+        tac.Geometry.table4(),
+        tac.Geometry(2.0, 3.0, 7.5, 1.0, -30.0, 65.0),
+        tac.RaoTable.supply_vessel(),
+        tac.ScatterDiagram.dnv_north_atlantic(),
+    ):
+        again = pickle.loads(pickle.dumps(obj))
+        assert again == obj and type(again) is type(obj)
+    assert s != tac.Scenario.paper()
+    result = tac.operability(**small_study_args(), threads=2)
+    assert pickle.loads(pickle.dumps(result)) == result
+
+
+def test_scatter_diagram_checks_and_normalises():
+    d = tac.ScatterDiagram.dnv_north_atlantic()
+    assert d.kind == "tz" and d.occurrence.shape == (17, 16)
+    assert abs(d.occurrence.sum() - 1.0) < 1e-9
+    with pytest.raises(tac.TacError, match="shape"):
+        tac.ScatterDiagram([1.0, 2.0], [5.0], [[1.0]])
+    with pytest.raises(tac.TacError, match="increase"):
+        tac.ScatterDiagram([2.0, 1.0], [5.0], [[1.0], [1.0]])
+    with pytest.raises(tac.TacError, match="kind"):
+        tac.ScatterDiagram([1.0], [5.0], [[1.0]], kind="te")
+    with pytest.raises(tac.TacError, match="criterion `e_c<=1`"):
+        tac.operability(**{**small_study_args(), "criteria": ["e_c<=1"]})
+
+
+def test_scatter_csv_errors_name_file_and_line(tmp_path):
+    p = tmp_path / "site.csv"
+    p.write_text("hs_m,tp_s,occurrence\n1.0,8.0,3\n1.0,8.0,x\n")
+    with pytest.raises(tac.TacError, match=r"site.csv:3: not a number"):
+        tac.ScatterDiagram.from_csv(p)
+    d = tac.ScatterDiagram.dnv_north_atlantic()
+    p.write_text(d.to_csv())
+    again = tac.ScatterDiagram.from_csv(p)
+    assert again.hs == d.hs and np.allclose(again.occurrence, d.occurrence, rtol=1e-15)
+
+
+def test_labelled_result_round_trips(tmp_path):
+    import pandas as pd
+    import xarray as xr
+
+    r = tac.operability(**small_study_args(), threads=2)
+    ds = r.to_xarray()
+    assert ds.sizes == {"heading_deg": 2, "hs": 4, "tp_s": 2}
+    for name, var in ds.data_vars.items():
+        assert "long_name" in var.attrs, name
+        if name not in ("operable", "source"):
+            assert "units" in var.attrs, name
+    assert ds.attrs["criteria"] == "e_c_max<=0.05, exit_probability<=0.5"
+    assert np.allclose(ds.percent_operable, r.percent_operable)
+    # Percent operable is the probability of the operable cells.
+    p = ds.probability.values
+    for k in range(2):
+        assert abs(100 * p[ds.operable.values[k] == 1].sum() - r.percent_operable[k]) < 1e-9
+    path = tmp_path / "op.nc"
+    ds.to_netcdf(path, engine="scipy")
+    with xr.open_dataset(path, engine="scipy") as back:
+        xr.testing.assert_identical(back.load(), ds)
+    df = r.to_dataframe()
+    assert isinstance(df, pd.DataFrame) and len(df) == 16
+    assert {"heading_deg", "hs", "tp_s", "operable", "e_c_max_screen"} <= set(df.columns)
+
+
+def test_dask_local_cluster_gives_the_local_table():
+    distributed = pytest.importorskip("dask.distributed")
+    local = tac.operability(**small_study_args(), threads=2)
+    assert local.runs > 0, "the study must simulate something"
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster, distributed.Client(cluster) as client:
+        rounds = []
+        remote = tac.operability(
+            **small_study_args(), client=client, progress=lambda k, n: rounds.append(n)
+        )
+    assert rounds and sum(rounds) == remote.runs
+    assert remote.table == local.table | {"screen_seconds": remote.table["screen_seconds"]}

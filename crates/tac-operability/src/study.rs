@@ -1,0 +1,420 @@
+//! An operability study: a scenario over a scatter diagram and a set of relative wave
+//! headings, judged by criteria. The frequency-domain screen ([`crate::LinearModel`]) judges
+//! every cell; per heading and period (a column of the diagram) the cells whose H_s lies within
+//! the band of trust around the screen's limiting H_s, and every cell whose criteria the
+//! screen cannot predict, are settled by time-domain simulation with several seeds, searched
+//! by bisection over the column's H_s bins (the criteria are taken to worsen with H_s).
+//!
+//! The search is a plain state machine ([`Search`]): it names the runs it needs next
+//! ([`Search::pending`]), takes their metrics back ([`Search::record`]) and is done when it
+//! needs none; [`Study::run`] drives it on this machine's cores, and any other executor (the
+//! Python module's Dask client) can drive it the same way and gets the same table for the same
+//! seeds.
+
+use crate::criteria::{Criterion, Predicted, Quantity};
+use crate::linear::{LinearModel, Prediction, log_grid};
+use crate::table::{CellResult, Operability, SeedStats, Source};
+use rayon::prelude::*;
+use std::collections::BTreeMap;
+use std::sync::atomic::AtomicBool;
+use tac_sea::ScatterDiagram;
+use tac_sim::{Metrics, Scenario, ScenarioError, SimError, run_all};
+
+/// What to study.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Study {
+    /// The scenario every cell derives from (its sea's H_s, T_p, direction and its seed are
+    /// replaced per cell; its duration after `settle` is the operation's duration).
+    pub base: Scenario,
+    /// The site's sea states.
+    pub scatter: ScatterDiagram,
+    /// Wave directions relative to the vessel, degrees (180 head seas, 90 from starboard...
+    /// as `Metrics::relative_heading_deg`).
+    pub headings_deg: Vec<f64>,
+    /// Every one must hold for a cell to be operable.
+    pub criteria: Vec<Criterion>,
+    /// Seeds of the time-domain runs (each simulated cell runs once per seed).
+    pub seeds: Vec<u64>,
+    /// Band of trust of the screen, relative in H_s: cells within a factor (1 + band) of the
+    /// screen's limiting H_s are simulated.
+    pub band: f64,
+}
+
+/// One time-domain run the search needs: a cell (index into the study's cells) and a seed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Probe {
+    /// Cell index: (heading * hs.len() + hs) * period.len() + period.
+    pub cell: usize,
+    /// Seed.
+    pub seed: u64,
+}
+
+/// The screen: every cell's linear prediction.
+#[derive(Debug, Clone)]
+pub struct Screen {
+    /// Per cell (same index as [`Probe::cell`]).
+    pub predictions: Vec<Prediction>,
+    /// Per cell, the peak period used, s.
+    pub tp: Vec<f64>,
+    /// Screen time, s (wall clock).
+    pub seconds: f64,
+}
+
+/// The bisection over each column's H_s bins.
+#[derive(Debug, Clone)]
+pub struct Search {
+    /// Per column (heading * period.len() + period): highest bin known to pass (-1: none)
+    /// and lowest known to fail (hs.len(): none).
+    bracket: Vec<(isize, isize)>,
+    /// Per column, the screen's pass and fail bounds of H_s, m.
+    bounds: Vec<(f64, f64)>,
+    runs: BTreeMap<usize, Vec<(u64, Metrics)>>,
+}
+
+fn key_error(key: &str, message: String) -> SimError {
+    SimError::Scenario(ScenarioError::new(key, message))
+}
+
+impl Study {
+    /// A study, checked: headings finite, at least one criterion and one seed, band in
+    /// [0, 10], the base scenario valid with a sea to screen.
+    pub fn new(
+        base: Scenario,
+        scatter: ScatterDiagram,
+        headings_deg: Vec<f64>,
+        criteria: Vec<Criterion>,
+        seeds: Vec<u64>,
+        band: f64,
+    ) -> Result<Self, SimError> {
+        if headings_deg.is_empty() || headings_deg.iter().any(|h| !h.is_finite()) {
+            return Err(key_error(
+                "headings_deg",
+                "give at least one finite relative heading".into(),
+            ));
+        }
+        if criteria.is_empty() {
+            return Err(key_error("criteria", "give at least one criterion".into()));
+        }
+        if seeds.is_empty() {
+            return Err(key_error("seeds", "give at least one seed".into()));
+        }
+        if !(0.0..=10.0).contains(&band) {
+            return Err(key_error("band", format!("{band} must be in 0 .. 10")));
+        }
+        LinearModel::new(&base)?;
+        Ok(Self {
+            base,
+            scatter,
+            headings_deg,
+            criteria,
+            seeds,
+            band,
+        })
+    }
+
+    /// Number of cells: headings x H_s bins x periods.
+    pub fn cells(&self) -> usize {
+        self.headings_deg.len() * self.scatter.hs.len() * self.scatter.period.len()
+    }
+
+    /// (heading, hs, period) indices of a cell.
+    pub fn cell_indices(&self, cell: usize) -> (usize, usize, usize) {
+        let (nh, np) = (self.scatter.hs.len(), self.scatter.period.len());
+        (cell / (nh * np), (cell / np) % nh, cell % np)
+    }
+
+    fn cell_index(&self, k: usize, i: usize, j: usize) -> usize {
+        (k * self.scatter.hs.len() + i) * self.scatter.period.len() + j
+    }
+
+    /// The scenario of a cell and seed: the base with the cell's sea, direction and the seed,
+    /// no time series.
+    pub fn scenario(&self, probe: Probe) -> Scenario {
+        let (k, i, j) = self.cell_indices(probe.cell);
+        let mut s = self.base.clone();
+        s.sea.hs = self.scatter.hs[i];
+        s.sea.tp = self.scatter.tp(i, j, s.sea.gamma);
+        s.sea.heading_deg =
+            (s.vessel.heading_deg + self.headings_deg[k] + 360.0).rem_euclid(720.0) - 360.0;
+        s.seed = probe.seed;
+        s.output.series_hz = 0.0;
+        s
+    }
+
+    /// The frequency-domain screen of every cell (headings in parallel on the current rayon
+    /// pool).
+    pub fn screen(&self) -> Result<Screen, SimError> {
+        let start = std::time::Instant::now();
+        let model = LinearModel::new(&self.base)?;
+        let (nh, np) = (self.scatter.hs.len(), self.scatter.period.len());
+        let tp: Vec<f64> = (0..self.cells())
+            .map(|c| {
+                let (_, i, j) = self.cell_indices(c);
+                self.scatter.tp(i, j, self.base.sea.gamma)
+            })
+            .collect();
+        let (tp_lo, tp_hi) = tp
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(a, b), &t| (a.min(t), b.max(t)));
+        let two_pi = 2.0 * core::f64::consts::PI;
+        let grid = log_grid(0.5 * two_pi / tp_hi, 4.0 * two_pi / tp_lo, 0.004);
+        let per_heading: Result<Vec<Vec<Prediction>>, SimError> = self
+            .headings_deg
+            .par_iter()
+            .enumerate()
+            .map(|(k, h)| {
+                let transfer = model.transfer(h.to_radians(), &grid);
+                (0..nh * np)
+                    .map(|c| {
+                        let s = self.scenario(Probe {
+                            cell: k * nh * np + c,
+                            seed: 0,
+                        });
+                        let sea = s.sea.sea_state().map_err(SimError::from)?;
+                        let sp = sea.spectrum;
+                        Ok(model.predict(&transfer, sp.omega_p(), |w| sp.density(w)))
+                    })
+                    .collect()
+            })
+            .collect();
+        Ok(Screen {
+            predictions: per_heading?.into_iter().flatten().collect(),
+            tp,
+            seconds: start.elapsed().as_secs_f64(),
+        })
+    }
+
+    /// The screen's limiting H_s of one criterion in one column: where the utilisation
+    /// crosses 1, interpolated between bins; beyond the bins, by proportion for the error
+    /// figures (they scale with H_s), else 0 (fails at every bin) or infinity (passes).
+    fn screen_limit(&self, screen: &Screen, k: usize, j: usize, c: &Criterion) -> f64 {
+        let hs = &self.scatter.hs;
+        let u: Vec<f64> = (0..hs.len())
+            .map(|i| {
+                let p = &screen.predictions[self.cell_index(k, i, j)];
+                c.quantity
+                    .of_prediction(p)
+                    .map_or(f64::INFINITY, |v| c.utilisation(v))
+            })
+            .collect();
+        let proportional = matches!(
+            c.quantity,
+            Quantity::EcRms | Quantity::EcP95 | Quantity::EcMax
+        );
+        if u[0] > 1.0 {
+            return if proportional { hs[0] / u[0] } else { 0.0 };
+        }
+        for i in 1..hs.len() {
+            if u[i] > 1.0 {
+                let t = (1.0 - u[i - 1]) / (u[i] - u[i - 1]);
+                return hs[i - 1] + t * (hs[i] - hs[i - 1]);
+            }
+        }
+        let last = hs.len() - 1;
+        if proportional && u[last] > 0.0 {
+            hs[last] / u[last]
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    /// The screen's limiting H_s of a column: the smallest over the criteria it predicts
+    /// (infinite if it predicts none).
+    pub fn screen_limit_hs(&self, screen: &Screen, k: usize, j: usize) -> f64 {
+        self.criteria
+            .iter()
+            .filter(|c| c.quantity.predicted(&self.base) != Predicted::No)
+            .map(|c| self.screen_limit(screen, k, j, c))
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// The search, started from the screen: per column, the bins the screen settles and the
+    /// bracket left to simulate.
+    pub fn search(&self, screen: &Screen) -> Search {
+        let (nh, np) = (self.scatter.hs.len(), self.scatter.period.len());
+        let mut bracket = Vec::new();
+        let mut bounds = Vec::new();
+        for k in 0..self.headings_deg.len() {
+            for j in 0..np {
+                let (mut pass, mut fail) = (f64::INFINITY, f64::INFINITY);
+                for c in &self.criteria {
+                    let lim = self.screen_limit(screen, k, j, c);
+                    match c.quantity.predicted(&self.base) {
+                        Predicted::Yes => {
+                            pass = pass.min(lim / (1.0 + self.band));
+                            fail = fail.min(lim * (1.0 + self.band));
+                        }
+                        Predicted::PassOnly => pass = pass.min(lim / (1.0 + self.band)),
+                        Predicted::No => pass = 0.0,
+                    }
+                }
+                let hs = &self.scatter.hs;
+                let lo = hs.iter().filter(|&&h| h <= pass).count() as isize - 1;
+                let hi = hs.iter().position(|&h| h >= fail).unwrap_or(nh) as isize;
+                bracket.push((lo, hi.max(lo + 1)));
+                bounds.push((pass, fail));
+            }
+        }
+        Search {
+            bracket,
+            bounds,
+            runs: BTreeMap::new(),
+        }
+    }
+
+    /// Whether a simulated cell meets every criterion (seed means).
+    fn passes(&self, runs: &[(u64, Metrics)]) -> bool {
+        self.criteria.iter().all(|c| {
+            let mean =
+                runs.iter().map(|(_, m)| c.quantity.of_run(m)).sum::<f64>() / runs.len() as f64;
+            c.utilisation(mean) <= 1.0
+        })
+    }
+
+    /// Screens, then simulates what the search needs, round by round, on the current rayon
+    /// pool. `stop` ends the runs soon after it is set ([`SimError::Stopped`]); `done` is
+    /// called with (runs finished, runs in this round) after each run.
+    pub fn run(
+        &self,
+        done: &(dyn Fn(usize, usize) + Sync),
+        stop: &AtomicBool,
+    ) -> Result<Operability, SimError> {
+        let screen = self.screen()?;
+        let mut search = self.search(&screen);
+        loop {
+            let probes = search.pending(self);
+            if probes.is_empty() {
+                break;
+            }
+            let scenarios: Vec<Scenario> = probes.iter().map(|&p| self.scenario(p)).collect();
+            let metrics = run_all(&scenarios, done, stop)?;
+            search.record(self, &probes, metrics);
+        }
+        search.finish(self, &screen)
+    }
+}
+
+impl Search {
+    /// The runs needed next (empty when the search is done): the middle bin of every open
+    /// column bracket, once per seed, in a fixed order.
+    pub fn pending(&self, study: &Study) -> Vec<Probe> {
+        let np = study.scatter.period.len();
+        let mut out = Vec::new();
+        for (col, &(lo, hi)) in self.bracket.iter().enumerate() {
+            if hi - lo > 1 {
+                let (k, j) = (col / np, col % np);
+                let mid = ((lo + hi) / 2) as usize;
+                let cell = study.cell_index(k, mid, j);
+                out.extend(study.seeds.iter().map(|&seed| Probe { cell, seed }));
+            }
+        }
+        out
+    }
+
+    /// Takes the metrics of `probes` (same order) and narrows their columns' brackets.
+    pub fn record(&mut self, study: &Study, probes: &[Probe], metrics: Vec<Metrics>) {
+        for (p, m) in probes.iter().zip(metrics) {
+            self.runs.entry(p.cell).or_default().push((p.seed, m));
+        }
+        let np = study.scatter.period.len();
+        let mut cells: Vec<usize> = probes.iter().map(|p| p.cell).collect();
+        cells.dedup();
+        for cell in cells {
+            let (k, i, j) = study.cell_indices(cell);
+            let Some(runs) = self.runs.get(&cell) else {
+                continue;
+            };
+            let b = &mut self.bracket[k * np + j];
+            let i = i as isize;
+            if i > b.0 && i < b.1 {
+                if study.passes(runs) {
+                    b.0 = i;
+                } else {
+                    b.1 = i;
+                }
+            }
+        }
+    }
+
+    /// The table: every cell's verdict, where it came from, its governing criterion, and the
+    /// figures of the screen and (where run) of the simulations.
+    /// Refused while some column is still open ([`Self::pending`] not empty).
+    pub fn finish(&self, study: &Study, screen: &Screen) -> Result<Operability, SimError> {
+        let open = self.bracket.iter().filter(|(lo, hi)| hi - lo > 1).count();
+        if open > 0 {
+            return Err(key_error(
+                "search",
+                format!("{open} columns are still open: run the pending probes first"),
+            ));
+        }
+        let np = study.scatter.period.len();
+        let probability = study.scatter.probabilities();
+        let mut cells = Vec::with_capacity(study.cells());
+        for c in 0..study.cells() {
+            let (k, i, j) = study.cell_indices(c);
+            let col = k * np + j;
+            let lo = self.bracket[col].0;
+            let runs = self.runs.get(&c);
+            let screen_values: Vec<Option<f64>> = study
+                .criteria
+                .iter()
+                .map(|cr| cr.quantity.of_prediction(&screen.predictions[c]))
+                .collect();
+            let simulated: Option<Vec<SeedStats>> = runs.map(|r| {
+                study
+                    .criteria
+                    .iter()
+                    .map(|cr| SeedStats::of(r.iter().map(|(_, m)| cr.quantity.of_run(m))))
+                    .collect()
+            });
+            let ii = i as isize;
+            let operable = ii <= lo;
+            let (pass, fail) = self.bounds[col];
+            let h = study.scatter.hs[i];
+            let source = if runs.is_some() {
+                Source::Simulated
+            } else if h <= pass || h >= fail {
+                Source::Screen
+            } else {
+                Source::Inferred
+            };
+            // Governing: the criterion nearest its limit, by the best figure at hand.
+            let governing = study
+                .criteria
+                .iter()
+                .enumerate()
+                .filter_map(|(n, cr)| {
+                    let v = simulated.as_ref().map(|s| s[n].mean).or(screen_values[n])?;
+                    Some((n, cr.utilisation(v)))
+                })
+                .max_by(|a, b| a.1.total_cmp(&b.1))
+                .map(|(n, _)| n);
+            cells.push(CellResult {
+                operable,
+                source,
+                governing,
+                screen: screen_values,
+                simulated,
+            });
+        }
+        let limit_hs = (0..study.headings_deg.len() * np)
+            .map(|col| {
+                let lo = self.bracket[col].0;
+                (lo >= 0).then(|| study.scatter.hs[lo as usize])
+            })
+            .collect();
+        let screen_limit_hs = (0..study.headings_deg.len() * np)
+            .map(|col| study.screen_limit_hs(screen, col / np, col % np))
+            .collect();
+        Ok(Operability::new(
+            study,
+            screen.tp.clone(),
+            probability,
+            cells,
+            limit_hs,
+            screen_limit_hs,
+            self.runs.values().map(Vec::len).sum(),
+            screen.seconds,
+        ))
+    }
+}

@@ -1,0 +1,279 @@
+//! The result of a study: per cell the verdict, where it came from and the figures behind it;
+//! per heading and period the limiting H_s; per heading the time operable, weighted by the
+//! scatter diagram's probabilities. Written as long CSV tables and JSON.
+
+use crate::criteria::Criterion;
+use crate::study::Study;
+use serde::Serialize;
+use std::fmt::Write as _;
+
+/// How a cell's verdict was reached.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Source {
+    /// The frequency-domain screen, clear of its band of trust.
+    Screen,
+    /// Time-domain simulation with every seed.
+    Simulated,
+    /// Between simulated cells of its column (the criteria worsen with H_s).
+    Inferred,
+}
+
+impl Source {
+    /// The name in tables.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Screen => "screen",
+            Self::Simulated => "simulated",
+            Self::Inferred => "inferred",
+        }
+    }
+}
+
+/// A figure over the seeds of a simulated cell.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SeedStats {
+    /// Mean over the seeds (what the criterion judges).
+    pub mean: f64,
+    /// Smallest.
+    pub min: f64,
+    /// Largest.
+    pub max: f64,
+}
+
+impl SeedStats {
+    /// Of the values (at least one).
+    pub fn of(values: impl Iterator<Item = f64>) -> Self {
+        let (mut n, mut sum, mut min, mut max) = (0usize, 0.0, f64::INFINITY, f64::NEG_INFINITY);
+        for v in values {
+            n += 1;
+            sum += v;
+            min = min.min(v);
+            max = max.max(v);
+        }
+        Self {
+            mean: sum / n.max(1) as f64,
+            min,
+            max,
+        }
+    }
+}
+
+/// One cell's result.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CellResult {
+    /// Whether every criterion holds.
+    pub operable: bool,
+    /// How that was decided.
+    pub source: Source,
+    /// Index of the criterion nearest (or furthest over) its limit, by the best figure at
+    /// hand (simulated, else screened).
+    pub governing: Option<usize>,
+    /// The screen's figure per criterion (`None`: not predicted).
+    pub screen: Vec<Option<f64>>,
+    /// The simulations' figures per criterion, where the cell was run.
+    pub simulated: Option<Vec<SeedStats>>,
+}
+
+/// The operability of a scenario at a site.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Operability {
+    /// The base scenario's name.
+    pub scenario: String,
+    /// The scatter diagram's source.
+    pub site: String,
+    /// `tp_s` or `tz_s`: what `period` is.
+    pub period_kind: &'static str,
+    /// Relative wave headings, degrees.
+    pub headings_deg: Vec<f64>,
+    /// H_s bins, m.
+    pub hs: Vec<f64>,
+    /// Period bins, s.
+    pub period: Vec<f64>,
+    /// The criteria.
+    pub criteria: Vec<Criterion>,
+    /// Seeds of the simulations.
+    pub seeds: Vec<u64>,
+    /// Band of trust of the screen.
+    pub band: f64,
+    /// Operation duration judged (duration - settle), s.
+    pub duration: f64,
+    /// Peak period per cell, s (index as `cells`).
+    pub tp: Vec<f64>,
+    /// Probability of each (hs, period) bin, summing to 1: `i * period.len() + j`.
+    pub probability: Vec<f64>,
+    /// Per cell: `(heading * hs.len() + hs) * period.len() + period`.
+    pub cells: Vec<CellResult>,
+    /// Per heading and period (`heading * period.len() + period`): the largest operable H_s
+    /// bin (`None`: not even the first).
+    pub limit_hs: Vec<Option<f64>>,
+    /// The same from the screen alone, interpolated between bins (infinite: no predicted
+    /// criterion limits it).
+    pub screen_limit_hs: Vec<f64>,
+    /// Per heading: percentage of time operable (probability-weighted).
+    pub percent_operable: Vec<f64>,
+    /// Time-domain runs made.
+    pub runs: usize,
+    /// Wall-clock time of the screen, s.
+    pub screen_seconds: f64,
+}
+
+impl Operability {
+    /// Assembles the table (the search's output).
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn new(
+        study: &Study,
+        tp: Vec<f64>,
+        probability: Vec<f64>,
+        cells: Vec<CellResult>,
+        limit_hs: Vec<Option<f64>>,
+        screen_limit_hs: Vec<f64>,
+        runs: usize,
+        screen_seconds: f64,
+    ) -> Self {
+        let per_heading = probability.len();
+        let percent_operable = cells
+            .chunks(per_heading)
+            .map(|c| {
+                100.0
+                    * c.iter()
+                        .zip(&probability)
+                        .filter(|(c, _)| c.operable)
+                        .map(|(_, p)| p)
+                        .sum::<f64>()
+            })
+            .collect();
+        Self {
+            scenario: study.base.name.clone(),
+            site: study.scatter.source.clone(),
+            period_kind: study.scatter.kind.column(),
+            headings_deg: study.headings_deg.clone(),
+            hs: study.scatter.hs.clone(),
+            period: study.scatter.period.clone(),
+            criteria: study.criteria.clone(),
+            seeds: study.seeds.clone(),
+            band: study.band,
+            duration: study.base.duration - study.base.settle,
+            tp,
+            probability,
+            cells,
+            limit_hs,
+            screen_limit_hs,
+            percent_operable,
+            runs,
+            screen_seconds,
+        }
+    }
+
+    /// (heading, hs, period) indices of a cell.
+    pub fn indices(&self, cell: usize) -> (usize, usize, usize) {
+        let (nh, np) = (self.hs.len(), self.period.len());
+        (cell / (nh * np), (cell / np) % nh, cell % np)
+    }
+
+    /// Every cell as a row: heading, H_s, period, T_p, probability, verdict, source, governing
+    /// criterion, then per criterion its screened figure and the simulations' mean, min, max
+    /// (empty where not available).
+    pub fn cells_csv(&self) -> String {
+        let mut out = format!(
+            "heading_deg,hs_m,{},tp_s,probability,operable,source,governing",
+            self.period_kind
+        );
+        for c in &self.criteria {
+            let n = c.quantity.name();
+            write!(out, ",{n}_screen,{n}_mean,{n}_min,{n}_max").ok();
+        }
+        out.push('\n');
+        let opt = |v: Option<f64>| v.map_or(String::new(), |x| format!("{x:.6e}"));
+        for (c, r) in self.cells.iter().enumerate() {
+            let (k, i, j) = self.indices(c);
+            write!(
+                out,
+                "{},{},{},{:.3},{:.6e},{},{},{}",
+                self.headings_deg[k],
+                self.hs[i],
+                self.period[j],
+                self.tp[c],
+                self.probability[i * self.period.len() + j],
+                r.operable,
+                r.source.name(),
+                r.governing.map_or("", |g| self.criteria[g].quantity.name())
+            )
+            .ok();
+            for (n, s) in r.screen.iter().enumerate() {
+                let sim = r.simulated.as_ref().map(|v| v[n]);
+                write!(
+                    out,
+                    ",{},{},{},{}",
+                    opt(*s),
+                    opt(sim.map(|x| x.mean)),
+                    opt(sim.map(|x| x.min)),
+                    opt(sim.map(|x| x.max))
+                )
+                .ok();
+            }
+            out.push('\n');
+        }
+        out
+    }
+
+    /// The limiting H_s per heading and period (simulated where the search ran, and the
+    /// screen's own estimate).
+    pub fn limits_csv(&self) -> String {
+        let mut out = format!(
+            "heading_deg,{},limit_hs_m,screen_limit_hs_m\n",
+            self.period_kind
+        );
+        let np = self.period.len();
+        for (col, (l, s)) in self.limit_hs.iter().zip(&self.screen_limit_hs).enumerate() {
+            let screen = if s.is_finite() {
+                format!("{s:.3}")
+            } else {
+                String::new()
+            };
+            writeln!(
+                out,
+                "{},{},{},{screen}",
+                self.headings_deg[col / np],
+                self.period[col % np],
+                l.map_or(String::new(), |h| h.to_string()),
+            )
+            .ok();
+        }
+        out
+    }
+
+    /// A short text report: the criteria, the percentage operable per heading, runs made.
+    pub fn summary(&self) -> String {
+        let crit: Vec<String> = self.criteria.iter().map(ToString::to_string).collect();
+        let mut out = format!(
+            "operability of `{}` at {}\n  criteria: {} over {} s; seeds {:?}\n",
+            self.scenario,
+            self.site,
+            crit.join(", "),
+            self.duration,
+            self.seeds
+        );
+        for (h, p) in self.headings_deg.iter().zip(&self.percent_operable) {
+            writeln!(
+                out,
+                "  heading {h:>5.1} deg: {p:5.1} % of the time operable"
+            )
+            .ok();
+        }
+        let simulated = self
+            .cells
+            .iter()
+            .filter(|c| c.source == Source::Simulated)
+            .count();
+        write!(
+            out,
+            "  {} cells: screened in {:.3} s; {simulated} simulated ({} runs)",
+            self.cells.len(),
+            self.screen_seconds,
+            self.runs
+        )
+        .ok();
+        out
+    }
+}

@@ -1,0 +1,114 @@
+//! A small study end to end: the screen's verdicts against simulations of the same cells,
+//! the search's bisection, and the table's bookkeeping.
+
+use std::sync::atomic::AtomicBool;
+use tac_operability::{Criterion, Quantity, Source, Study};
+use tac_sea::{PeriodKind, ScatterDiagram};
+use tac_sim::{Scenario, simulate};
+
+fn small_study(crane_in_loop: bool) -> Study {
+    let mut base = Scenario::paper();
+    base.duration = 310.0;
+    base.crane.in_loop = crane_in_loop;
+    let scatter = ScatterDiagram::new(
+        "test",
+        vec![0.5, 1.5, 2.5, 3.5, 4.5],
+        vec![8.0, 10.0],
+        PeriodKind::Peak,
+        vec![5.0, 4.0, 8.0, 6.0, 5.0, 6.0, 2.0, 3.0, 1.0, 1.0],
+    )
+    .unwrap();
+    let criteria = vec![
+        Criterion::new(Quantity::EcMax, 0.05).unwrap(),
+        Criterion::new(Quantity::ExitProbability, 0.5).unwrap(),
+    ];
+    Study::new(
+        base,
+        scatter,
+        vec![135.0, 180.0],
+        criteria,
+        vec![1, 2],
+        0.25,
+    )
+    .unwrap()
+}
+
+#[test]
+fn study_settles_every_cell_and_agrees_with_direct_simulation() {
+    let study = small_study(false);
+    let stop = AtomicBool::new(false);
+    let op = study.run(&|_, _| {}, &stop).unwrap();
+    println!("{}", op.summary());
+    print!("{}", op.limits_csv());
+    assert_eq!(op.cells.len(), 20);
+    // Operable cells come first in every column (criteria worsen with H_s).
+    for k in 0..2 {
+        for j in 0..2 {
+            let col: Vec<bool> = (0..5)
+                .map(|i| op.cells[(k * 5 + i) * 2 + j].operable)
+                .collect();
+            assert!(col.windows(2).all(|w| w[0] || !w[1]), "{col:?}");
+            let n = col.iter().filter(|&&o| o).count();
+            assert_eq!(op.limit_hs[k * 2 + j], (n > 0).then(|| op.hs[n - 1]));
+        }
+    }
+    // The percentage is the probability of the operable cells.
+    let p = op.probability.clone();
+    for k in 0..2 {
+        let want: f64 = (0..10)
+            .filter(|&c| op.cells[k * 10 + c].operable)
+            .map(|c| p[c])
+            .sum();
+        assert!((op.percent_operable[k] - 100.0 * want).abs() < 1e-9);
+    }
+    // Every simulated cell's figures are those of a direct run of its scenario.
+    let (c, cell) = op
+        .cells
+        .iter()
+        .enumerate()
+        .find(|(_, c)| c.source == Source::Simulated)
+        .expect("something near a limit");
+    let sim = cell.simulated.as_ref().unwrap();
+    let runs: Vec<f64> = study
+        .seeds
+        .iter()
+        .map(|&seed| {
+            let s = study.scenario(tac_operability::Probe { cell: c, seed });
+            simulate(&s, &mut |_| {}).unwrap().metrics.e_c.norm.max
+        })
+        .collect();
+    let mean = runs.iter().sum::<f64>() / runs.len() as f64;
+    assert_eq!(sim[0].mean, mean);
+    // Screened cells away from the limit: a direct run agrees with the screen's verdict.
+    for (c, cell) in op.cells.iter().enumerate() {
+        if cell.source == Source::Screen && cell.operable {
+            let s = study.scenario(tac_operability::Probe { cell: c, seed: 1 });
+            let m = simulate(&s, &mut |_| {}).unwrap().metrics;
+            assert!(
+                m.e_c.norm.max <= 0.05 && m.saturated_time == 0.0,
+                "cell {c}"
+            );
+            break;
+        }
+    }
+}
+
+#[test]
+fn crane_in_the_loop_is_searched_in_the_time_domain_and_works_longer() {
+    let alone = small_study(false)
+        .run(&|_, _| {}, &AtomicBool::new(false))
+        .unwrap();
+    let crane = small_study(true)
+        .run(&|_, _| {}, &AtomicBool::new(false))
+        .unwrap();
+    println!("{}\n{}", alone.summary(), crane.summary());
+    for k in 0..2 {
+        assert!(crane.percent_operable[k] >= alone.percent_operable[k]);
+    }
+    assert!(
+        crane
+            .cells
+            .iter()
+            .all(|c| c.source != Source::Screen || !c.operable)
+    );
+}
