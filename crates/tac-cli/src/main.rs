@@ -130,8 +130,8 @@ struct SweepArgs {
     /// Worker threads (default: all cores).
     #[arg(long)]
     threads: Option<usize>,
-    /// Refine the saturation onset by bisection to this many metres (0: no refinement); only
-    /// for a sweep over Hs alone (one Tp, heading and seed), else it says it is skipped.
+    /// Refine the saturation onset by bisection to this many metres (0: no refinement), for
+    /// every (Tp, heading, seed) combination in turn.
     #[arg(long, default_value_t = 0.05)]
     refine: f64,
     /// Output folder.

@@ -176,7 +176,8 @@ pub fn sweep_cmd(a: &SweepArgs) -> Res<()> {
     sweep_scenario(&sc, a).map(|_| ())
 }
 
-/// A sweep's rows and its saturation onset bracket, if searched and found.
+/// A sweep's rows and the saturation onset bracket of its first (Tp, heading, seed) group, if
+/// searched and found.
 pub type SweepRows = (Vec<Metrics>, Option<(f64, f64)>);
 
 /// The sweep of `a` on the scenario `sc`: prints the table and the onset, writes the folder.
@@ -205,15 +206,26 @@ fn sweep_scenario(sc: &Scenario, a: &SweepArgs) -> Res<SweepRows> {
     let pool = thread_pool(a.threads)?;
     let pb = bar(scenarios.len() as u64, a.quiet, "sweep");
     let start = Instant::now();
-    let single_group = spec.tp.len() <= 1 && spec.heading_deg.len() <= 1 && spec.seeds.len() <= 1;
     let never = AtomicBool::new(false);
-    let (onset, rows) = pool.install(|| {
-        if single_group && a.refine > 0.0 {
-            let base = scenarios.first().cloned().unwrap_or(sc.clone());
-            saturation_onset(&base, &spec.hs, a.refine, &|_, _| pb.inc(1), &never)
-                .map(|o| (o.bracket, o.runs))
+    // One (Tp, heading, seed) group per combination; the onset search bisects each in turn
+    // (its runs in parallel).
+    let groups = SweepSpec {
+        hs: Vec::new(),
+        ..spec.clone()
+    }
+    .scenarios(&sc);
+    let (onsets, rows) = pool.install(|| -> Result<_, tac_sim::SimError> {
+        if a.refine > 0.0 {
+            let mut onsets = Vec::new();
+            let mut rows = Vec::new();
+            for g in &groups {
+                let o = saturation_onset(g, &spec.hs, a.refine, &|_, _| pb.inc(1), &never)?;
+                onsets.push((g.sea.tp, g.sea.heading_deg, g.seed, o.bracket));
+                rows.extend(o.runs);
+            }
+            Ok((onsets, rows))
         } else {
-            run_all(&scenarios, &|_, _| pb.inc(1), &never).map(|r| (None, r))
+            Ok((Vec::new(), run_all(&scenarios, &|_, _| pb.inc(1), &never)?))
         }
     })?;
     pb.finish_and_clear();
@@ -225,19 +237,20 @@ fn sweep_scenario(sc: &Scenario, a: &SweepArgs) -> Res<SweepRows> {
         start.elapsed().as_secs_f64(),
         pool.current_num_threads()
     );
-    match onset {
-        Some((lo, hi)) => say!(
-            "saturation starts between Hs = {lo:.2} m (no saturation) and {hi:.2} m (the paper: compensation up to and including 3.0 m)"
-        ),
-        None if single_group && a.refine > 0.0 => say!("no run saturated"),
-        None if a.refine > 0.0 => say!(
-            "saturation onset not searched: the bisection refines one (Tp, heading, seed) group and this sweep has {} Tp x {} heading x {} seed values; sweep each group on its own for its onset",
-            spec.tp.len().max(1),
-            spec.heading_deg.len().max(1),
-            spec.seeds.len().max(1)
-        ),
-        None => {}
+    for (tp, heading, seed, bracket) in &onsets {
+        let group = if onsets.len() > 1 {
+            format!("Tp {tp} s, heading {heading} deg, seed {seed}: ")
+        } else {
+            String::new()
+        };
+        match bracket {
+            Some((lo, hi)) => say!(
+                "{group}saturation starts between Hs = {lo:.2} m (no saturation) and {hi:.2} m (the paper: compensation up to and including 3.0 m)"
+            ),
+            None => say!("{group}no run saturated"),
+        }
     }
+    let onset = onsets.first().and_then(|o| o.3);
     let dir = RunDir::begin(&a.out)?;
     dir.write("sweep.csv", sweep_csv(&rows))?;
     dir.write("sweep.json", serde_json::to_string_pretty(&rows)?)?;

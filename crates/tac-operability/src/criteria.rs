@@ -116,20 +116,26 @@ impl Quantity {
     }
 
     /// How far the screen can be trusted for this quantity in `sc`: the load's and the
-    /// crane's own figures need a simulation; the crane in the loop extends the reach (a
-    /// workspace pass of the TAC alone stands, a fail does not) and moves the TAC's base (e_c
-    /// needs a simulation); the anti-sway offset moves the TCP on purpose (e_c too).
+    /// crane's own figures need a simulation. The crane in the loop takes the slow share of
+    /// the motion, so a pass of the TAC alone stands and a fail does not: it extends the reach,
+    /// and it lowers e_c (paper scenario, parked crane, 600 s: e_c RMS 2.13 against 4.92 mm
+    /// at H_s 1 m, 5.33 against 12.30 mm at 2.5 m). The anti-sway offset moves the TCP on
+    /// purpose and uses stroke: neither e_c nor the workspace is predicted with it.
     pub fn predicted(self, sc: &Scenario) -> Predicted {
-        let workspace = matches!(self, Self::SaturatedFraction | Self::ExitProbability);
-        let error = matches!(self, Self::EcRms | Self::EcP95 | Self::EcMax);
+        let linear = matches!(
+            self,
+            Self::SaturatedFraction
+                | Self::ExitProbability
+                | Self::EcRms
+                | Self::EcP95
+                | Self::EcMax
+        );
         let anti_sway = sc.load.is_some() && sc.control.anti_sway;
-        match (workspace, error) {
-            (true, _) if sc.crane.in_loop => Predicted::PassOnly,
-            (true, _) if anti_sway => Predicted::No,
-            (true, _) => Predicted::Yes,
-            (_, true) if sc.crane.in_loop || anti_sway => Predicted::No,
-            (_, true) => Predicted::Yes,
-            _ => Predicted::No,
+        match linear {
+            false => Predicted::No,
+            true if anti_sway => Predicted::No,
+            true if sc.crane.in_loop => Predicted::PassOnly,
+            true => Predicted::Yes,
         }
     }
 }

@@ -27,8 +27,9 @@
 //!
 //! What it leaves out: rotation terms of second order (H_s of several metres keeps them below
 //! 1 %), saturation itself (the model says when it starts, not what follows), sensor noise,
-//! motor speed and command limits, the crane in the loop and the load (their criteria are not
-//! predicted here, see [`crate::Prediction`]).
+//! motor speed and command limits (a 100 Hz MRU's steps drive the paper's command slew limit
+//! and its e_c then exceeds the model's by a third: see the tests), the crane in the loop and
+//! the load (what the screen can say of them: [`crate::Predicted`]).
 
 use nalgebra::{Complex, Matrix3, Matrix3x6, Vector3, Vector6};
 use tac_kinematics::frames::{r_b_n, rot_z};
@@ -239,20 +240,16 @@ impl LinearModel {
     /// rate's variance, T_p the loop's response to a reference that moves without a rate
     /// reference (the held rate does not follow the sawtooth).
     fn hold_residual(&self) -> f64 {
-        let m = self.every.clamp(1, 10_000) as usize;
+        let m = self.every.max(1) as usize;
         let dt = self.pid.dt;
-        let two_pi = 2.0 * core::f64::consts::PI;
+        let pi = core::f64::consts::PI;
+        // c_n = (1/m) Sum_k (k - (m-1)/2) w^k with w = e^{-2 pi i n / m}: since Sum_k w^k = 0
+        // and Sum_k k w^k = m / (w - 1), c_n = 1 / (w - 1) and |c_n|^2 = 1 / (4 sin^2(pi n / m)).
         (1..m)
             .map(|n| {
-                let c = (0..m)
-                    .map(|k| {
-                        let a = k as f64 - 0.5 * (m as f64 - 1.0);
-                        C64::from_polar(a, -two_pi * (n * k) as f64 / m as f64)
-                    })
-                    .sum::<C64>()
-                    / m as f64;
-                let omega = two_pi * n as f64 / (m as f64 * dt);
-                c.norm_sqr() * self.loop_response(omega, false).norm_sqr()
+                let c2 = 0.25 / (pi * n as f64 / m as f64).sin().powi(2);
+                let omega = 2.0 * pi * n as f64 / (m as f64 * dt);
+                c2 * self.loop_response(omega, false).norm_sqr()
             })
             .sum::<f64>()
             * dt

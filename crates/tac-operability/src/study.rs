@@ -133,12 +133,21 @@ impl Study {
         let (k, i, j) = self.cell_indices(probe.cell);
         let mut s = self.base.clone();
         s.sea.hs = self.scatter.hs[i];
-        s.sea.tp = self.scatter.tp(i, j, s.sea.gamma);
+        s.sea.tp = self.scatter.tp(i, j, self.conversion_gamma());
         s.sea.heading_deg =
             (s.vessel.heading_deg + self.headings_deg[k] + 360.0).rem_euclid(720.0) - 360.0;
         s.seed = probe.seed;
         s.output.series_hz = 0.0;
         s
+    }
+
+    /// The peak factor that turns a T_z table into T_p: 1 for Pierson-Moskowitz, the
+    /// scenario's JONSWAP gamma, or `None` (the DNV rule per cell).
+    fn conversion_gamma(&self) -> Option<f64> {
+        match self.base.sea.spectrum {
+            tac_sim::SpectrumKind::PiersonMoskowitz => Some(1.0),
+            tac_sim::SpectrumKind::Jonswap => self.base.sea.gamma,
+        }
     }
 
     /// The frequency-domain screen of every cell (headings in parallel on the current rayon
@@ -150,7 +159,7 @@ impl Study {
         let tp: Vec<f64> = (0..self.cells())
             .map(|c| {
                 let (_, i, j) = self.cell_indices(c);
-                self.scatter.tp(i, j, self.base.sea.gamma)
+                self.scatter.tp(i, j, self.conversion_gamma())
             })
             .collect();
         let (tp_lo, tp_hi) = tp

@@ -171,12 +171,12 @@ impl Operability {
         (cell / (nh * np), (cell / np) % nh, cell % np)
     }
 
-    /// Every cell as a row: heading, H_s, period, T_p, probability, verdict, source, governing
+    /// Every cell as a row: heading, H_s, period, the spectrum's T_p, probability, verdict, source, governing
     /// criterion, then per criterion its screened figure and the simulations' mean, min, max
     /// (empty where not available).
     pub fn cells_csv(&self) -> String {
         let mut out = format!(
-            "heading_deg,hs_m,{},tp_s,probability,operable,source,governing",
+            "heading_deg,hs_m,{},spectrum_tp_s,probability,operable,source,governing",
             self.period_kind
         );
         for c in &self.criteria {

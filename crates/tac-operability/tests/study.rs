@@ -79,17 +79,23 @@ fn study_settles_every_cell_and_agrees_with_direct_simulation() {
         .collect();
     let mean = runs.iter().sum::<f64>() / runs.len() as f64;
     assert_eq!(sim[0].mean, mean);
-    // Screened cells away from the limit: a direct run agrees with the screen's verdict.
-    for (c, cell) in op.cells.iter().enumerate() {
-        if cell.source == Source::Screen && cell.operable {
-            let s = study.scenario(tac_operability::Probe { cell: c, seed: 1 });
-            let m = simulate(&s, &mut |_| {}).unwrap().metrics;
-            assert!(
-                m.e_c.norm.max <= 0.05 && m.saturated_time == 0.0,
-                "cell {c}"
-            );
-            break;
-        }
+    // Screened cells away from the limit, a pass and a fail (the lowest H_s failing): a
+    // direct run agrees with the screen's verdict.
+    let pass = op
+        .cells
+        .iter()
+        .rposition(|c| c.source == Source::Screen && c.operable)
+        .expect("a screened pass");
+    let fail = op
+        .cells
+        .iter()
+        .position(|c| c.source == Source::Screen && !c.operable)
+        .expect("a screened fail");
+    for (c, want) in [(pass, true), (fail, false)] {
+        let s = study.scenario(tac_operability::Probe { cell: c, seed: 1 });
+        let m = simulate(&s, &mut |_| {}).unwrap().metrics;
+        let ok = m.e_c.norm.max <= 0.05 && m.saturated_time == 0.0;
+        assert_eq!(ok, want, "cell {c}: {:?}", study.cell_indices(c));
     }
 }
 
@@ -105,10 +111,54 @@ fn crane_in_the_loop_is_searched_in_the_time_domain_and_works_longer() {
     for k in 0..2 {
         assert!(crane.percent_operable[k] >= alone.percent_operable[k]);
     }
+    // The screen only passes cells with the crane in the loop; every fail was simulated.
     assert!(
         crane
             .cells
             .iter()
-            .all(|c| c.source != Source::Screen || !c.operable)
+            .all(|c| c.source != Source::Screen || c.operable)
     );
+}
+
+#[test]
+fn zero_crossing_periods_become_the_spectrum_s_peak_period() {
+    let scatter = ScatterDiagram::new(
+        "tz",
+        vec![1.0, 3.0],
+        vec![6.5, 8.5],
+        PeriodKind::ZeroCrossing,
+        vec![1.0; 4],
+    )
+    .unwrap();
+    let criteria = vec![Criterion::new(Quantity::EcRms, 0.02).unwrap()];
+    let mut base = Scenario::paper();
+    for (spectrum, gamma) in [
+        (tac_sim::SpectrumKind::PiersonMoskowitz, Some(1.0)),
+        (tac_sim::SpectrumKind::Jonswap, None),
+    ] {
+        base.sea.spectrum = spectrum;
+        let study = Study::new(
+            base.clone(),
+            scatter.clone(),
+            vec![180.0],
+            criteria.clone(),
+            vec![1],
+            0.25,
+        )
+        .unwrap();
+        for cell in 0..4 {
+            let s = study.scenario(tac_operability::Probe { cell, seed: 7 });
+            let (_, i, j) = study.cell_indices(cell);
+            let (hs, tz) = (scatter.hs[i], scatter.period[j]);
+            assert_eq!(s.sea.hs, hs);
+            assert_eq!(s.seed, 7);
+            // Back through the ratio of the spectrum the run uses.
+            let g = gamma.unwrap_or_else(|| tac_sea::dnv_gamma(hs, s.sea.tp));
+            assert!(
+                (s.sea.tp * tac_sea::tz_over_tp(g) - tz).abs() < 1e-9,
+                "{spectrum:?}"
+            );
+            assert_eq!(s.sea.heading_deg, s.vessel.heading_deg + 180.0);
+        }
+    }
 }
