@@ -108,3 +108,19 @@ def test_dask_local_cluster_gives_the_local_table():
         )
     assert rounds and sum(rounds) == remote.runs
     assert remote.table == local.table | {"screen_seconds": remote.table["screen_seconds"]}
+
+
+def test_margin_criterion_is_a_lower_bound():
+    r = tac.operability(
+        **{**small_study_args(), "criteria": {"min_margin": 0.3, "e_c_max": 0.05}}, threads=2
+    )
+    assert r.criteria == ["min_margin>=0.3", "e_c_max<=0.05"]
+    ds = r.to_xarray()
+    assert ds.min_margin_screen.attrs["units"] == "m"
+    # Where the screen passes on the margin, its most probable smallest margin is >= 0.3 m.
+    margin = ds.min_margin_screen.values
+    ok = ds.operable.values == 1
+    screened = ds.source.values == 0
+    assert (margin[ok & screened] >= 0.3).all() and (ok & screened).any()
+    with pytest.raises(tac.TacError, match="takes `>=`"):
+        tac.operability(**{**small_study_args(), "criteria": ["min_margin<=0.3"]})

@@ -30,7 +30,7 @@ pub struct OperabilityArgs {
     headings_deg: String,
     /// Criteria, comma-separated `quantity<=limit`: e_c_rms, e_c_p95, e_c_max (m),
     /// saturated_fraction, exit_probability, sway_rms_deg, sway_max_deg, load_error_rms (m),
-    /// crane_rate_use.
+    /// crane_rate_use; and `min_margin>=limit` (m).
     #[arg(long, default_value = "e_c_max<=0.05,exit_probability<=0.05")]
     criteria: String,
     /// Seeds of the time-domain runs.

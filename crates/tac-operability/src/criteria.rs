@@ -5,7 +5,7 @@ use crate::linear::Prediction;
 use serde::{Deserialize, Serialize};
 use tac_sim::{Metrics, Scenario};
 
-/// A figure a criterion limits (all are "at most the limit").
+/// A figure a criterion limits: at most the limit, except `min_margin` (at least).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Quantity {
@@ -23,6 +23,9 @@ pub enum Quantity {
     /// Chance that the reference leaves the workspace during the operation (time domain:
     /// the fraction of seeds whose run saturated at all).
     ExitProbability,
+    /// Smallest distance of the reference inside the workspace, m: at least the limit (the
+    /// screen: its most probable smallest value over the operation).
+    MinMargin,
     /// RMS of the load's wire angle, degrees.
     SwayRmsDeg,
     /// Largest wire angle, degrees.
@@ -47,12 +50,13 @@ pub enum Predicted {
 
 impl Quantity {
     /// Every quantity, in the order of the names.
-    pub const ALL: [Quantity; 9] = [
+    pub const ALL: [Quantity; 10] = [
         Quantity::EcRms,
         Quantity::EcP95,
         Quantity::EcMax,
         Quantity::SaturatedFraction,
         Quantity::ExitProbability,
+        Quantity::MinMargin,
         Quantity::SwayRmsDeg,
         Quantity::SwayMaxDeg,
         Quantity::LoadErrorRms,
@@ -67,6 +71,7 @@ impl Quantity {
             Self::EcMax => "e_c_max",
             Self::SaturatedFraction => "saturated_fraction",
             Self::ExitProbability => "exit_probability",
+            Self::MinMargin => "min_margin",
             Self::SwayRmsDeg => "sway_rms_deg",
             Self::SwayMaxDeg => "sway_max_deg",
             Self::LoadErrorRms => "load_error_rms",
@@ -74,11 +79,11 @@ impl Quantity {
         }
     }
 
-    /// The unit of the figure.
+    /// The unit of the figure (CF/UDUNITS spelling: `m`, `degree`, `1`).
     pub fn unit(self) -> &'static str {
         match self {
-            Self::EcRms | Self::EcP95 | Self::EcMax | Self::LoadErrorRms => "m",
-            Self::SwayRmsDeg | Self::SwayMaxDeg => "deg",
+            Self::EcRms | Self::EcP95 | Self::EcMax | Self::LoadErrorRms | Self::MinMargin => "m",
+            Self::SwayRmsDeg | Self::SwayMaxDeg => "degree",
             Self::SaturatedFraction | Self::ExitProbability | Self::CraneRateUse => "1",
         }
     }
@@ -96,6 +101,7 @@ impl Quantity {
             Self::EcMax => m.e_c.norm.max,
             Self::SaturatedFraction => m.saturated_fraction,
             Self::ExitProbability => f64::from(u8::from(m.saturated_time > 0.0)),
+            Self::MinMargin => m.min_margin,
             Self::SwayRmsDeg => m.load.sway_deg.rms,
             Self::SwayMaxDeg => m.load.sway_deg.max,
             Self::LoadErrorRms => m.load.error.norm.rms,
@@ -111,6 +117,7 @@ impl Quantity {
             Self::EcMax => Some(p.e_c_max),
             Self::SaturatedFraction => Some(p.saturated_fraction),
             Self::ExitProbability => Some(p.exit_probability),
+            Self::MinMargin => Some(p.min_margin),
             _ => None,
         }
     }
@@ -126,6 +133,7 @@ impl Quantity {
             self,
             Self::SaturatedFraction
                 | Self::ExitProbability
+                | Self::MinMargin
                 | Self::EcRms
                 | Self::EcP95
                 | Self::EcMax
@@ -165,22 +173,33 @@ impl Criterion {
     pub fn new(quantity: Quantity, limit: f64) -> Result<Self, CriterionError> {
         if !(limit.is_finite() && limit > 0.0) {
             return Err(CriterionError {
-                text: format!("{}<={limit}", quantity.name()),
+                text: format!("{}: {limit}", quantity.name()),
                 why: "the limit must be finite and > 0".into(),
             });
         }
         Ok(Self { quantity, limit })
     }
 
-    /// Parses `name<=limit` (spaces allowed), e.g. `e_c_max<=0.05`.
+    /// Whether the limit is a lower bound (`>=`): only `min_margin`.
+    pub fn at_least(&self) -> bool {
+        self.quantity == Quantity::MinMargin
+    }
+
+    /// Parses `name<=limit` (spaces allowed), e.g. `e_c_max<=0.05`, or `min_margin>=limit`.
     pub fn parse(text: &str) -> Result<Self, CriterionError> {
         let err = |why: String| CriterionError {
             text: text.to_string(),
             why,
         };
-        let (name, limit) = text
-            .split_once("<=")
-            .ok_or_else(|| err("expected `quantity<=limit`".into()))?;
+        let (name, limit, at_least) = match (text.split_once("<="), text.split_once(">=")) {
+            (Some((n, l)), None) => (n, l, false),
+            (None, Some((n, l))) => (n, l, true),
+            _ => {
+                return Err(err(
+                    "expected `quantity<=limit` or `min_margin>=limit`".into()
+                ));
+            }
+        };
         let quantity = Quantity::from_name(name.trim()).ok_or_else(|| {
             let names: Vec<&str> = Quantity::ALL.iter().map(|q| q.name()).collect();
             err(format!(
@@ -189,6 +208,14 @@ impl Criterion {
                 names.join(", ")
             ))
         })?;
+        if at_least != (quantity == Quantity::MinMargin) {
+            let want = if quantity == Quantity::MinMargin {
+                ">="
+            } else {
+                "<="
+            };
+            return Err(err(format!("`{}` takes `{want}`", quantity.name())));
+        }
         let limit: f64 = limit
             .trim()
             .parse()
@@ -196,15 +223,25 @@ impl Criterion {
         Self::new(quantity, limit).map_err(|e| err(e.why))
     }
 
-    /// Utilisation: value over limit (<= 1 passes).
+    /// Utilisation, growing as the figure worsens and <= 1 when the criterion holds: value
+    /// over limit, or for `min_margin` limit over value (infinite at or beyond the hull).
     pub fn utilisation(&self, value: f64) -> f64 {
-        value / self.limit
+        if self.at_least() {
+            if value > 0.0 {
+                self.limit / value
+            } else {
+                f64::INFINITY
+            }
+        } else {
+            value / self.limit
+        }
     }
 }
 
 impl core::fmt::Display for Criterion {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        write!(f, "{}<={}", self.quantity.name(), self.limit)
+        let op = if self.at_least() { ">=" } else { "<=" };
+        write!(f, "{}{op}{}", self.quantity.name(), self.limit)
     }
 }
 
@@ -230,5 +267,10 @@ mod tests {
         assert!(Criterion::parse("e_c_rms<=0").is_err());
         assert!(Criterion::parse("e_c_rms<=nan").is_err());
         assert!(Criterion::parse("e_c_rms>0.1").is_err());
+        assert!(Criterion::parse("min_margin<=0.1").is_err());
+        assert!(Criterion::parse("e_c_rms>=0.1").is_err());
+        let m = Criterion::parse("min_margin>=0.2").unwrap();
+        assert!(m.utilisation(0.4) < 1.0 && m.utilisation(0.1) > 1.0);
+        assert_eq!(m.utilisation(-0.1), f64::INFINITY);
     }
 }

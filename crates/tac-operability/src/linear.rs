@@ -114,6 +114,10 @@ pub struct Prediction {
     pub exit_probability: f64,
     /// Expected fraction of time the reference is outside the workspace.
     pub saturated_fraction: f64,
+    /// Most probable smallest distance of the reference inside the hull in the evaluated
+    /// duration, m: the level a whose expected crossings over all faces,
+    /// Sum_k nu_k T exp(-(m_k - a)^2 / 2 sigma_k^2), is one (negative: outside).
+    pub min_margin: f64,
     /// Moments of e_s^n, e_c^n and delta p_ref^t.
     pub moments: [Moments; 3],
 }
@@ -409,31 +413,66 @@ impl LinearModel {
         };
         let e_c_max = (l1 * 2.0 * crossings.max(1.0).ln() + lam[1] + lam[2]).sqrt();
         let (r0, r2) = (full(&m[2].m0), full(&m[2].m2));
-        let (mut rate, mut outside) = (0.0, 0.0);
-        for (n, margin) in &self.faces {
-            let var = (n.transpose() * r0 * n)[(0, 0)];
-            if !(var > 0.0) {
-                continue;
+        // Per face: (margin, sigma, zero up-crossing rate) of the reference's projection.
+        let faces: Vec<(f64, f64, f64)> = self
+            .faces
+            .iter()
+            .map(|(n, margin)| {
+                let var = (n.transpose() * r0 * n)[(0, 0)].max(0.0);
+                let var_rate = (n.transpose() * r2 * n)[(0, 0)].max(0.0);
+                let nu = if var > 0.0 {
+                    (var_rate / var).sqrt() / (2.0 * core::f64::consts::PI)
+                } else {
+                    0.0
+                };
+                (*margin, var.sqrt(), nu)
+            })
+            .collect();
+        // Expected crossings, within T, of the level at distance `a` inside every face.
+        let crossings = |a: f64| -> f64 {
+            faces
+                .iter()
+                .filter(|f| f.1 > 0.0)
+                .map(|&(m, sigma, nu)| {
+                    let z = (m - a) / sigma;
+                    nu * t * (-0.5 * z * z).exp()
+                })
+                .sum()
+        };
+        let outside: f64 = faces
+            .iter()
+            .filter(|f| f.1 > 0.0)
+            .map(|&(m, sigma, _)| q_tail(m / sigma))
+            .sum();
+        // The most probable smallest margin: the level crossed once on average in T (between
+        // the closest face, crossed for sure, and far outside), by bisection to 12 sigma / 2^32.
+        let closest = faces.iter().map(|f| f.0).fold(f64::INFINITY, f64::min);
+        let spread = faces.iter().map(|f| f.1).fold(0.0, f64::max);
+        let min_margin = if crossings(closest) <= 1.0 {
+            closest
+        } else {
+            let (mut lo, mut hi) = (closest - 12.0 * spread, closest);
+            for _ in 0..32 {
+                let mid = 0.5 * (lo + hi);
+                if crossings(mid) > 1.0 {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
             }
-            let var_rate = (n.transpose() * r2 * n)[(0, 0)].max(0.0);
-            let z = margin / var.sqrt();
-            rate += (var_rate / var).sqrt() / (2.0 * core::f64::consts::PI) * (-0.5 * z * z).exp();
-            outside += q_tail(z);
-        }
+            0.5 * (lo + hi)
+        };
+        let exits = crossings(0.0);
         Prediction {
             e_s_rms: trace(&m[0].m0).sqrt(),
             e_c_rms: trace(&m[1].m0).sqrt(),
             e_c_p95,
             e_c_max,
-            exit_probability: 1.0 - (-rate * t).exp(),
+            exit_probability: 1.0 - (-exits).exp(),
             saturated_fraction: outside.min(1.0),
+            min_margin,
             moments: m,
         }
-    }
-
-    /// Evaluated duration (s) the extremes and the exit chance refer to.
-    pub fn duration(&self) -> f64 {
-        self.duration
     }
 }
 

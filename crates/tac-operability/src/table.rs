@@ -92,6 +92,8 @@ pub struct Operability {
     pub period: Vec<f64>,
     /// The criteria.
     pub criteria: Vec<Criterion>,
+    /// The unit of each criterion's quantity (`m`, `degree`, `1`).
+    pub units: Vec<&'static str>,
     /// Seeds of the simulations.
     pub seeds: Vec<u64>,
     /// Band of trust of the screen.
@@ -151,6 +153,7 @@ impl Operability {
             hs: study.scatter.hs.clone(),
             period: study.scatter.period.clone(),
             criteria: study.criteria.clone(),
+            units: study.criteria.iter().map(|c| c.quantity.unit()).collect(),
             seeds: study.seeds.clone(),
             band: study.band,
             duration: study.base.duration - study.base.settle,

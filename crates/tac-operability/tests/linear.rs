@@ -85,6 +85,11 @@ fn screen_follows_the_mru_delay_and_rate_and_the_paper_vessel() {
         assert!((p.e_c_rms / ec - 1.0).abs() < 0.05, "{name} e_c");
         // The extreme is a random variable: within 30 % of the one realisation.
         assert!((p.e_c_max / m.e_c.norm.max - 1.0).abs() < 0.3, "{name} max");
+        println!(
+            "{name}: smallest workspace margin {:.3} m (screen {:.3} m)",
+            m.min_margin, p.min_margin
+        );
+        assert!((p.min_margin - m.min_margin).abs() < 0.15, "{name} margin");
     }
 }
 

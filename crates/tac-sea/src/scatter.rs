@@ -178,16 +178,23 @@ impl ScatterDiagram {
             seen[k] = *line;
             occurrence[k] = v[2];
         }
-        Self::new(name, hs, period, kind, occurrence)
+        // Every value passed its line; what is left to refuse is the table as a whole (nothing
+        // occurs), named at the header.
+        let header = text
+            .lines()
+            .position(|l| !l.trim().is_empty() && !l.trim_start().starts_with('#'))
+            .map_or(1, |i| i + 1);
+        Self::new(name, hs, period, kind, occurrence).map_err(|e| match e {
+            ScatterError::Shape(what) => at(header, what).into(),
+            e => e,
+        })
     }
 
     /// The long CSV layout read by [`Self::from_csv`] (cells that occur only).
     pub fn to_csv(&self) -> String {
-        let mut out = format!(
-            "# {}\nhs_m,{},occurrence\n",
-            self.source,
-            self.kind.column()
-        );
+        // The source is a comment line: a line break in it would end the comment.
+        let source = self.source.replace(['\n', '\r'], " ");
+        let mut out = format!("# {source}\nhs_m,{},occurrence\n", self.kind.column());
         for (i, &h) in self.hs.iter().enumerate() {
             for (j, &p) in self.period.iter().enumerate() {
                 let o = self.occurrence[i * self.period.len() + j];

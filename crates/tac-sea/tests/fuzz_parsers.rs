@@ -1,5 +1,5 @@
 //! Byte-level mutations of real files fed to every parser here (VERES `.re1`, WAMIT `.4`, RAO
-//! CSV, recorded-motion CSV), 10^4 cases each: no input panics, and every refusal names the
+//! CSV, recorded-motion CSV, scatter-diagram CSV), 10^4 cases each: no input panics, and every refusal names the
 //! file and a line within it (or says the file is empty).
 //!
 //! The `.re1` and `.4` files are the MSS toolbox's (data/rao); the CSV files are made from
@@ -71,8 +71,22 @@ fn motion_csv() -> &'static [u8] {
     .as_bytes()
 }
 
+fn scatter_csv() -> &'static [u8] {
+    static F: OnceLock<String> = OnceLock::new();
+    F.get_or_init(|| {
+        let hs = (0..17).map(|i| 0.5 + f64::from(i)).collect();
+        let tz = (0..16).map(|j| 3.5 + f64::from(j)).collect();
+        DnvJointModel::north_atlantic()
+            .diagram(hs, tz)
+            .unwrap()
+            .to_csv()
+    })
+    .as_bytes()
+}
+
 #[test]
 fn the_unmutated_files_parse() {
+    ScatterDiagram::from_csv("site.csv", std::str::from_utf8(scatter_csv()).unwrap()).unwrap();
     let s = |b: &[u8]| String::from_utf8(b.to_vec()).unwrap();
     parse_re1("input.re1", &s(re1())).unwrap();
     parse_4("fpso.4", &s(four()), 1.0).unwrap();
@@ -147,6 +161,47 @@ proptest! {
         if let Err(e) = rao_from_csv("supply.csv", &text) {
             names_the_place(&e.to_string(), "supply.csv", &text);
         }
+    }
+
+    #[test]
+    fn scatter_csv_mutations(ms in proptest::collection::vec(mutation(), 1..6)) {
+        let text = mutate(scatter_csv(), &ms);
+        if let Err(e) = ScatterDiagram::from_csv("site.csv", &text) {
+            names_the_place(&e.to_string(), "site.csv", &text);
+        }
+    }
+
+    /// Any table survives its CSV exactly (cells that never occur are left out and come back
+    /// as zeros; an axis value whose every cell is zero drops out of the axis).
+    #[test]
+    fn scatter_csv_round_trip(
+        occ in proptest::collection::vec(
+            prop_oneof![Just(0.0), 1e-9..1e6f64], 1..=48),
+        cols in 1usize..=6,
+    ) {
+        let rows = occ.len().div_ceil(cols);
+        let mut occurrence = occ.clone();
+        occurrence.resize(rows * cols, 0.0);
+        prop_assume!(occurrence.iter().any(|&o| o > 0.0));
+        let hs: Vec<f64> = (0..rows).map(|i| 0.25 + 0.5 * i as f64).collect();
+        let tp: Vec<f64> = (0..cols).map(|j| 3.0 + 1.3 * j as f64).collect();
+        let d = ScatterDiagram::new("p", hs.clone(), tp.clone(), PeriodKind::Peak, occurrence)
+            .unwrap();
+        let back = ScatterDiagram::from_csv("p.csv", &d.to_csv()).unwrap();
+        for (i, &h) in back.hs.iter().enumerate() {
+            for (j, &t) in back.period.iter().enumerate() {
+                let (oi, oj) = (
+                    hs.iter().position(|&x| x == h).unwrap(),
+                    tp.iter().position(|&x| x == t).unwrap(),
+                );
+                prop_assert_eq!(
+                    back.occurrence[i * back.period.len() + j],
+                    d.occurrence[oi * cols + oj]
+                );
+            }
+        }
+        let total = |x: &ScatterDiagram| x.occurrence.iter().sum::<f64>();
+        prop_assert_eq!(total(&back), total(&d));
     }
 
     #[test]

@@ -35,18 +35,6 @@ from ._tac import (
 
 DEFAULT_CRITERIA = ("e_c_max<=0.05", "exit_probability<=0.05")
 
-_UNITS = {
-    "e_c_rms": "m",
-    "e_c_p95": "m",
-    "e_c_max": "m",
-    "saturated_fraction": "1",
-    "exit_probability": "1",
-    "sway_rms_deg": "degree",
-    "sway_max_deg": "degree",
-    "load_error_rms": "m",
-    "crane_rate_use": "1",
-}
-
 _SOURCES = ("screen", "simulated", "inferred")
 
 
@@ -80,7 +68,7 @@ class Operability:
     @property
     def criteria(self) -> list[str]:
         """The criteria, ``quantity<=limit``."""
-        return [f"{c['quantity']}<={c['limit']}" for c in self.table["criteria"]]
+        return [_criterion(c["quantity"], c["limit"]) for c in self.table["criteria"]]
 
     @property
     def percent_operable(self) -> np.ndarray:
@@ -147,7 +135,7 @@ class Operability:
         }
         for n, c in enumerate(self.table["criteria"]):
             q = c["quantity"]
-            unit = _UNITS.get(q, "1")
+            unit = self.table["units"][n]
             screen = [np.nan if x["screen"][n] is None else x["screen"][n] for x in cells]
             data[f"{q}_screen"] = (dims, np.asarray(screen, float).reshape(nk, nh, np_),
                                    {"units": unit, "long_name": f"{q}, frequency-domain screen"})
@@ -172,9 +160,14 @@ class Operability:
         return self.to_xarray().to_dataframe().reset_index()
 
 
+def _criterion(quantity: str, limit: float) -> str:
+    """``quantity<=limit``, or ``min_margin>=limit`` (the one lower bound)."""
+    return f"{quantity}{'>=' if quantity == 'min_margin' else '<='}{limit}"
+
+
 def _as_criteria(criteria: Union[Sequence[str], dict[str, float]]) -> list[str]:
     if isinstance(criteria, dict):
-        return [f"{k}<={v}" for k, v in criteria.items()]
+        return [_criterion(k, v) for k, v in criteria.items()]
     return [str(c) for c in criteria]
 
 
@@ -191,7 +184,8 @@ def operability(
 ) -> Operability:
     """The operability of ``scenario`` (default the paper's) at the site ``scatter`` (default
     the DNV North Atlantic joint model) over relative ``headings_deg`` (180 head seas), judged
-    by ``criteria`` (``"quantity<=limit"`` strings or a ``{quantity: limit}`` dict), simulated
+    by ``criteria`` (``"quantity<=limit"`` strings, ``"min_margin>=limit"``, or a
+    ``{quantity: limit}`` dict), simulated
     with ``seeds`` near the limits.
 
     ``client``: a ``dask.distributed.Client``: the simulations of each round of the search go
