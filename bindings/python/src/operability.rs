@@ -73,8 +73,8 @@ impl ScatterDiagram {
     }
 
     /// The DNV-RP-C205 joint model of the North Atlantic (Weibull H_s, log-normal T_z given
-    /// H_s) on bins centred at `hs` (m) and `tz` (s); default the 1 m x 1 s bins of its
-    /// Table C-2 (H_s 0.5-16.5 m, T_z 3.5-18.5 s).
+    /// H_s) on bins centred at `hs` (m) and `tz` (s); default 1 m x 1 s bins (H_s 0.5-16.5 m,
+    /// T_z 3.5-18.5 s).
     #[staticmethod]
     #[pyo3(signature = (hs = None, tz = None))]
     fn dnv_north_atlantic(hs: Option<Vec<f64>>, tz: Option<Vec<f64>>) -> PyResult<Self> {

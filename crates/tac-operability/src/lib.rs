@@ -16,5 +16,5 @@ mod table;
 
 pub use criteria::{Criterion, CriterionError, Predicted, Quantity};
 pub use linear::{LinearModel, Moments, Prediction, Transfer, log_grid};
-pub use study::{Probe, Screen, Search, Study};
+pub use study::{Probe, Screen, Search, Study, StudyError};
 pub use table::{CellResult, Operability, SeedStats, Source};

@@ -18,7 +18,7 @@ use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::sync::atomic::AtomicBool;
 use tac_sea::ScatterDiagram;
-use tac_sim::{Metrics, Scenario, ScenarioError, SimError, run_all};
+use tac_sim::{Metrics, Scenario, SimError, run_all};
 
 /// What to study.
 #[derive(Debug, Clone, PartialEq)]
@@ -71,8 +71,24 @@ pub struct Search {
     runs: BTreeMap<usize, Vec<(u64, Metrics)>>,
 }
 
-fn key_error(key: &str, message: String) -> SimError {
-    SimError::Scenario(ScenarioError::new(key, message))
+/// Why a study was refused or could not finish.
+#[derive(Debug, thiserror::Error)]
+pub enum StudyError {
+    /// An argument of the study itself.
+    #[error("study `{field}`: {message}")]
+    Invalid {
+        /// `headings_deg`, `criteria`, `seeds`, `band`, `search`.
+        field: &'static str,
+        /// What is wrong and the bound.
+        message: String,
+    },
+    /// The scenario, a simulation or the screen.
+    #[error(transparent)]
+    Sim(#[from] SimError),
+}
+
+fn key_error(field: &'static str, message: String) -> StudyError {
+    StudyError::Invalid { field, message }
 }
 
 impl Study {
@@ -85,7 +101,7 @@ impl Study {
         criteria: Vec<Criterion>,
         seeds: Vec<u64>,
         band: f64,
-    ) -> Result<Self, SimError> {
+    ) -> Result<Self, StudyError> {
         if headings_deg.is_empty() || headings_deg.iter().any(|h| !h.is_finite()) {
             return Err(key_error(
                 "headings_deg",
@@ -152,7 +168,7 @@ impl Study {
 
     /// The frequency-domain screen of every cell (headings in parallel on the current rayon
     /// pool).
-    pub fn screen(&self) -> Result<Screen, SimError> {
+    pub fn screen(&self) -> Result<Screen, StudyError> {
         let start = std::time::Instant::now();
         let model = LinearModel::new(&self.base)?;
         let (nh, np) = (self.scatter.hs.len(), self.scatter.period.len());
@@ -187,7 +203,11 @@ impl Study {
             })
             .collect();
         Ok(Screen {
-            predictions: per_heading?.into_iter().flatten().collect(),
+            predictions: per_heading
+                .map_err(StudyError::from)?
+                .into_iter()
+                .flatten()
+                .collect(),
             tp,
             seconds: start.elapsed().as_secs_f64(),
         })
@@ -281,13 +301,14 @@ impl Study {
     }
 
     /// Screens, then simulates what the search needs, round by round, on the current rayon
-    /// pool. `stop` ends the runs soon after it is set ([`SimError::Stopped`]); `done` is
-    /// called with (runs finished, runs in this round) after each run.
+    /// pool. `stop` ends the runs soon after it is set ([`SimError::Stopped`] inside
+    /// [`StudyError::Sim`]); `done` is called with (runs finished, runs in this round) after
+    /// each run.
     pub fn run(
         &self,
         done: &(dyn Fn(usize, usize) + Sync),
         stop: &AtomicBool,
-    ) -> Result<Operability, SimError> {
+    ) -> Result<Operability, StudyError> {
         let screen = self.screen()?;
         let mut search = self.search(&screen);
         loop {
@@ -348,7 +369,7 @@ impl Search {
     /// The table: every cell's verdict, where it came from, its governing criterion, and the
     /// figures of the screen and (where run) of the simulations.
     /// Refused while some column is still open ([`Self::pending`] not empty).
-    pub fn finish(&self, study: &Study, screen: &Screen) -> Result<Operability, SimError> {
+    pub fn finish(&self, study: &Study, screen: &Screen) -> Result<Operability, StudyError> {
         let open = self.bracket.iter().filter(|(lo, hi)| hi - lo > 1).count();
         if open > 0 {
             return Err(key_error(

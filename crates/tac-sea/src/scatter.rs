@@ -1,12 +1,12 @@
 //! Scatter diagrams: how often each sea state (H_s, period) occurs at a site, read from a CSV
-//! table or generated from the DNV joint model (DNV-RP-C205, 2010, section 3.6.3 and
-//! Appendix C): a three-parameter Weibull distribution of H_s and a log-normal distribution of
-//! the zero-crossing period T_z given H_s.
+//! table or generated from the DNV joint model (DNV-RP-C205, 2010, section 3.6.3): a
+//! three-parameter Weibull distribution of H_s and a log-normal distribution of the
+//! zero-crossing period T_z given H_s.
 //!
 //! Periods are either peak periods T_p or zero-crossing periods T_z (as in DNV's and IACS'
 //! tables); [`ScatterDiagram::tp`] converts T_z to the T_p a JONSWAP spectrum needs with DNV's
-//! relation between them (eq. 3.5.5.4 of RP-C205, the ratio T_z / T_p of the JONSWAP spectrum
-//! as a function of gamma, gamma itself from T_p / sqrt(H_s), solved by fixed-point iteration).
+//! relation between them (RP-C205 section 3.5.5: the ratio T_z / T_p of the JONSWAP spectrum
+//! as a cubic in gamma, gamma itself from T_p / sqrt(H_s), solved by fixed-point iteration).
 
 use super::spectrum::dnv_gamma;
 use super::table_text::{ParseError, numeric_rows};
@@ -57,8 +57,8 @@ pub enum ScatterError {
     Shape(String),
 }
 
-/// The ratio T_z / T_p of a JONSWAP spectrum with peak factor gamma (DNV-RP-C205 eq. 3.5.5.4,
-/// a fit valid for 1 <= gamma < 7).
+/// The ratio T_z / T_p of a JONSWAP spectrum with peak factor gamma (DNV-RP-C205 section
+/// 3.5.5, a fit valid for 1 <= gamma < 7).
 pub fn tz_over_tp(gamma: f64) -> f64 {
     0.6673 + 0.05037 * gamma - 0.006230 * gamma * gamma + 0.0003341 * gamma.powi(3)
 }
@@ -245,8 +245,8 @@ fn normal_cdf(x: f64) -> f64 {
 }
 
 impl DnvJointModel {
-    /// The North Atlantic (DNV-RP-C205, 2010, Appendix C, the joint model behind its Table
-    /// C-2, used for ships in world-wide trade via the North Atlantic for design): alpha 3.041 m,
+    /// The North Atlantic, with the parameters DNV-RP-C205 (2010, section 3.6.3) gives for it
+    /// (the sea area DNV recommends for design of ships in world-wide trade): alpha 3.041 m,
     /// beta 1.484, gamma 0.661 m; a = (0.700, 1.27, 0.131), b = (0.1334, 0.0264, -0.1906).
     pub fn north_atlantic() -> Self {
         Self {

@@ -185,8 +185,7 @@ def operability(
     """The operability of ``scenario`` (default the paper's) at the site ``scatter`` (default
     the DNV North Atlantic joint model) over relative ``headings_deg`` (180 head seas), judged
     by ``criteria`` (``"quantity<=limit"`` strings, ``"min_margin>=limit"``, or a
-    ``{quantity: limit}`` dict), simulated
-    with ``seeds`` near the limits.
+    ``{quantity: limit}`` dict), simulated with ``seeds`` near the limits.
 
     ``client``: a ``dask.distributed.Client``: the simulations of each round of the search go
     to its workers; None runs everything here on ``threads`` cores (default all) without the
