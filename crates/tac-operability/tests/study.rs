@@ -1,4 +1,4 @@
-//! A small study end to end: the screen's verdicts against simulations of the same cells,
+//! A small study end to end: the screen's verdicts against simulations of every cell it settled,
 //! the search's bisection, and the table's bookkeeping.
 
 use std::sync::atomic::AtomicBool;
@@ -79,24 +79,28 @@ fn study_settles_every_cell_and_agrees_with_direct_simulation() {
         .collect();
     let mean = runs.iter().sum::<f64>() / runs.len() as f64;
     assert_eq!(sim[0].mean, mean);
-    // Screened cells away from the limit, a pass and a fail (the lowest H_s failing): a
-    // direct run agrees with the screen's verdict.
-    let pass = op
-        .cells
-        .iter()
-        .rposition(|c| c.source == Source::Screen && c.operable)
-        .expect("a screened pass");
-    let fail = op
-        .cells
-        .iter()
-        .position(|c| c.source == Source::Screen && !c.operable)
-        .expect("a screened fail");
-    for (c, want) in [(pass, true), (fail, false)] {
-        let s = study.scenario(tac_operability::Probe { cell: c, seed: 1 });
-        let m = simulate(&s, &mut |_| {}).unwrap().metrics;
-        let ok = m.e_c.norm.max <= 0.05 && m.saturated_time == 0.0;
-        assert_eq!(ok, want, "cell {c}: {:?}", study.cell_indices(c));
+    // Every cell the screen settled, simulated with the study's seeds: the same verdict.
+    let mut checked = [0usize; 2];
+    for (c, cell) in op.cells.iter().enumerate() {
+        if cell.source != Source::Screen {
+            continue;
+        }
+        let runs: Vec<_> = study
+            .seeds
+            .iter()
+            .map(|&seed| {
+                let s = study.scenario(tac_operability::Probe { cell: c, seed });
+                simulate(&s, &mut |_| {}).unwrap().metrics
+            })
+            .collect();
+        let n = runs.len() as f64;
+        let max = runs.iter().map(|m| m.e_c.norm.max).sum::<f64>() / n;
+        let exits = runs.iter().filter(|m| m.saturated_time > 0.0).count() as f64 / n;
+        let ok = max <= 0.05 && exits <= 0.5;
+        assert_eq!(ok, cell.operable, "cell {c}: {:?}", study.cell_indices(c));
+        checked[usize::from(ok)] += 1;
     }
+    assert!(checked[0] > 0 && checked[1] > 0, "{checked:?}");
 }
 
 #[test]
