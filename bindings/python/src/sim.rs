@@ -115,7 +115,12 @@ impl Scenario {
             t.insert(last.to_string(), value);
         }
         let text = toml::to_string(&table).map_err(err)?;
-        let mut s = Core::from_toml("<replace>", &text).map_err(err)?;
+        // The TOML is built here: its line numbers mean nothing to the caller, the key does.
+        let mut s = Core::from_toml("<replace>", &text).map_err(|mut e| {
+            e.file.clear();
+            e.line = None;
+            err(format!("Scenario.replace: {e}"))
+        })?;
         s.base_dir = self.s.base_dir.clone();
         Ok(Self { s })
     }

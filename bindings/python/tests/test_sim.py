@@ -133,3 +133,12 @@ def test_suspended_load_and_anti_sway():
     assert np.degrees(np.abs(plain.series["sway"][late])).max() > 2.0
     with pytest.raises(tac.TacError, match="control.anti_sway"):
         short(**{"control.anti_sway": True})
+
+
+def test_replace_errors_name_the_callers_key_not_an_internal_line():
+    s = tac.Scenario.paper()
+    with pytest.raises(tac.TacError) as e:
+        s.replace({"sea.hs": 40.0})
+    assert str(e.value) == "Scenario.replace: scenario key `sea.hs`: hs = 40 is outside [0, 30]"
+    with pytest.raises(tac.TacError, match=r"^Scenario.replace: scenario key `sea.torsethaugen`: unknown field"):
+        s.replace({"sea.torsethaugen": 1.0})
