@@ -62,6 +62,54 @@ impl SeaState {
         })
     }
 
+    /// Rebuilds a sea state: spectrum (`"jonswap"` with its gamma, or `"pierson-moskowitz"`),
+    /// H_s (m), T_p (s), heading (rad) and spreading exponent: the pickle's state.
+    #[staticmethod]
+    fn _from_state(
+        spectrum: &str,
+        hs: f64,
+        tp: f64,
+        gamma: f64,
+        heading: f64,
+        spreading_s: Option<f64>,
+    ) -> PyResult<Self> {
+        let spectrum = match spectrum {
+            "jonswap" => Spectrum::jonswap(hs, tp, Some(gamma)),
+            _ => Spectrum::pierson_moskowitz(hs, tp),
+        }
+        .map_err(err)?;
+        Ok(Self {
+            s: State {
+                spectrum,
+                heading,
+                spreading: spreading_s.map(CosTwoS::new).transpose().map_err(err)?,
+            },
+        })
+    }
+
+    /// Pickles exactly (the heading in radians: no degree round trip).
+    #[allow(clippy::type_complexity)]
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(
+        Bound<'py, PyAny>,
+        (&'static str, f64, f64, f64, f64, Option<f64>),
+    )> {
+        let st = slf.get().s;
+        let (kind, hs, tp, gamma) = match st.spectrum {
+            Spectrum::Jonswap { hs, tp, gamma } => ("jonswap", hs, tp, gamma),
+            Spectrum::PiersonMoskowitz { hs, tp } => ("pierson-moskowitz", hs, tp, 1.0),
+        };
+        Ok((
+            slf.get_type().getattr("_from_state")?,
+            (kind, hs, tp, gamma, st.heading, st.spreading.map(|c| c.s())),
+        ))
+    }
+
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other.cast::<Self>().is_ok_and(|o| o.get().s == self.s)
+    }
+
     /// Significant wave height, m.
     #[getter]
     fn hs(&self) -> f64 {

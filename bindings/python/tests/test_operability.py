@@ -36,6 +36,8 @@ def test_what_a_distributed_run_sends_pickles_exactly():
         tac.Geometry(2.0, 3.0, 7.5, 1.0, -30.0, 65.0),
         tac.RaoTable.supply_vessel(),
         tac.ScatterDiagram.dnv_north_atlantic(),
+        tac.SeaState(3.0, 9.7, heading_deg=33.3, spreading_s=6.0),
+        tac.SeaState(2.0, 8.0, spectrum="pierson-moskowitz"),
     ):
         again = pickle.loads(pickle.dumps(obj))
         assert again == obj and type(again) is type(obj)

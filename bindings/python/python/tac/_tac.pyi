@@ -128,6 +128,17 @@ class SeaState:
         gamma: Optional[float] = None,
         spreading_s: Optional[float] = None,
     ) -> Self: ...
+    @staticmethod
+    def _from_state(
+        spectrum: str,
+        hs: float,
+        tp: float,
+        gamma: float,
+        heading: float,
+        spreading_s: Optional[float],
+    ) -> SeaState: ...
+    def __reduce__(self) -> tuple[Any, tuple[Any, ...]]: ...
+    def __eq__(self, value: object, /) -> bool: ...
     @property
     def hs(self) -> float: ...
     @property
