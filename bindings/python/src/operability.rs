@@ -78,8 +78,8 @@ impl ScatterDiagram {
     #[staticmethod]
     #[pyo3(signature = (hs = None, tz = None))]
     fn dnv_north_atlantic(hs: Option<Vec<f64>>, tz: Option<Vec<f64>>) -> PyResult<Self> {
-        let hs = hs.unwrap_or_else(|| (0..17).map(|i| 0.5 + f64::from(i)).collect());
-        let tz = tz.unwrap_or_else(|| (0..16).map(|j| 3.5 + f64::from(j)).collect());
+        let (default_hs, default_tz) = DnvJointModel::north_atlantic_bins();
+        let (hs, tz) = (hs.unwrap_or(default_hs), tz.unwrap_or(default_tz));
         DnvJointModel::north_atlantic()
             .diagram(hs, tz)
             .map(|d| Self { d })

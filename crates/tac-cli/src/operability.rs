@@ -56,8 +56,7 @@ pub struct OperabilityArgs {
 
 /// The DNV North Atlantic joint model on 1 m x 1 s bins (H_s 0.5-16.5 m, T_z 3.5-18.5 s).
 pub fn north_atlantic() -> Res<ScatterDiagram> {
-    let hs = (0..17).map(|i| 0.5 + f64::from(i)).collect();
-    let tz = (0..16).map(|j| 3.5 + f64::from(j)).collect();
+    let (hs, tz) = DnvJointModel::north_atlantic_bins();
     Ok(DnvJointModel::north_atlantic().diagram(hs, tz)?)
 }
 

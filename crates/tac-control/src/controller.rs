@@ -162,10 +162,47 @@ impl<'a, T: Real> ControllerConfig<'a, T> {
     }
 }
 
+/// The joint loop's per-tick constants as the controller runs eq. (57) on the eq. (58) motor
+/// model: what a frequency-domain analysis of the loop needs, read from the one place they are
+/// derived ([`ControllerConfig::prepare`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointLoop<T: Real = f64> {
+    /// PID gains K_p, K_i (1/s), K_d (s).
+    pub kp: T,
+    /// Integral gain, 1/s.
+    pub ki: T,
+    /// Derivative gain, s.
+    pub kd: T,
+    /// Control period, s.
+    pub dt: T,
+    /// Low-pass coefficient of the measured rate, dt / (tau + dt).
+    pub rate_alpha: T,
+    /// The motor model's pole per tick, e^(-dt / T_DC) (0 for T_DC = 0).
+    pub motor_pole: T,
+    /// The motor model's gain K_DC.
+    pub k_dc: T,
+    /// Feed-forward u_ff = (alpha_ref + c alpha_dot_ref) k, as (c, k), if configured.
+    pub feedforward: Option<(T, T)>,
+}
+
 impl<'a, T: Real> Prepared<'a, T> {
     /// The configuration it was prepared from.
     pub fn config(&self) -> &ControllerConfig<'a, T> {
         &self.cfg
+    }
+
+    /// The joint loop's per-tick constants.
+    pub fn joint_loop(&self) -> JointLoop<T> {
+        JointLoop {
+            kp: self.pid.kp,
+            ki: self.pid.ki,
+            kd: self.pid.kd,
+            dt: self.pid.dt,
+            rate_alpha: self.pid.rate_alpha,
+            motor_pole: self.motor_pole,
+            k_dc: self.cfg.motor.k_dc,
+            feedforward: self.ff_gains,
+        }
     }
 
     /// The state of a controller whose joints are at `alpha_now` (rad, within the joint

@@ -73,7 +73,7 @@ mod sway;
 
 pub use blend::smoothstep;
 pub use config::{CommandLimits, ControllerConfig, FaultLimits, MotorModel, PidGains};
-pub use controller::{Controller, Prepared, State};
+pub use controller::{Controller, JointLoop, Prepared, State};
 pub use crane_loop::{
     CRANE_ACCEL_DEG_S2, CRANE_LOOP_MAX_DEG, CRANE_LOOP_MIN_DEG, CRANE_RATE_DEG_S, CraneActuators,
     CraneCommand, CraneLoop, home_point_jacobian, limit,

@@ -183,7 +183,9 @@ impl<'a, T: Real> Prepared<'a, T> {
         }
         let base = self.base_motion(inp, kin?);
         let compensating = state.mode == Mode::Compensating;
-        if let Some(p) = self.cfg.sway.and(self.cfg.geometry.fpk(alpha_meas).ok()) {
+        // The measured TCP only for the load-aware mode (`and_then`: no FPK on the hot path
+        // without it).
+        if let Some(p) = (self.cfg.sway).and_then(|_| self.cfg.geometry.fpk(alpha_meas).ok()) {
             let p_n = tcp_in_n(&p, &base);
             self.sway_offset(state, inp.load.as_ref(), &base.r_t_n, &p_n, compensating);
         }

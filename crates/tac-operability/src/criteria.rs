@@ -93,6 +93,12 @@ impl Quantity {
         Self::ALL.into_iter().find(|q| q.name() == name)
     }
 
+    /// Whether the screen's figure grows in proportion to H_s (the TCP errors: a linear
+    /// response's statistics; the workspace figures do not).
+    pub fn scales_with_hs(self) -> bool {
+        matches!(self, Self::EcRms | Self::EcP95 | Self::EcMax)
+    }
+
     /// The figure of one time-domain run.
     pub fn of_run(self, m: &Metrics) -> f64 {
         match self {

@@ -15,6 +15,6 @@ mod study;
 mod table;
 
 pub use criteria::{Criterion, CriterionError, Predicted, Quantity};
-pub use linear::{LinearModel, Moments, Prediction, Transfer, log_grid};
+pub use linear::{LinearModel, Prediction, Transfer, log_grid};
 pub use study::{Probe, Screen, Search, Study, StudyError};
 pub use table::{CellResult, Operability, SeedStats, Source};

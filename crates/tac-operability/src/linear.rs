@@ -32,7 +32,9 @@
 //! the load (what the screen can say of them: [`crate::Predicted`]).
 
 use nalgebra::{Complex, Matrix3, Matrix3x6, Vector3, Vector6};
-use tac_kinematics::frames::{r_b_n, rot_z};
+use tac_control::JointLoop;
+use tac_kinematics::frames::rot_z;
+use tac_kinematics::vessel::tac_base_motion;
 use tac_kinematics::workspace::table4;
 use tac_sea::{C64, G, RaoTable};
 use tac_sim::{Scenario, SimError};
@@ -49,7 +51,8 @@ pub struct LinearModel {
     r_t_n: Matrix3<f64>,
     /// Hull faces: unit outward normal in {t} and the home point's distance to the face, m.
     faces: Vec<(Vector3<f64>, f64)>,
-    pid: LoopParams,
+    /// The joint loop as tac-control runs it.
+    pid: JointLoop,
     /// MRU delay, s, and sample interval in ticks.
     delay: f64,
     every: u32,
@@ -63,28 +66,14 @@ pub struct LinearModel {
     duration: f64,
 }
 
-/// The joint loop's constants.
-#[derive(Debug, Clone, Copy)]
-struct LoopParams {
-    kp: f64,
-    ki: f64,
-    kd: f64,
-    dt: f64,
-    rate_alpha: f64,
-    phi: f64,
-    k_dc: f64,
-    /// Feed-forward c = dt / (1 - phi), if on.
-    ff: Option<f64>,
-}
-
 /// Covariances (m^2) of a response's three components and of their time derivatives
 /// (m^2/s^2), upper triangles xx, xy, xz, yy, yz, zz.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Moments {
+struct Moments {
     /// Zeroth moments: the covariance.
-    pub m0: [f64; 6],
+    m0: [f64; 6],
     /// Second moments: the covariance of the rate.
-    pub m2: [f64; 6],
+    m2: [f64; 6],
 }
 
 impl Moments {
@@ -118,8 +107,6 @@ pub struct Prediction {
     /// duration, m: the level a whose expected crossings over all faces,
     /// Sum_k nu_k T exp(-(m_k - a)^2 / 2 sigma_k^2), is one (negative: outside).
     pub min_margin: f64,
-    /// Moments of e_s^n, e_c^n and delta p_ref^t.
-    pub moments: [Moments; 3],
 }
 
 /// Per frequency and one relative heading: the spreading-weighted Re(H H^*) of e_s^n, e_c^n
@@ -166,11 +153,14 @@ impl LinearModel {
             .forward(&beta)
             .map_err(SimError::crane("crane pose"))?;
         let psi0 = sc.vessel.heading_deg.to_radians();
-        // The exact maps of xi (eqs. 35-49 with the vessel motion of tac_sea::VesselMotion).
+        // The exact maps of xi (eq. 49 with the vessel motion of tac_sea::VesselMotion: surge
+        // and sway in the mean heading's frame, the yaw about the mean heading).
         let pose = |xi: &Vector6<f64>| {
-            let r = r_b_n(xi[3], xi[4], psi0 + xi[5]);
-            let o_b_n = rot_z(psi0) * Vector3::new(xi[0], xi[1], 0.0) + Vector3::z() * xi[2];
-            (r * t_t_b.r, r * t_t_b.o + o_b_n)
+            let xy = rot_z(psi0) * Vector3::new(xi[0], xi[1], 0.0);
+            let eta = Vector6::new(xy.x, xy.y, xi[2], xi[3], xi[4], psi0 + xi[5]);
+            let zero = Vector3::zeros();
+            let base = tac_base_motion(&eta, &Vector6::zeros(), &t_t_b, &zero, &zero);
+            (base.r_t_n, base.o_t_n)
         };
         let (r0, o0) = pose(&Vector6::zeros());
         let p_d = o0 + r0 * home_t;
@@ -196,23 +186,8 @@ impl LinearModel {
             .filter_map(|k| planes.get(k))
             .map(|(n, d)| (n, d - n.dot(&home_t)))
             .collect();
-        let (g, m) = (cfg.gains, cfg.motor);
-        let dt = cfg.dt;
-        let phi = if m.t_dc > 0.0 {
-            (-dt / m.t_dc).exp()
-        } else {
-            0.0
-        };
-        let pid = LoopParams {
-            kp: g.kp,
-            ki: g.ki,
-            kd: g.kd,
-            dt,
-            rate_alpha: dt / (cfg.rate_filter + dt),
-            phi,
-            k_dc: m.k_dc,
-            ff: cfg.feedforward.then(|| dt / (1.0 - phi)),
-        };
+        let pid = prepared.joint_loop();
+        let dt = pid.dt;
         let every = u32::try_from(sc.mru_every()).unwrap_or(u32::MAX);
         let spreading = sc
             .sea
@@ -267,7 +242,8 @@ impl LinearModel {
         let i = Complex::i();
         let z_inv = (-i * omega_e * p.dt).exp();
         let one = C64::new(1.0, 0.0);
-        let plant = z_inv * ((1.0 - p.phi) * p.k_dc) / (one - z_inv * p.phi);
+        let phi = p.motor_pole;
+        let plant = z_inv * ((1.0 - phi) * p.k_dc) / (one - z_inv * phi);
         let c_pi = p.kp + p.ki * p.dt / (one - z_inv);
         let d = (one - z_inv) * (p.rate_alpha / p.dt) / (one - z_inv * (1.0 - p.rate_alpha));
         let rate = if with_rate {
@@ -275,8 +251,9 @@ impl LinearModel {
         } else {
             C64::new(0.0, 0.0)
         };
-        let ff =
-            p.ff.map_or(C64::new(0.0, 0.0), |c| (one + rate * c) / p.k_dc);
+        let ff = p
+            .feedforward
+            .map_or(C64::new(0.0, 0.0), |(c, k)| (one + rate * c) * k);
         plant * (c_pi + rate * p.kd + ff) / (one + plant * (c_pi + d * p.kd))
     }
 
@@ -375,10 +352,9 @@ impl LinearModel {
     }
 
     /// The figures of [`Prediction`] from the moments of e_s, e_c and delta p_ref.
-    fn statistics(&self, m: [Moments; 3]) -> Prediction {
+    fn statistics(&self, mut m: [Moments; 3]) -> Prediction {
         let trace = |s: &[f64; 6]| (s[0] + s[3] + s[5]).max(0.0);
         let t = self.duration.max(0.0);
-        let mut m = m;
         let hold = self.r_t_n * full(&m[2].m2) * self.r_t_n.transpose() * self.hold_residual;
         for (k, (r, c)) in [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)]
             .iter()
@@ -471,7 +447,6 @@ impl LinearModel {
             exit_probability: 1.0 - (-exits).exp(),
             saturated_fraction: outside.min(1.0),
             min_margin,
-            moments: m,
         }
     }
 }

@@ -11,9 +11,9 @@
 //! Python module's Dask client) can drive it the same way and gets the same table for the same
 //! seeds.
 
-use crate::criteria::{Criterion, Predicted, Quantity};
+use crate::criteria::{Criterion, Predicted};
 use crate::linear::{LinearModel, Prediction, log_grid};
-use crate::table::{CellResult, Operability, SeedStats, Source};
+use crate::table::{CellResult, Operability, SeedStats, Source, cell_indices};
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::sync::atomic::AtomicBool;
@@ -28,8 +28,8 @@ pub struct Study {
     pub base: Scenario,
     /// The site's sea states.
     pub scatter: ScatterDiagram,
-    /// Wave directions relative to the vessel, degrees (180 head seas, 90 from starboard...
-    /// as `Metrics::relative_heading_deg`).
+    /// Wave directions relative to the vessel, degrees (180 head seas, 90 waves travelling
+    /// towards starboard, as `Metrics::relative_heading_deg`).
     pub headings_deg: Vec<f64>,
     /// Every one must hold for a cell to be operable.
     pub criteria: Vec<Criterion>,
@@ -66,9 +66,11 @@ pub struct Search {
     /// Per column (heading * period.len() + period): highest bin known to pass (-1: none)
     /// and lowest known to fail (hs.len(): none).
     bracket: Vec<(isize, isize)>,
-    /// Per column, the screen's pass and fail bounds of H_s, m.
+    /// Per column, the screen's pass and fail bounds of H_s, m, and its limiting H_s.
     bounds: Vec<(f64, f64)>,
-    runs: BTreeMap<usize, Vec<(u64, Metrics)>>,
+    screen_limit_hs: Vec<f64>,
+    /// The metrics of every simulated cell, one per seed.
+    runs: BTreeMap<usize, Vec<Metrics>>,
 }
 
 /// Why a study was refused or could not finish.
@@ -87,7 +89,7 @@ pub enum StudyError {
     Sim(#[from] SimError),
 }
 
-fn key_error(field: &'static str, message: String) -> StudyError {
+fn invalid(field: &'static str, message: String) -> StudyError {
     StudyError::Invalid { field, message }
 }
 
@@ -103,19 +105,19 @@ impl Study {
         band: f64,
     ) -> Result<Self, StudyError> {
         if headings_deg.is_empty() || headings_deg.iter().any(|h| !h.is_finite()) {
-            return Err(key_error(
+            return Err(invalid(
                 "headings_deg",
                 "give at least one finite relative heading".into(),
             ));
         }
         if criteria.is_empty() {
-            return Err(key_error("criteria", "give at least one criterion".into()));
+            return Err(invalid("criteria", "give at least one criterion".into()));
         }
         if seeds.is_empty() {
-            return Err(key_error("seeds", "give at least one seed".into()));
+            return Err(invalid("seeds", "give at least one seed".into()));
         }
         if !(0.0..=10.0).contains(&band) {
-            return Err(key_error("band", format!("{band} must be in 0 .. 10")));
+            return Err(invalid("band", format!("{band} must be in 0 .. 10")));
         }
         LinearModel::new(&base)?;
         Ok(Self {
@@ -135,8 +137,7 @@ impl Study {
 
     /// (heading, hs, period) indices of a cell.
     pub fn cell_indices(&self, cell: usize) -> (usize, usize, usize) {
-        let (nh, np) = (self.scatter.hs.len(), self.scatter.period.len());
-        (cell / (nh * np), (cell / np) % nh, cell % np)
+        cell_indices(cell, self.scatter.hs.len(), self.scatter.period.len())
     }
 
     fn cell_index(&self, k: usize, i: usize, j: usize) -> usize {
@@ -191,12 +192,10 @@ impl Study {
                 let transfer = model.transfer(h.to_radians(), &grid);
                 (0..nh * np)
                     .map(|c| {
-                        let s = self.scenario(Probe {
-                            cell: k * nh * np + c,
-                            seed: 0,
-                        });
-                        let sea = s.sea.sea_state().map_err(SimError::from)?;
-                        let sp = sea.spectrum;
+                        let (_, i, _) = self.cell_indices(c);
+                        let mut sea = self.base.sea;
+                        (sea.hs, sea.tp) = (self.scatter.hs[i], tp[k * nh * np + c]);
+                        let sp = sea.sea_state().map_err(SimError::from)?.spectrum;
                         Ok(model.predict(&transfer, sp.omega_p(), |w| sp.density(w)))
                     })
                     .collect()
@@ -226,10 +225,7 @@ impl Study {
                     .map_or(f64::INFINITY, |v| c.utilisation(v))
             })
             .collect();
-        let proportional = matches!(
-            c.quantity,
-            Quantity::EcRms | Quantity::EcP95 | Quantity::EcMax
-        );
+        let proportional = c.quantity.scales_with_hs();
         if u[0] > 1.0 {
             return if proportional { hs[0] / u[0] } else { 0.0 };
         }
@@ -247,33 +243,26 @@ impl Study {
         }
     }
 
-    /// The screen's limiting H_s of a column: the smallest over the criteria it predicts
-    /// (infinite if it predicts none).
-    pub fn screen_limit_hs(&self, screen: &Screen, k: usize, j: usize) -> f64 {
-        self.criteria
-            .iter()
-            .filter(|c| c.quantity.predicted(&self.base) != Predicted::No)
-            .map(|c| self.screen_limit(screen, k, j, c))
-            .fold(f64::INFINITY, f64::min)
-    }
-
     /// The search, started from the screen: per column, the bins the screen settles and the
     /// bracket left to simulate.
     pub fn search(&self, screen: &Screen) -> Search {
         let (nh, np) = (self.scatter.hs.len(), self.scatter.period.len());
-        let mut bracket = Vec::new();
-        let mut bounds = Vec::new();
+        let (mut bracket, mut bounds, mut screen_limit_hs) = (Vec::new(), Vec::new(), Vec::new());
         for k in 0..self.headings_deg.len() {
             for j in 0..np {
-                let (mut pass, mut fail) = (f64::INFINITY, f64::INFINITY);
+                let (mut pass, mut fail, mut limit) = (f64::INFINITY, f64::INFINITY, f64::INFINITY);
                 for c in &self.criteria {
                     let lim = self.screen_limit(screen, k, j, c);
                     match c.quantity.predicted(&self.base) {
                         Predicted::Yes => {
                             pass = pass.min(lim / (1.0 + self.band));
                             fail = fail.min(lim * (1.0 + self.band));
+                            limit = limit.min(lim);
                         }
-                        Predicted::PassOnly => pass = pass.min(lim / (1.0 + self.band)),
+                        Predicted::PassOnly => {
+                            pass = pass.min(lim / (1.0 + self.band));
+                            limit = limit.min(lim);
+                        }
                         Predicted::No => pass = 0.0,
                     }
                 }
@@ -282,20 +271,21 @@ impl Study {
                 let hi = hs.iter().position(|&h| h >= fail).unwrap_or(nh) as isize;
                 bracket.push((lo, hi.max(lo + 1)));
                 bounds.push((pass, fail));
+                screen_limit_hs.push(limit);
             }
         }
         Search {
             bracket,
             bounds,
+            screen_limit_hs,
             runs: BTreeMap::new(),
         }
     }
 
     /// Whether a simulated cell meets every criterion (seed means).
-    fn passes(&self, runs: &[(u64, Metrics)]) -> bool {
+    fn passes(&self, runs: &[Metrics]) -> bool {
         self.criteria.iter().all(|c| {
-            let mean =
-                runs.iter().map(|(_, m)| c.quantity.of_run(m)).sum::<f64>() / runs.len() as f64;
+            let mean = SeedStats::of(runs.iter().map(|m| c.quantity.of_run(m))).mean;
             c.utilisation(mean) <= 1.0
         })
     }
@@ -344,7 +334,7 @@ impl Search {
     /// Takes the metrics of `probes` (same order) and narrows their columns' brackets.
     pub fn record(&mut self, study: &Study, probes: &[Probe], metrics: Vec<Metrics>) {
         for (p, m) in probes.iter().zip(metrics) {
-            self.runs.entry(p.cell).or_default().push((p.seed, m));
+            self.runs.entry(p.cell).or_default().push(m);
         }
         let np = study.scatter.period.len();
         let mut cells: Vec<usize> = probes.iter().map(|p| p.cell).collect();
@@ -372,7 +362,7 @@ impl Search {
     pub fn finish(&self, study: &Study, screen: &Screen) -> Result<Operability, StudyError> {
         let open = self.bracket.iter().filter(|(lo, hi)| hi - lo > 1).count();
         if open > 0 {
-            return Err(key_error(
+            return Err(invalid(
                 "search",
                 format!("{open} columns are still open: run the pending probes first"),
             ));
@@ -394,7 +384,7 @@ impl Search {
                 study
                     .criteria
                     .iter()
-                    .map(|cr| SeedStats::of(r.iter().map(|(_, m)| cr.quantity.of_run(m))))
+                    .map(|cr| SeedStats::of(r.iter().map(|m| cr.quantity.of_run(m))))
                     .collect()
             });
             let ii = i as isize;
@@ -433,16 +423,13 @@ impl Search {
                 (lo >= 0).then(|| study.scatter.hs[lo as usize])
             })
             .collect();
-        let screen_limit_hs = (0..study.headings_deg.len() * np)
-            .map(|col| study.screen_limit_hs(screen, col / np, col % np))
-            .collect();
         Ok(Operability::new(
             study,
             screen.tp.clone(),
             probability,
             cells,
             limit_hs,
-            screen_limit_hs,
+            self.screen_limit_hs.clone(),
             self.runs.values().map(Vec::len).sum(),
             screen.seconds,
         ))

@@ -7,6 +7,12 @@ use crate::study::Study;
 use serde::Serialize;
 use std::fmt::Write as _;
 
+/// (heading, hs, period) indices of cell `cell` among `nh` H_s bins and `np` periods: cells
+/// run `(heading * nh + hs) * np + period`.
+pub(crate) fn cell_indices(cell: usize, nh: usize, np: usize) -> (usize, usize, usize) {
+    (cell / (nh * np), (cell / np) % nh, cell % np)
+}
+
 /// How a cell's verdict was reached.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -170,8 +176,7 @@ impl Operability {
 
     /// (heading, hs, period) indices of a cell.
     pub fn indices(&self, cell: usize) -> (usize, usize, usize) {
-        let (nh, np) = (self.hs.len(), self.period.len());
-        (cell / (nh * np), (cell / np) % nh, cell % np)
+        cell_indices(cell, self.hs.len(), self.period.len())
     }
 
     /// Every cell as a row: heading, H_s, period, the spectrum's T_p, probability, verdict, source, governing

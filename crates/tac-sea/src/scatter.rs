@@ -258,6 +258,15 @@ impl DnvJointModel {
         }
     }
 
+    /// The bins the project's North Atlantic site uses: centres H_s 0.5 .. 16.5 m and
+    /// T_z 3.5 .. 18.5 s, 1 m x 1 s (the `dnv-north-atlantic` site of `tac operability`).
+    pub fn north_atlantic_bins() -> (Vec<f64>, Vec<f64>) {
+        (
+            (0..17).map(|i| 0.5 + f64::from(i)).collect(),
+            (0..16).map(|j| 3.5 + f64::from(j)).collect(),
+        )
+    }
+
     /// P(H_s <= h).
     pub fn hs_cdf(&self, h: f64) -> f64 {
         if h <= self.gamma {
@@ -343,8 +352,7 @@ mod tests {
     #[test]
     fn joint_model_sums_to_one_and_matches_its_marginal() {
         let m = DnvJointModel::north_atlantic();
-        let hs: Vec<f64> = (0..17).map(|i| 0.5 + i as f64).collect();
-        let tz: Vec<f64> = (0..16).map(|j| 3.5 + j as f64).collect();
+        let (hs, tz) = DnvJointModel::north_atlantic_bins();
         let d = m.diagram(hs.clone(), tz.clone()).unwrap();
         let p = d.probabilities();
         assert!((d.occurrence.iter().sum::<f64>() - 1.0).abs() < 1e-9);

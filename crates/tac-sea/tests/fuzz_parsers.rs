@@ -74,8 +74,7 @@ fn motion_csv() -> &'static [u8] {
 fn scatter_csv() -> &'static [u8] {
     static F: OnceLock<String> = OnceLock::new();
     F.get_or_init(|| {
-        let hs = (0..17).map(|i| 0.5 + f64::from(i)).collect();
-        let tz = (0..16).map(|j| 3.5 + f64::from(j)).collect();
+        let (hs, tz) = DnvJointModel::north_atlantic_bins();
         DnvJointModel::north_atlantic()
             .diagram(hs, tz)
             .unwrap()
