@@ -27,8 +27,9 @@
 //!
 //! What it leaves out: rotation terms of second order (H_s of several metres keeps them below
 //! 1 %), saturation itself (the model says when it starts, not what follows), sensor noise,
-//! motor speed and command limits (a 100 Hz MRU's steps drive the paper's command slew limit
-//! and its e_c then exceeds the model's by a third: see the tests), the crane in the loop and
+//! motor speed and command limits (a 100 Hz MRU's steps drive the paper's command slew limit:
+//! at H_s 2.5 m the model's e_c RMS is then 36 % short of the simulated, 15.3 against
+//! 23.9 mm, so the test of the MRU hold lifts the limit), the crane in the loop and
 //! the load (what the screen can say of them: [`crate::Predicted`]).
 
 use nalgebra::{Complex, Matrix3, Matrix3x6, Vector3, Vector6};
