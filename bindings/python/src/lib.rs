@@ -13,6 +13,7 @@ mod control;
 mod crane;
 mod kinematics;
 mod operability;
+mod result;
 mod sea;
 mod sim;
 mod workspace;
@@ -151,6 +152,7 @@ fn _tac(m: &Bound<'_, PyModule>) -> PyResult<()> {
     sea::register(m)?;
     control::register(m)?;
     sim::register(m)?;
+    result::register(m)?;
     operability::register(m)?;
     Ok(())
 }

@@ -1,19 +1,19 @@
 //! Scenarios and the closed-loop simulation: `tac.Scenario`, `tac.simulate`, `tac.sweep`,
 //! `tac.saturation_onset`.
 
+use crate::result::SimResult;
 use crate::{err, interruptible};
-use numpy::ndarray::{Array1, Array2};
-use numpy::{IntoPyArray, PyArray2};
+use numpy::IntoPyArray;
+use numpy::ndarray::Array1;
 use pyo3::exceptions::PyKeyError;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList};
+use pyo3::types::PyDict;
 use std::path::PathBuf;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, Ordering};
 use tac_sim::{
-    Metrics, MetricsRecorder, SERIES, Scenario as Core, Series, SeriesRecorder,
-    Simulation as CoreSimulation, SweepSpec, Tick, Values, run_all, saturation_onset as onset,
-    simulate_until as run, thread_pool,
+    Metrics, MetricsRecorder, Scenario as Core, SeriesRecorder, Simulation as CoreSimulation,
+    SweepSpec, Tick, run_all, saturation_onset as onset, simulate_until as run, thread_pool,
 };
 
 /// A simulation set-up (TOML keys as printed by `to_toml`; see the project README). Values
@@ -28,7 +28,7 @@ fn json_to_py<'py>(py: Python<'py>, text: &str) -> PyResult<Bound<'py, PyAny>> {
     py.import("json")?.call_method1("loads", (text,))
 }
 
-fn metrics_dict<'py>(py: Python<'py>, m: &Metrics) -> PyResult<Bound<'py, PyAny>> {
+pub(crate) fn metrics_dict<'py>(py: Python<'py>, m: &Metrics) -> PyResult<Bound<'py, PyAny>> {
     json_to_py(py, &serde_json::to_string(m).map_err(err)?)
 }
 
@@ -186,84 +186,6 @@ fn py_to_toml(key: &str, v: &Bound<'_, PyAny>) -> PyResult<toml::Value> {
     )))
 }
 
-/// A run's results.
-#[pyclass(module = "tac._tac", name = "SimResult", frozen)]
-pub struct SimResult {
-    metrics: Metrics,
-    series: Series,
-}
-
-/// The series as a dict of numpy arrays, one per quantity of `tac_sim::SERIES`.
-fn series_dict<'py>(py: Python<'py>, s: &Series) -> PyResult<Bound<'py, PyDict>> {
-    let d = PyDict::new(py);
-    for q in &SERIES {
-        match (q.values)(s) {
-            Values::Scalar(x) => d.set_item(q.name, Array1::from(x.to_vec()).into_pyarray(py))?,
-            Values::Vec3(x) => d.set_item(q.name, rows(py, x))?,
-            Values::Vec6(x) => d.set_item(q.name, rows(py, x))?,
-            Values::Mode(x) => {
-                let modes: Vec<&str> = x.iter().map(|m| m.as_str()).collect();
-                d.set_item(q.name, PyList::new(py, modes)?)?
-            }
-            Values::Bits(x) => d.set_item(q.name, Array1::from(x.to_vec()).into_pyarray(py))?,
-            Values::Flag(x) => d.set_item(q.name, Array1::from(x.to_vec()).into_pyarray(py))?,
-        }
-    }
-    Ok(d)
-}
-
-fn rows<'py, const N: usize>(py: Python<'py>, v: &[[f64; N]]) -> Bound<'py, PyArray2<f64>> {
-    Array2::from_shape_fn((v.len(), N), |(i, k)| v[i][k]).into_pyarray(py)
-}
-
-#[pymethods]
-impl SimResult {
-    /// The metrics (eq. 61 and the workspace, saturation and fault figures) as a dict.
-    #[getter]
-    fn metrics<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        metrics_dict(py, &self.metrics)
-    }
-
-    /// The time series as a dict of numpy arrays (see `units`).
-    #[getter]
-    fn series<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        series_dict(py, &self.series)
-    }
-
-    /// Units of each series (per component, e.g. eta's "m, m, m, rad, rad, rad", with its
-    /// frame) and of the metrics.
-    #[getter]
-    fn units<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let d = PyDict::new(py);
-        for q in &SERIES {
-            let frame = if q.frame.is_empty() {
-                String::new()
-            } else {
-                format!(" in {}", q.frame)
-            };
-            let units = if q.units.is_empty() {
-                q.description.to_string()
-            } else {
-                format!("{}{frame}: {}", q.units.join(", "), q.description)
-            };
-            d.set_item(q.name, units)?;
-        }
-        d.set_item("metrics", "SI units; the key names say which")?;
-        Ok(d)
-    }
-
-    fn __repr__(&self) -> String {
-        format!(
-            "SimResult({}: e_c RMS {:.4} m, e_s RMS {:.4} m, saturated {:.2} s, {} samples)",
-            self.metrics.name,
-            self.metrics.e_c.norm.rms,
-            self.metrics.e_s.norm.rms,
-            self.metrics.saturated_time,
-            self.series.t.len()
-        )
-    }
-}
-
 fn scenario_of(s: Option<&Scenario>) -> Core {
     s.map_or_else(Core::paper, |s| s.s.clone())
 }
@@ -310,10 +232,7 @@ fn simulate(
         return Err(e);
     }
     let r = r.map_err(err)?;
-    Ok(SimResult {
-        metrics: r.metrics,
-        series: r.series,
-    })
+    Ok(SimResult::new(r.metrics, r.series, s))
 }
 
 /// The values of a sweep argument: None keeps the scenario's; an empty list is refused.
@@ -417,6 +336,7 @@ fn saturation_onset<'py>(
 /// series of the ticks stepped so far.
 #[pyclass(module = "tac._tac", name = "Simulation")]
 pub struct Simulation {
+    scenario: Core,
     sim: CoreSimulation,
     metrics: MetricsRecorder,
     series: SeriesRecorder,
@@ -457,6 +377,7 @@ impl Simulation {
             metrics: sim.metrics_recorder(),
             series: sim.series_recorder(),
             sim,
+            scenario: sc,
         })
     }
 
@@ -480,17 +401,17 @@ impl Simulation {
 
     /// The metrics and series of the ticks stepped so far.
     fn finish(&self) -> SimResult {
-        SimResult {
-            metrics: self.metrics.finish(),
-            series: self.series.clone().finish(),
-        }
+        SimResult::new(
+            self.metrics.finish(),
+            self.series.clone().finish(),
+            self.scenario.clone(),
+        )
     }
 }
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Scenario>()?;
     m.add_class::<Simulation>()?;
-    m.add_class::<SimResult>()?;
     m.add_function(wrap_pyfunction!(simulate, m)?)?;
     m.add_function(wrap_pyfunction!(sweep, m)?)?;
     m.add_function(wrap_pyfunction!(saturation_onset, m)?)

@@ -52,6 +52,7 @@ pub struct Inputs<T> {
 
 /// The controller's mode after a step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Mode {
     /// Not compensating; commands hold the joints.
     Idle,
@@ -68,8 +69,19 @@ pub enum Mode {
 }
 
 impl Mode {
+    /// Every mode, in the order of their codes (0 = idle) in labelled outputs.
+    pub const ALL: [Mode; 6] = [
+        Mode::Idle,
+        Mode::Engaging,
+        Mode::Compensating,
+        Mode::Disengaging,
+        Mode::FaultHold,
+        Mode::Recovering,
+    ];
+
     /// The mode's name in snake case, as written in series files and given to Python:
     /// `idle`, `engaging`, `compensating`, `disengaging`, `fault_hold`, `recovering`.
+
     pub const fn as_str(self) -> &'static str {
         match self {
             Mode::Idle => "idle",

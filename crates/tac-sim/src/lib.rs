@@ -24,6 +24,7 @@ mod simulation;
 mod source;
 mod stats;
 mod sweep;
+mod units;
 mod validate;
 
 pub use error::SimError;
@@ -44,4 +45,5 @@ pub use simulation::{Simulation, Tick};
 pub use source::{MotionSource, Pose};
 pub use stats::{Accumulator, Stat};
 pub use sweep::{Onset, SweepSpec, run_all, saturation_onset, thread_pool};
+pub use units::{METRIC_UNITS, MetricUnit, metric_unit};
 pub use validate::ScenarioError;

@@ -313,7 +313,7 @@ impl MetricsRecorder {
 
 /// The recorded time series (SI; one row per output sample). [`crate::SERIES`] describes each
 /// field: name, unit, frame.
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct Series {
     /// Time, s.
     pub t: Vec<f64>,

@@ -12,6 +12,8 @@ name says ``_deg``; frames are part of the names (``p_c_t`` is the TCP in the TA
 - ``SeaState``, ``RaoTable``, ``vessel_motion``, ``supply_vessel_periods``: waves and vessels.
 - ``Controller``: the fixed-rate controller, one ``step`` per tick.
 - ``Scenario``, ``simulate``, ``sweep``, ``saturation_onset``: the closed-loop simulator.
+- ``SimResult.to_xarray``/``to_pandas``, ``sweep_to_xarray``: labelled results (units on
+  every variable, the scenario and version in the attributes).
 - ``tac.plot`` (needs matplotlib, ``pip install tac[plot]``): the paper's figures.
 
 Errors from the Rust side raise ``TacError`` (a ``ValueError``) with the Rust message.
@@ -19,6 +21,7 @@ Errors from the Rust side raise ``TacError`` (a ``ValueError``) with the Rust me
 
 from ._tac import *  # noqa: F403  (the names are listed once, in _tac's __all__)
 from ._tac import __all__ as __all__
+from .labels import flat_metrics, sweep_to_xarray
 from .operability import Operability, operability
 
-__all__ = [*__all__, "Operability", "operability"]
+__all__ = [*__all__, "Operability", "flat_metrics", "operability", "sweep_to_xarray"]
