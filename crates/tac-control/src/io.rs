@@ -81,7 +81,6 @@ impl Mode {
 
     /// The mode's name in snake case, as written in series files and given to Python:
     /// `idle`, `engaging`, `compensating`, `disengaging`, `fault_hold`, `recovering`.
-
     pub const fn as_str(self) -> &'static str {
         match self {
             Mode::Idle => "idle",
