@@ -13,6 +13,7 @@ mod control;
 mod crane;
 mod kinematics;
 mod operability;
+mod rao;
 mod result;
 mod sea;
 mod sim;
@@ -149,6 +150,7 @@ fn _tac(m: &Bound<'_, PyModule>) -> PyResult<()> {
     kinematics::register(m)?;
     workspace::register(m)?;
     crane::register(m)?;
+    rao::register(m)?;
     sea::register(m)?;
     control::register(m)?;
     sim::register(m)?;

@@ -1,15 +1,16 @@
-//! Sea states, RAO tables (the built-in supply vessel or a file) and 6-DOF vessel motion.
+//! Sea states and 6-DOF vessel motion (RAO tables are `rao.rs`'s).
 
 use crate::Pair;
+use crate::rao::RaoTable;
 use crate::{array, err};
-use numpy::ndarray::{Array1, Array2, Array3};
-use numpy::{Complex64, IntoPyArray, PyArray1, PyArray2, PyArray3};
+use numpy::ndarray::{Array1, Array2};
+use numpy::{IntoPyArray, PyArray1};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use tac_sea::{
-    CosTwoS, Discretisation, PhasorBank, RaoTable as Table, SeaState as State, ShipParticulars,
-    Spectrum, VesselMotion, components, rao_to_csv, read_rao,
+    CosTwoS, Discretisation, PhasorBank, SeaState as State, ShipParticulars, Spectrum,
+    VesselMotion, components,
 };
 
 /// A sea state: a DNV-RP-C205 spectrum, the direction the waves travel towards in {n}
@@ -228,172 +229,6 @@ fn steps(duration: f64, dt: f64) -> PyResult<usize> {
     Ok(n as usize + 1)
 }
 
-/// Motion RAOs H_k(omega, beta) of a vessel in the project's convention: Fossen body axes
-/// (x forward, y starboard, z down), beta the waves' direction of travel from +x_b towards
-/// +y_b (180 deg head sea), motion Re[H a e^{i omega t}]; DOFs surge, sway, heave (m/m),
-/// roll, pitch, yaw (rad/m).
-#[pyclass(module = "tac._tac", name = "RaoTable", frozen)]
-pub struct RaoTable {
-    pub(crate) t: Table,
-}
-
-#[pymethods]
-impl RaoTable {
-    /// The built-in supply vessel (Lpp 82.8 m, B 19.2 m, T 6.0 m, 6362 t, GM_T 2.144 m) from
-    /// closed-form sectional expressions, at forward `speed` (m/s).
-    #[staticmethod]
-    #[pyo3(signature = (speed = 0.0))]
-    fn supply_vessel(speed: f64) -> PyResult<Self> {
-        ShipParticulars::supply_vessel()
-            .standard_table(speed)
-            .map(|t| Self { t })
-            .map_err(err)
-    }
-
-    /// Reads a table: ShipX/VERES `.re1` (the table nearest `speed`), WAMIT `.4` (with its
-    /// length scale `ulen`, m) or this project's `.csv` layout.
-    #[staticmethod]
-    #[pyo3(signature = (path, ulen = 1.0, speed = 0.0))]
-    fn from_file(path: std::path::PathBuf, ulen: f64, speed: f64) -> PyResult<Self> {
-        let name = path.display().to_string();
-        let text = std::fs::read_to_string(&path)
-            .map_err(|e| pyo3::exceptions::PyOSError::new_err(format!("{name}: {e}")))?;
-        let t = read_rao(&name, &text, ulen, speed).map_err(err)?;
-        Ok(Self { t })
-    }
-
-    /// Rebuilds a table from frequencies (rad/s), headings (rad), the real and imaginary parts
-    /// in the layout of `values` flattened, speed and description: the pickle's state.
-    #[staticmethod]
-    fn _from_state(
-        omega: Vec<f64>,
-        heading: Vec<f64>,
-        re: Vec<f64>,
-        im: Vec<f64>,
-        speed: f64,
-        description: String,
-    ) -> PyResult<Self> {
-        if re.len() != im.len() || !re.len().is_multiple_of(6) {
-            return Err(err(
-                "RaoTable state: re and im must have the same length, a multiple of 6",
-            ));
-        }
-        let values = re
-            .chunks(6)
-            .zip(im.chunks(6))
-            .map(|(r, i)| core::array::from_fn(|k| Complex64::new(r[k], i[k])))
-            .collect();
-        Table::new(omega, heading, values, speed, description)
-            .map(|t| Self { t })
-            .map_err(err)
-    }
-
-    /// Pickles as its axes, values, speed and description (exact).
-    #[allow(clippy::type_complexity)]
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(
-        Bound<'py, PyAny>,
-        (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, f64, String),
-    )> {
-        let t = &slf.get().t;
-        let (nh, nw) = (t.headings().len(), t.omega().len());
-        let (mut re, mut im) = (
-            Vec::with_capacity(6 * nh * nw),
-            Vec::with_capacity(6 * nh * nw),
-        );
-        for h in 0..nh {
-            for w in 0..nw {
-                for c in t.at(h, w).unwrap_or_default() {
-                    re.push(c.re);
-                    im.push(c.im);
-                }
-            }
-        }
-        Ok((
-            slf.get_type().getattr("_from_state")?,
-            (
-                t.omega().to_vec(),
-                t.headings().to_vec(),
-                re,
-                im,
-                t.speed,
-                t.description.clone(),
-            ),
-        ))
-    }
-
-    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
-        other.cast::<Self>().is_ok_and(|o| o.get().t == self.t)
-    }
-
-    /// Frequencies, rad/s.
-    #[getter]
-    fn omega<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        Array1::from(self.t.omega().to_vec()).into_pyarray(py)
-    }
-
-    /// Headings beta, degrees.
-    #[getter]
-    fn headings_deg<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        Array1::from_iter(self.t.headings().iter().map(|h| h.to_degrees())).into_pyarray(py)
-    }
-
-    /// Forward speed, m/s.
-    #[getter]
-    fn speed(&self) -> f64 {
-        self.t.speed
-    }
-
-    /// Where the data came from and the reference point.
-    #[getter]
-    fn description(&self) -> String {
-        self.t.description.clone()
-    }
-
-    /// The tabulated values, complex, shape (headings, frequencies, 6).
-    #[getter]
-    fn values<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray3<Complex64>> {
-        let (nh, nw) = (self.t.headings().len(), self.t.omega().len());
-        Array3::from_shape_fn((nh, nw, 6), |(h, w, k)| {
-            self.t
-                .at(h, w)
-                .map_or(Complex64::new(f64::NAN, f64::NAN), |v| v[k])
-        })
-        .into_pyarray(py)
-    }
-
-    /// H(omega, beta) interpolated in Re/Im, complex (N, 6), for frequencies `omega` (N,) rad/s
-    /// at heading `beta_deg` degrees.
-    fn interpolate<'py>(
-        &self,
-        py: Python<'py>,
-        omega: &Bound<'py, PyAny>,
-        beta_deg: f64,
-    ) -> PyResult<Bound<'py, PyArray2<Complex64>>> {
-        let w = array("omega", omega, &[None])?;
-        let w = w.as_array();
-        let beta = beta_deg.to_radians();
-        let rows: Vec<[Complex64; 6]> = w.iter().map(|&w| self.t.interpolate(w, beta)).collect();
-        Ok(Array2::from_shape_fn((rows.len(), 6), |(i, k)| rows[i][k]).into_pyarray(py))
-    }
-
-    /// The table in this project's CSV layout.
-    fn to_csv(&self) -> String {
-        rao_to_csv(&self.t)
-    }
-
-    fn __repr__(&self) -> String {
-        format!(
-            "RaoTable({} frequencies x {} headings, speed {} m/s: {})",
-            self.t.omega().len(),
-            self.t.headings().len(),
-            self.t.speed,
-            self.t.description
-        )
-    }
-}
-
 /// Natural periods (s) of the built-in supply vessel's model: dict heave, roll, pitch.
 #[pyfunction]
 fn supply_vessel_periods(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
@@ -455,7 +290,6 @@ fn vessel_motion<'py>(
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<SeaState>()?;
-    m.add_class::<RaoTable>()?;
     m.add_function(wrap_pyfunction!(supply_vessel_periods, m)?)?;
     m.add_function(wrap_pyfunction!(vessel_motion, m)?)
 }

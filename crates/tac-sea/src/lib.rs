@@ -9,6 +9,7 @@
 //! TAC, the controller or the simulation.
 
 mod closed_form;
+mod convention;
 mod csv;
 mod import;
 mod motion;
@@ -24,8 +25,9 @@ mod wamit;
 mod waves;
 
 pub use closed_form::{NaturalPeriods, ShipParticulars};
+pub use convention::{AngleUnit, Axes, Convention, Phase, from_convention};
 pub use csv::{RAO_CSV_HEADER, rao_from_csv, rao_to_csv};
-pub use import::read_rao;
+pub use import::{gdf_beside, gdf_ulen, read_rao};
 pub use motion::{G, MotionState, VesselMotion};
 pub use rao::{C64, MIRROR, RaoError, RaoTable};
 pub use recorded::{COLUMNS, RecordedMotion};

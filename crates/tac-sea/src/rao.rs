@@ -38,6 +38,16 @@ pub enum RaoError {
         /// What was wrong.
         what: String,
     },
+    /// A WAMIT `.4` table without its length scale.
+    #[error(
+        "{file}: a WAMIT .4 table is non-dimensional: give WAMIT's length scale ULEN in m (the \
+         first number on the second line of the run's .gdf): `vessel.wamit_ulen` in a \
+         scenario, `ulen=` in Python, or put the .gdf beside the .4 with the same stem"
+    )]
+    NeedsUlen {
+        /// The file.
+        file: String,
+    },
     /// The file name's extension is none of .re1, .4, .csv.
     #[error("{file}: unknown format (expected .re1, .4 or .csv)")]
     UnknownFormat {

@@ -207,13 +207,13 @@ fn csv_round_trip() {
 #[test]
 fn read_rao_dispatch_and_empty_files() {
     let header = "a\nb\nc\nd\ne\nf\n1025 9.81\n82.8 19.2 6.0\n5.4 7.3\n0 1 1 6\n";
-    match read_rao("empty.re1", header, 1.0, 0.0) {
+    match read_rao("empty.re1", header, None, 0.0) {
         Err(RaoError::Parse { file, what, .. }) => {
             assert!(file == "empty.re1" && what.contains("NOVEL"), "{what}");
         }
         other => panic!("expected a typed error, got {other:?}"),
     }
-    let e = read_rao("table.txt", "1 2 3", 1.0, 0.0).unwrap_err();
+    let e = read_rao("table.txt", "1 2 3", None, 0.0).unwrap_err();
     assert_eq!(
         e,
         RaoError::UnknownFormat {
@@ -226,6 +226,37 @@ fn read_rao_dispatch_and_empty_files() {
             .rao_table(0.0, &[0.5, 1.0], 90.0)
             .unwrap(),
     );
-    let t = read_rao("vessel.CSV", &csv, 1.0, 0.0).unwrap();
+    let t = read_rao("vessel.CSV", &csv, None, 0.0).unwrap();
     assert_eq!(t.omega(), &[0.5, 1.0]);
+}
+
+/// A `.4` table is non-dimensional: without ULEN it is refused (no silent 1 m), ULEN divides
+/// the rotations only, and a `.gdf`'s ULEN is its second line's first number.
+#[test]
+fn wamit_ulen_is_required_and_scales_rotations_only() {
+    let text = data("mss-fpso/fpso.4");
+    let e = read_rao("fpso.4", &text, None, 0.0).unwrap_err();
+    assert!(matches!(e, RaoError::NeedsUlen { .. }), "{e}");
+    assert!(e.to_string().contains("fpso.4") && e.to_string().contains("ULEN"));
+    let one = read_rao("fpso.4", &text, Some(1.0), 0.0).unwrap();
+    let hundred = read_rao("fpso.4", &text, Some(100.0), 0.0).unwrap();
+    for h in 0..one.headings().len() {
+        for w in 0..one.omega().len() {
+            let (a, b) = (one.at(h, w).unwrap(), hundred.at(h, w).unwrap());
+            for k in 0..3 {
+                assert_eq!(a[k], b[k]);
+                assert!((a[k + 3] / 100.0 - b[k + 3]).norm() <= 1e-15 * a[k + 3].norm());
+            }
+        }
+    }
+    let gdf = "WAMIT FPSO hull\n 100.0   9.80665  ULEN GRAV\n 0 1  ISX ISY\n 1200\n";
+    assert_eq!(gdf_ulen("fpso.gdf", gdf).unwrap(), 100.0);
+    let e = gdf_ulen("fpso.gdf", "header\n -3 9.81\n")
+        .unwrap_err()
+        .to_string();
+    assert!(e.starts_with("fpso.gdf:2:"), "{e}");
+    let e = gdf_ulen("fpso.gdf", "header only\n")
+        .unwrap_err()
+        .to_string();
+    assert!(e.starts_with("fpso.gdf:2:"), "{e}");
 }

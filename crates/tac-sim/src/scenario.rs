@@ -89,8 +89,9 @@ pub struct Vessel {
     /// RAO table file (`.re1` ShipX/VERES, `.4` WAMIT, `.csv` this project's layout); absent:
     /// the built-in supply vessel.
     pub rao_file: Option<String>,
-    /// WAMIT length scale ULEN, m (only for `.4` files).
-    pub wamit_ulen: f64,
+    /// WAMIT length scale ULEN, m (only for `.4` files, which need it); absent: read from the
+    /// `.gdf` of the same stem beside the `.4`, else the table is refused.
+    pub wamit_ulen: Option<f64>,
     /// A recorded motion CSV (t, eta, nu) replayed instead of wave synthesis.
     pub motion_file: Option<String>,
     /// Mean heading in {n}, degrees.
@@ -382,7 +383,7 @@ impl Default for Vessel {
     fn default() -> Self {
         Self {
             rao_file: None,
-            wamit_ulen: 1.0,
+            wamit_ulen: None,
             motion_file: None,
             heading_deg: 0.0,
             speed: 0.0,

@@ -8,7 +8,8 @@ use crate::validate::ScenarioError;
 use nalgebra::Vector3;
 use tac_control::smoothstep;
 use tac_sea::{
-    RaoError, RaoTable, RecordedMotion, ShipParticulars, VesselMotion, components, read_rao,
+    RaoError, RaoTable, RecordedMotion, ShipParticulars, VesselMotion, components, gdf_beside,
+    gdf_ulen, read_rao,
 };
 
 fn read(sc: &Scenario, file: &str) -> Result<(String, String), SimError> {
@@ -26,9 +27,24 @@ pub fn rao_table(sc: &Scenario) -> Result<RaoTable, SimError> {
         return Ok(ShipParticulars::supply_vessel().standard_table(sc.vessel.speed)?);
     };
     let (name, text) = read(sc, file)?;
-    read_rao(&name, &text, sc.vessel.wamit_ulen, sc.vessel.speed).map_err(|e| match e {
+    let ulen = match (sc.vessel.wamit_ulen, gdf_beside(&sc.base_dir.join(file))) {
+        (Some(u), _) => Some(u),
+        (None, Some(gdf)) => {
+            let gdf_name = gdf.display().to_string();
+            let gdf_text = std::fs::read_to_string(&gdf).map_err(|error| SimError::Io {
+                path: gdf_name.clone(),
+                error,
+            })?;
+            Some(gdf_ulen(&gdf_name, &gdf_text)?)
+        }
+        (None, None) => None,
+    };
+    read_rao(&name, &text, ulen, sc.vessel.speed).map_err(|e| match e {
         RaoError::UnknownFormat { .. } => {
             SimError::Scenario(ScenarioError::new("vessel.rao_file", e.to_string()))
+        }
+        RaoError::NeedsUlen { .. } => {
+            SimError::Scenario(ScenarioError::new("vessel.wamit_ulen", e.to_string()))
         }
         e => SimError::Rao(e),
     })

@@ -299,7 +299,9 @@ impl Scenario {
         let sea = &self.sea;
         range("sea.heading_deg", sea.heading_deg, -360.0, 360.0)?;
         let v = &self.vessel;
-        range("vessel.wamit_ulen", v.wamit_ulen, 1e-3, 1e3)?;
+        if let Some(ulen) = v.wamit_ulen {
+            range("vessel.wamit_ulen", ulen, 1e-3, 1e3)?;
+        }
         range("vessel.heading_deg", v.heading_deg, -360.0, 360.0)?;
         range("vessel.speed", v.speed, -15.0, 15.0)?;
         range("vessel.motion_rate_hz", v.motion_rate_hz, 1.0, 1e4)?;

@@ -433,3 +433,30 @@ fn recorded_motion_replays() {
     let e = simulate(&long, &mut |_| {}).unwrap_err().to_string();
     assert!(e.contains("motion_file covers"), "{e}");
 }
+
+/// A WAMIT table needs its ULEN: refused naming `vessel.wamit_ulen` without it, read from the
+/// `.gdf` beside the `.4` when there is one, and the scenario's value wins over the `.gdf`.
+#[test]
+fn wamit_ulen_from_the_scenario_or_the_gdf() {
+    let dir = std::env::temp_dir().join(format!("tac-ulen-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let data = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/rao/mss-fpso");
+    std::fs::copy(data.join("fpso.4"), dir.join("fpso.4")).unwrap();
+    let mut s = short(1.0, 10.0);
+    s.base_dir = dir.clone();
+    s.vessel.rao_file = Some("fpso.4".into());
+    let e = tac_sim::rao_table(&s).unwrap_err().to_string();
+    assert!(
+        e.contains("`vessel.wamit_ulen`: ") && e.contains("fpso.4"),
+        "{e}"
+    );
+    std::fs::write(dir.join("fpso.gdf"), "FPSO\n 100.0 9.80665\n 0 1\n 1\n").unwrap();
+    let from_gdf = tac_sim::rao_table(&s).unwrap();
+    s.vessel.wamit_ulen = Some(100.0);
+    assert_eq!(tac_sim::rao_table(&s).unwrap(), from_gdf);
+    s.vessel.wamit_ulen = Some(1.0);
+    let roll = |t: &tac_sea::RaoTable| t.at(9, 10).unwrap()[3].norm();
+    let one = tac_sim::rao_table(&s).unwrap();
+    assert!((roll(&one) / roll(&from_gdf) - 100.0).abs() < 1e-9);
+    std::fs::remove_dir_all(&dir).unwrap();
+}

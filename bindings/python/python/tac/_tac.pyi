@@ -179,7 +179,26 @@ class RaoTable:
     def __eq__(self, value: object, /) -> bool: ...
     @staticmethod
     def from_file(
-        path: Union[str, PathLike[str]], ulen: float = 1.0, speed: float = 0.0
+        path: Union[str, PathLike[str]], ulen: Optional[float] = None, speed: float = 0.0
+    ) -> RaoTable: ...
+    @staticmethod
+    def from_arrays(
+        omega: npt.ArrayLike,
+        headings: npt.ArrayLike,
+        values: npt.ArrayLike,
+        *,
+        convention: str = "tac",
+        phase: Optional[str] = None,
+        axes: Optional[str] = None,
+        heading_unit: Optional[str] = None,
+        rotation_unit: Optional[str] = None,
+        mirror: bool = False,
+        speed: float = 0.0,
+        description: Optional[str] = None,
+    ) -> RaoTable: ...
+    @staticmethod
+    def from_capytaine(
+        dataset: Any, *, mirror: bool = False, speed: Optional[float] = None
     ) -> RaoTable: ...
     @property
     def omega(self) -> _Array: ...

@@ -1,0 +1,110 @@
+"""RaoTable.from_capytaine on a real Capytaine computation of a box barge, against the hull's
+long-wave limits worked out by hand and against a spectral integral of Capytaine's own RAOs."""
+
+import capytaine as cpt  # a test dependency (pip install .[test])
+import numpy as np
+import pytest
+import xarray as xr
+
+import tac
+
+L, B, T = 20.0, 8.0, 2.0
+OMEGA = np.linspace(0.25, 2.6, 12)
+DIRECTIONS_DEG = (0.0, 45.0, 90.0, 135.0, 180.0)
+
+
+@pytest.fixture(scope="module")
+def barge() -> xr.Dataset:
+    """A 20 m x 8 m box at 2 m draught, free floating, centre of mass 1 m below the water
+    line, rotations about the water-plane centre; 12 frequencies, 5 directions. The test
+    that needs Capytaine's own figures reads them from this dataset."""
+    mesh = cpt.mesh_parallelepiped(size=(L, B, 2 * T), center=(0, 0, 0),
+                                   resolution=(20, 8, 4)).immersed_part()
+    # A lid on the water plane removes the irregular frequencies (one falls near 2.6 rad/s).
+    lid = mesh.generate_lid(z=-0.01)
+    body = cpt.FloatingBody(mesh=mesh, lid_mesh=lid,
+                            dofs=cpt.rigid_body_dofs(rotation_center=(0, 0, 0)),
+                            center_of_mass=(0, 0, -T / 2), name="barge")
+    body.inertia_matrix = body.compute_rigid_body_inertia(rho=1025.0)
+    body.hydrostatic_stiffness = body.compute_hydrostatic_stiffness(rho=1025.0)
+    problems = xr.Dataset(coords={
+        "omega": OMEGA, "wave_direction": np.deg2rad(DIRECTIONS_DEG),
+        "radiating_dof": list(body.dofs), "water_depth": [np.inf], "rho": [1025.0],
+    })
+    ds = cpt.BEMSolver().fill_dataset(problems, body)
+    ds["RAO"] = cpt.post_pro.rao(ds)
+    return ds
+
+
+def test_long_wave_limits_by_hand(barge):
+    t = tac.RaoTable.from_capytaine(barge)
+    w = t.omega[0]
+    k = w**2 / 9.81
+    head = list(t.headings_deg).index(180.0)
+    h = t.values[head, 0]
+    # The hull follows long waves: heave -1 (z down), surge i (particles' -a sin), pitch i k
+    # (the slope, bow up) in e^{+i omega t}; within the few per cent a 2 m draught makes at
+    # a 160 m wave.
+    assert h[2] == pytest.approx(-1.0, abs=0.05)
+    assert h[0] == pytest.approx(1j, abs=0.05)
+    assert h[4] == pytest.approx(1j * k, rel=0.08)
+    # Beam waves travelling to port (Capytaine 90 deg) are tac's 270 deg: roll follows the
+    # slope about x; sway the particles.
+    port = list(t.headings_deg).index(270.0)
+    b = t.values[port, 0]
+    assert b[2] == pytest.approx(-1.0, abs=0.05)
+    assert abs(b[1]) == pytest.approx(1.0, abs=0.05)
+    assert abs(b[4]) < 1e-6 * abs(b[3])
+
+
+def test_the_same_table_from_netcdf_and_from_coefficients(barge, tmp_path):
+    direct = tac.RaoTable.from_capytaine(barge)
+    path = tmp_path / "barge.nc"
+    cpt.export_dataset(str(path), barge, format="netcdf")
+    from_file = tac.RaoTable.from_capytaine(path)
+    np.testing.assert_allclose(from_file.values, direct.values, rtol=1e-12, atol=1e-15)
+    assert from_file.description.startswith("Capytaine") and "barge.nc" in from_file.description
+    solved = tac.RaoTable.from_capytaine(barge.drop_vars("RAO"))
+    np.testing.assert_allclose(solved.values, direct.values, rtol=1e-9, atol=1e-12)
+
+
+def test_mirrored_table_covers_the_circle(barge):
+    t = tac.RaoTable.from_capytaine(barge, mirror=True)
+    assert list(t.headings_deg) == pytest.approx([0, 45, 90, 135, 180, 225, 270, 315])
+    assert np.signbit(t.headings_deg[0]) == False  # noqa: E712 (0, not -0)
+    np.testing.assert_allclose(t.values[2, :, 2], t.values[6, :, 2])  # heave alike both beams
+    np.testing.assert_allclose(t.values[2, :, 3], -t.values[6, :, 3])  # roll opposite
+
+
+def test_heave_rms_through_tac_matches_the_spectral_integral(barge):
+    """Must hold (issue 17): the barge's heave RMS from tac's synthesis in long-crested head
+    seas equals the spectral integral of Capytaine's own heave RAO within 2 %."""
+    table = tac.RaoTable.from_capytaine(barge, mirror=True)
+    sea = tac.SeaState(hs=2.0, tp=10.0, heading_deg=180.0, spectrum="jonswap", gamma=3.3)
+    motion = tac.vessel_motion(table, sea, duration=10800.0, dt=0.25, seed=3,
+                               frequencies=400)
+    heave_rms = float(np.sqrt(np.mean(motion["eta"][:, 2] ** 2)))
+    # The integral over the synthesis band (0.5 .. 4 omega_p), Capytaine's heave RAO (head
+    # seas: wave_direction pi) interpolated in Re and Im on a fine grid.
+    wp = 2 * np.pi / 10.0
+    w = np.linspace(0.5 * wp, 4 * wp, 20000)
+    x3 = barge["RAO"].sel(wave_direction=np.pi, radiating_dof="Heave")
+    x3 = np.interp(w, OMEGA, x3.real) + 1j * np.interp(w, OMEGA, x3.imag)
+    s = sea.density(w)
+    integral = float(np.sqrt(np.trapezoid(np.abs(x3) ** 2 * s, w)))
+    assert heave_rms == pytest.approx(integral, rel=0.02)
+
+
+def test_refusals_name_what_is_missing(barge, tmp_path):
+    with pytest.raises(tac.TacError, match="lacks"):
+        tac.RaoTable.from_capytaine(barge.sel(radiating_dof=["Surge", "Heave"]))
+    with pytest.raises(tac.TacError, match="cannot solve"):
+        tac.RaoTable.from_capytaine(barge.drop_vars(["RAO", "inertia_matrix"]))
+    with pytest.raises(tac.TacError, match="no forward_speed|forward_speed"):
+        tac.RaoTable.from_capytaine(barge, speed=2.0)
+    with pytest.raises(tac.TacError, match="not a readable"):
+        bad = tmp_path / "bad.nc"
+        bad.write_text("not netcdf")
+        tac.RaoTable.from_capytaine(bad)
+    with pytest.raises(TypeError, match="dataset"):
+        tac.RaoTable.from_capytaine(42)

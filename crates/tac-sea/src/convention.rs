@@ -1,0 +1,191 @@
+//! RAOs given in another code's convention, converted into this crate's ([`super::rao`]).
+//!
+//! Three things differ between hydrodynamics codes and each is stated, never guessed:
+//! - the time factor: e^{+i omega t} (WAMIT, ShipX/VERES, this crate: motion
+//!   Re[H a e^{i omega t}]) or e^{-i omega t} (Nemoh, Capytaine: Re[X a e^{-i omega t}]); the
+//!   same physical motion has H = conj(X);
+//! - the axes: Fossen's body frame (x forward, y starboard, z down, this crate's) or x forward,
+//!   y port, z up (WAMIT, Nemoh, Capytaine): a rotation by pi about x, so sway, heave, pitch
+//!   and yaw change sign and the heading (direction of travel, from +x towards +y) turns from
+//!   beta to -beta;
+//! - units: headings in degrees or radians; rotations per metre of wave amplitude in degrees
+//!   or radians.
+
+use super::rao::{C64, MIRROR, RaoError, RaoTable};
+use core::f64::consts::PI;
+
+/// Sign of each DOF under the rotation by pi about x (y and z flip).
+const Z_UP_SIGNS: [f64; 6] = [1.0, -1.0, -1.0, 1.0, -1.0, -1.0];
+
+/// The time factor of the complex amplitudes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Phase {
+    /// e^{+i omega t}: this crate, WAMIT, ShipX/VERES.
+    PlusIOmegaT,
+    /// e^{-i omega t}: Nemoh, Capytaine.
+    MinusIOmegaT,
+}
+
+/// The axes of the body frame the RAOs are given in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Axes {
+    /// x forward, y starboard, z down (Fossen; this crate).
+    ZDown,
+    /// x forward, y port, z up (WAMIT, Nemoh, Capytaine).
+    ZUp,
+}
+
+/// Degrees or radians.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AngleUnit {
+    /// Radians.
+    Rad,
+    /// Degrees.
+    Deg,
+}
+
+impl AngleUnit {
+    fn to_rad(self) -> f64 {
+        match self {
+            AngleUnit::Rad => 1.0,
+            AngleUnit::Deg => PI / 180.0,
+        }
+    }
+}
+
+/// The convention a table is given in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Convention {
+    /// Time factor.
+    pub phase: Phase,
+    /// Body axes (and with them the sense of the heading).
+    pub axes: Axes,
+    /// Unit of the headings.
+    pub heading_unit: AngleUnit,
+    /// Unit of the rotations (per metre of wave amplitude).
+    pub rotation_unit: AngleUnit,
+}
+
+impl Convention {
+    /// This crate's own: e^{+i omega t}, z down, radians.
+    pub const TAC: Self = Self {
+        phase: Phase::PlusIOmegaT,
+        axes: Axes::ZDown,
+        heading_unit: AngleUnit::Rad,
+        rotation_unit: AngleUnit::Rad,
+    };
+    /// Capytaine's (and Nemoh's): e^{-i omega t}, z up, radians.
+    pub const CAPYTAINE: Self = Self {
+        phase: Phase::MinusIOmegaT,
+        axes: Axes::ZUp,
+        heading_unit: AngleUnit::Rad,
+        rotation_unit: AngleUnit::Rad,
+    };
+    /// Dimensional WAMIT-style tables: e^{+i omega t}, z up, headings in degrees, rotations in
+    /// radians per metre.
+    pub const WAMIT: Self = Self {
+        phase: Phase::PlusIOmegaT,
+        axes: Axes::ZUp,
+        heading_unit: AngleUnit::Deg,
+        rotation_unit: AngleUnit::Rad,
+    };
+
+    /// One value in this crate's convention.
+    fn convert(&self, v: [C64; 6]) -> [C64; 6] {
+        core::array::from_fn(|k| {
+            let mut c = v[k];
+            if self.phase == Phase::MinusIOmegaT {
+                c = c.conj();
+            }
+            if k >= 3 {
+                c *= self.rotation_unit.to_rad();
+            }
+            if self.axes == Axes::ZUp {
+                c *= Z_UP_SIGNS[k];
+            }
+            c
+        })
+    }
+
+    /// A heading in this crate's convention, rad in [0, 2 pi).
+    fn heading(&self, h: f64) -> f64 {
+        let h = h * self.heading_unit.to_rad();
+        let h = if self.axes == Axes::ZUp { -h } else { h };
+        // + 0.0 turns -0.0 into 0.0; rem_euclid may round a tiny negative up to 2 pi itself.
+        let h = h.rem_euclid(2.0 * PI) + 0.0;
+        if h >= 2.0 * PI { 0.0 } else { h }
+    }
+}
+
+/// A table from arrays in `convention`: `omega` strictly increasing (rad/s, > 0), `headings`
+/// in the convention's unit and sense, `values[h][w]` the six RAOs (surge, sway, heave m/m;
+/// roll, pitch, yaw per m in the convention's rotation unit). The headings are converted,
+/// wrapped into [0, 2 pi) and sorted; two that land on the same direction are refused. With
+/// `mirror`, a heading's port-starboard image 2 pi - beta is added where the table lacks it
+/// (for a hull symmetric about its centre plane, given over one side).
+pub fn from_convention(
+    omega: Vec<f64>,
+    headings: &[f64],
+    values: &[Vec<[C64; 6]>],
+    convention: Convention,
+    mirror: bool,
+    speed: f64,
+    description: String,
+) -> Result<RaoTable, RaoError> {
+    if values.len() != headings.len() || values.iter().any(|row| row.len() != omega.len()) {
+        return Err(RaoError::Shape(format!(
+            "values must be (headings {}, frequencies {}, 6), got {} rows of lengths {:?}",
+            headings.len(),
+            omega.len(),
+            values.len(),
+            values.iter().map(Vec::len).collect::<Vec<_>>()
+        )));
+    }
+    if let Some(h) = headings.iter().find(|h| !h.is_finite()) {
+        return Err(RaoError::Axis(format!("heading {h} is not finite")));
+    }
+    let mut rows: Vec<(f64, Vec<[C64; 6]>)> = headings
+        .iter()
+        .zip(values)
+        .map(|(&h, row)| {
+            (
+                convention.heading(h),
+                row.iter().map(|&v| convention.convert(v)).collect(),
+            )
+        })
+        .collect();
+    let same = |a: f64, b: f64| {
+        let d = (a - b).rem_euclid(2.0 * PI);
+        d.min(2.0 * PI - d) < 1e-9
+    };
+    if mirror {
+        let images: Vec<(f64, Vec<[C64; 6]>)> = rows
+            .iter()
+            .filter_map(|(h, row)| {
+                let image = (2.0 * PI - h).rem_euclid(2.0 * PI);
+                let image = if image >= 2.0 * PI { 0.0 } else { image };
+                let mirrored = row
+                    .iter()
+                    .map(|v| core::array::from_fn(|k| v[k] * MIRROR[k]))
+                    .collect();
+                (!rows.iter().any(|(g, _)| same(*g, image))).then_some((image, mirrored))
+            })
+            .collect();
+        rows.extend(images);
+    }
+    rows.sort_by(|a, b| a.0.total_cmp(&b.0));
+    if let Some(w) = rows.windows(2).find(|w| same(w[0].0, w[1].0)) {
+        return Err(RaoError::Axis(format!(
+            "two headings give the same direction, {:.6} rad in this crate's convention",
+            w[0].0
+        )));
+    }
+    if rows.len() > 1 && same(rows[0].0, rows[rows.len() - 1].0) {
+        return Err(RaoError::Axis(
+            "two headings give the same direction, 0 and 2 pi".into(),
+        ));
+    }
+    let heading = rows.iter().map(|r| r.0).collect();
+    let values = rows.into_iter().flat_map(|r| r.1).collect();
+    RaoTable::new(omega, heading, values, speed, description)
+}
