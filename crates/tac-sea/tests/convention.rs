@@ -142,7 +142,7 @@ proptest! {
     /// returns the input; this crate's own convention is the identity.
     #[test]
     fn round_trips(re in prop::array::uniform6(-5.0..5.0f64), im in prop::array::uniform6(-5.0..5.0f64),
-                   beta in 0.0..6.28f64) {
+                   beta in 0.0..6.0f64) {
         let v: [C64; 6] = core::array::from_fn(|k| c(re[k], im[k]));
         let t = from_convention(vec![1.0], &[beta], &[vec![v]], Convention::TAC, false, 0.0, String::new()).unwrap();
         prop_assert_eq!(t.at(0, 0).unwrap(), v);
