@@ -49,7 +49,7 @@ fn main() {
         hs: vec![1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5],
         ..SweepSpec::default()
     };
-    let runs = spec.scenarios(&base);
+    let runs = spec.scenarios(&base).expect("a JONSWAP sweep");
     let on = |threads: usize| {
         let pool = thread_pool(Some(threads)).expect("thread pool");
         let walls: Vec<f64> = (0..3)

@@ -27,6 +27,21 @@ create_exception!(
      Rust error's, naming the field and the bound."
 );
 
+create_exception!(
+    tac,
+    TacWarning,
+    pyo3::exceptions::PyUserWarning,
+    "A value the TAC software accepted but doubts: a sea steeper than DNV's limit, where linear \
+     wave theory does not hold."
+);
+
+/// Emits `message` as a `tac.TacWarning`.
+pub(crate) fn warn(py: Python<'_>, message: &str) -> PyResult<()> {
+    let category = py.get_type::<TacWarning>();
+    let message = std::ffi::CString::new(message).unwrap_or_default();
+    PyErr::warn(py, &category, &message, 1)
+}
+
 /// Two arrays returned together.
 pub(crate) type Pair<'py, A, B> = (Bound<'py, A>, Bound<'py, B>);
 
@@ -146,6 +161,7 @@ pub(crate) fn rows3(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<Vec<[f64; 3]
 #[pymodule]
 fn _tac(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("TacError", m.py().get_type::<TacError>())?;
+    m.add("TacWarning", m.py().get_type::<TacWarning>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     kinematics::register(m)?;
     workspace::register(m)?;

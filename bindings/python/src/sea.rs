@@ -8,23 +8,62 @@ use numpy::{IntoPyArray, PyArray1};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use std::sync::Arc;
 use tac_sea::{
-    CosTwoS, Discretisation, PhasorBank, SeaState as State, ShipParticulars, Spectrum,
-    VesselMotion, components,
+    CosTwoS, DirectionalTable, Discretisation, OchiHubblePeak, PhasorBank, SeaState as State,
+    ShipParticulars, Spectrum, SpectrumTable, VesselMotion, components,
 };
 
-/// A sea state: a DNV-RP-C205 spectrum, the direction the waves travel towards in {n}
-/// (`heading_deg`, 0 north, 90 east) and, if short-crested, a cos-2s spreading exponent.
+/// A sea state: a spectrum (DNV-RP-C205's JONSWAP, Pierson-Moskowitz, Torsethaugen or
+/// Ochi-Hubble, a table, or a directional spectrum), the direction the waves travel towards in
+/// {n} (`heading_deg`, 0 north, 90 east) and, if short-crested, a cos-2s spreading exponent.
 #[pyclass(module = "tac._tac", name = "SeaState", frozen)]
-#[derive(Clone, Copy)]
+#[derive(Clone)]
 pub struct SeaState {
     pub(crate) s: State,
 }
 
+fn sea(spectrum: Spectrum, heading: f64, spreading_s: Option<f64>) -> PyResult<SeaState> {
+    if !heading.is_finite() {
+        return Err(crate::TacError::new_err("heading_deg must be finite"));
+    }
+    Ok(SeaState {
+        s: State {
+            spectrum,
+            heading,
+            spreading: spreading_s.map(CosTwoS::new).transpose().map_err(err)?,
+        },
+    })
+}
+
+fn floats(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
+    Ok(array(name, obj, &[None])?
+        .as_array()
+        .iter()
+        .copied()
+        .collect())
+}
+
+/// The parameters of a parametric spectrum, for the pickle.
+fn parameters(s: &Spectrum) -> (&'static str, Vec<f64>) {
+    match s {
+        Spectrum::Jonswap { hs, tp, gamma } => ("jonswap", vec![*hs, *tp, *gamma]),
+        Spectrum::PiersonMoskowitz { hs, tp } => ("pierson-moskowitz", vec![*hs, *tp]),
+        Spectrum::Torsethaugen { hs, tp } => ("torsethaugen", vec![*hs, *tp]),
+        Spectrum::OchiHubble(p) => (
+            "ochi-hubble",
+            p.iter().flat_map(|p| [p.hs, p.tp, p.lambda]).collect(),
+        ),
+        Spectrum::Table(_) => ("table", vec![]),
+        Spectrum::Directional(_) => ("directional", vec![]),
+    }
+}
+
 #[pymethods]
 impl SeaState {
-    /// `spectrum` is "jonswap" (gamma `None`: the DNV rule from Tp / sqrt(Hs)) or
-    /// "pierson-moskowitz"; `hs` m, `tp` s.
+    /// `spectrum` is "jonswap" (gamma `None`: the DNV rule from Tp / sqrt(Hs)),
+    /// "pierson-moskowitz" or "torsethaugen" (two peaks, wind sea and swell, from Hs and Tp);
+    /// `hs` m, `tp` s (of the primary peak).
     #[new]
     #[pyo3(signature = (hs, tp, heading_deg = 0.0, spectrum = "jonswap", gamma = None, spreading_s = None))]
     fn new(
@@ -35,57 +74,130 @@ impl SeaState {
         gamma: Option<f64>,
         spreading_s: Option<f64>,
     ) -> PyResult<Self> {
+        if gamma.is_some() && spectrum != "jonswap" {
+            return Err(PyValueError::new_err(
+                "gamma: only for spectrum=\"jonswap\"",
+            ));
+        }
         let spectrum = match spectrum {
-            "jonswap" => Spectrum::jonswap(hs, tp, gamma).map_err(err)?,
-            "pierson-moskowitz" => {
-                if gamma.is_some() {
-                    return Err(PyValueError::new_err(
-                        "gamma: only for spectrum=\"jonswap\"",
-                    ));
-                }
-                Spectrum::pierson_moskowitz(hs, tp).map_err(err)?
-            }
+            "jonswap" => Spectrum::jonswap(hs, tp, gamma),
+            "pierson-moskowitz" => Spectrum::pierson_moskowitz(hs, tp),
+            "torsethaugen" => Spectrum::torsethaugen(hs, tp),
             other => {
                 return Err(PyValueError::new_err(format!(
-                    "spectrum: expected \"jonswap\" or \"pierson-moskowitz\", got {other:?}"
+                    "spectrum: expected \"jonswap\", \"pierson-moskowitz\" or \"torsethaugen\" \
+                     (Ochi-Hubble, tables and directional spectra have their own constructors), \
+                     got {other:?}"
                 )));
             }
-        };
-        if !heading_deg.is_finite() {
-            return Err(crate::TacError::new_err("heading_deg must be finite"));
-        }
-        Ok(Self {
-            s: State {
-                spectrum,
-                heading: heading_deg.to_radians(),
-                spreading: spreading_s.map(CosTwoS::new).transpose().map_err(err)?,
-            },
-        })
-    }
-
-    /// Rebuilds a sea state: spectrum (`"jonswap"` with its gamma, or `"pierson-moskowitz"`),
-    /// H_s (m), T_p (s), heading (rad) and spreading exponent: the pickle's state.
-    #[staticmethod]
-    fn _from_state(
-        spectrum: &str,
-        hs: f64,
-        tp: f64,
-        gamma: f64,
-        heading: f64,
-        spreading_s: Option<f64>,
-    ) -> PyResult<Self> {
-        let spectrum = match spectrum {
-            "jonswap" => Spectrum::jonswap(hs, tp, Some(gamma)),
-            _ => Spectrum::pierson_moskowitz(hs, tp),
         }
         .map_err(err)?;
-        Ok(Self {
-            s: State {
-                spectrum,
-                heading,
-                spreading: spreading_s.map(CosTwoS::new).transpose().map_err(err)?,
-            },
-        })
+        sea(spectrum, heading_deg.to_radians(), spreading_s)
+    }
+
+    /// Ochi-Hubble's two peaks: `hs` (m), `tp` (s) and shape `lam` of each (DNV-RP-C205
+    /// 3.5.6); H_s of the sea is the root sum square of the two.
+    #[staticmethod]
+    #[pyo3(signature = (hs, tp, lam, heading_deg = 0.0, spreading_s = None))]
+    fn ochi_hubble(
+        hs: (f64, f64),
+        tp: (f64, f64),
+        lam: (f64, f64),
+        heading_deg: f64,
+        spreading_s: Option<f64>,
+    ) -> PyResult<Self> {
+        let a = OchiHubblePeak::new(hs.0, tp.0, lam.0).map_err(err)?;
+        let b = OchiHubblePeak::new(hs.1, tp.1, lam.1).map_err(err)?;
+        sea(
+            Spectrum::ochi_hubble(a, b),
+            heading_deg.to_radians(),
+            spreading_s,
+        )
+    }
+
+    /// A tabulated S(omega): `omega` (rad/s, increasing), `density` (m^2 s / rad); linear
+    /// between the points, zero outside them.
+    #[staticmethod]
+    #[pyo3(signature = (omega, density, heading_deg = 0.0, spreading_s = None))]
+    fn from_table(
+        omega: &Bound<'_, PyAny>,
+        density: &Bound<'_, PyAny>,
+        heading_deg: f64,
+        spreading_s: Option<f64>,
+    ) -> PyResult<Self> {
+        let t = SpectrumTable::new(floats("omega", omega)?, floats("density", density)?)
+            .map_err(err)?;
+        sea(
+            Spectrum::Table(Arc::new(t)),
+            heading_deg.to_radians(),
+            spreading_s,
+        )
+    }
+
+    /// A directional spectrum E(omega, theta): `omega` (rad/s, increasing), `theta_deg` the
+    /// directions the waves travel towards in {n} (degrees, 0 north, 90 east), `density`
+    /// (omega, theta) in m^2 s / rad^2. `SeaState.from_wavespectra` converts a wavespectra
+    /// array (Hz, coming-from degrees, m^2 / Hz / deg) into this.
+    #[staticmethod]
+    fn from_directional(
+        omega: &Bound<'_, PyAny>,
+        theta_deg: &Bound<'_, PyAny>,
+        density: &Bound<'_, PyAny>,
+    ) -> PyResult<Self> {
+        let omega = floats("omega", omega)?;
+        let theta: Vec<f64> = floats("theta_deg", theta_deg)?
+            .iter()
+            .map(|d| d.to_radians())
+            .collect();
+        let e = array("density", density, &[Some(omega.len()), Some(theta.len())])?;
+        let e: Vec<f64> = e.as_array().iter().copied().collect();
+        let t = DirectionalTable::new(omega, theta, e).map_err(err)?;
+        sea(Spectrum::Directional(Arc::new(t)), 0.0, None)
+    }
+
+    /// A sea state from a wavespectra `efth` DataArray (over `freq` Hz and, if directional,
+    /// `dir`: the nautical coming-from degrees; m^2 / Hz / deg): a directional spectrum, or
+    /// with no `dir` a table spread by `spreading_s` about `heading_deg`. Other dimensions
+    /// (time, site) must be selected first.
+    #[staticmethod]
+    #[pyo3(signature = (efth, heading_deg = 0.0, spreading_s = None))]
+    fn from_wavespectra<'py>(
+        py: Python<'py>,
+        efth: &Bound<'py, PyAny>,
+        heading_deg: f64,
+        spreading_s: Option<f64>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        py.import("tac.spectra")?
+            .call_method1("from_wavespectra", (efth, heading_deg, spreading_s))
+    }
+
+    /// Rebuilds a sea state from the pickle's state: the spectrum's kind and parameters (or
+    /// table), heading (rad) and spreading exponent.
+    #[staticmethod]
+    #[allow(clippy::too_many_arguments)]
+    fn _from_state(
+        kind: &str,
+        params: Vec<f64>,
+        heading: f64,
+        spreading_s: Option<f64>,
+        omega: Vec<f64>,
+        theta: Vec<f64>,
+        density: Vec<f64>,
+    ) -> PyResult<Self> {
+        let p = |i: usize| params.get(i).copied().unwrap_or(f64::NAN);
+        let spectrum = match kind {
+            "jonswap" => Spectrum::jonswap(p(0), p(1), Some(p(2))),
+            "pierson-moskowitz" => Spectrum::pierson_moskowitz(p(0), p(1)),
+            "torsethaugen" => Spectrum::torsethaugen(p(0), p(1)),
+            "ochi-hubble" => OchiHubblePeak::new(p(0), p(1), p(2)).and_then(|a| {
+                OchiHubblePeak::new(p(3), p(4), p(5)).map(|b| Spectrum::OchiHubble([a, b]))
+            }),
+            "table" => SpectrumTable::new(omega, density).map(|t| Spectrum::Table(Arc::new(t))),
+            _ => DirectionalTable::new(omega, theta, density)
+                .map(|t| Spectrum::Directional(Arc::new(t))),
+        }
+        .map_err(err)?;
+        sea(spectrum, heading, spreading_s)
     }
 
     /// Pickles exactly (the heading in radians: no degree round trip).
@@ -94,21 +206,54 @@ impl SeaState {
         slf: &Bound<'py, Self>,
     ) -> PyResult<(
         Bound<'py, PyAny>,
-        (&'static str, f64, f64, f64, f64, Option<f64>),
+        (
+            &'static str,
+            Vec<f64>,
+            f64,
+            Option<f64>,
+            Vec<f64>,
+            Vec<f64>,
+            Vec<f64>,
+        ),
     )> {
-        let st = slf.get().s;
-        let (kind, hs, tp, gamma) = match st.spectrum {
-            Spectrum::Jonswap { hs, tp, gamma } => ("jonswap", hs, tp, gamma),
-            Spectrum::PiersonMoskowitz { hs, tp } => ("pierson-moskowitz", hs, tp, 1.0),
+        let st = &slf.get().s;
+        let (kind, params) = parameters(&st.spectrum);
+        let (omega, theta, density) = match &st.spectrum {
+            Spectrum::Table(t) => (t.omega().to_vec(), vec![], t.values().to_vec()),
+            Spectrum::Directional(t) => {
+                (t.omega().to_vec(), t.theta().to_vec(), t.values().to_vec())
+            }
+            _ => (vec![], vec![], vec![]),
         };
         Ok((
             slf.get_type().getattr("_from_state")?,
-            (kind, hs, tp, gamma, st.heading, st.spreading.map(|c| c.s())),
+            (
+                kind,
+                params,
+                st.heading,
+                st.spreading.map(|c| c.s()),
+                omega,
+                theta,
+                density,
+            ),
         ))
     }
 
     fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
         other.cast::<Self>().is_ok_and(|o| o.get().s == self.s)
+    }
+
+    /// The spectrum's kind: "jonswap", "pierson-moskowitz", "torsethaugen", "ochi-hubble",
+    /// "table" or "directional".
+    #[getter]
+    fn spectrum(&self) -> &'static str {
+        parameters(&self.s.spectrum).0
+    }
+
+    /// (steepness 2 pi H_s / (g T_z^2), DNV's limit at this T_z): above the limit the sea
+    /// breaks and linear theory does not hold (DNV-RP-C205 3.5.5).
+    fn steepness(&self) -> (f64, f64) {
+        self.s.spectrum.steepness()
     }
 
     /// Significant wave height, m.
@@ -123,12 +268,13 @@ impl SeaState {
         2.0 * core::f64::consts::PI / self.s.spectrum.omega_p()
     }
 
-    /// JONSWAP peak enhancement (1 for Pierson-Moskowitz).
+    /// JONSWAP peak enhancement (1 for Pierson-Moskowitz; None for the other kinds).
     #[getter]
-    fn gamma(&self) -> f64 {
+    fn gamma(&self) -> Option<f64> {
         match self.s.spectrum {
-            Spectrum::Jonswap { gamma, .. } => gamma,
-            Spectrum::PiersonMoskowitz { .. } => 1.0,
+            Spectrum::Jonswap { gamma, .. } => Some(gamma),
+            Spectrum::PiersonMoskowitz { .. } => Some(1.0),
+            _ => None,
         }
     }
 
@@ -196,7 +342,8 @@ impl SeaState {
 
     fn __repr__(&self) -> String {
         format!(
-            "SeaState(hs={}, tp={}, heading_deg={}, gamma={:.3}, spreading_s={:?})",
+            "SeaState({}: hs={:.4}, tp={:.4}, heading_deg={}, gamma={:?}, spreading_s={:?})",
+            self.spectrum(),
             self.hs(),
             self.tp(),
             self.s.heading.to_degrees(),

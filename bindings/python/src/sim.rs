@@ -2,6 +2,7 @@
 //! `tac.saturation_onset`.
 
 use crate::result::SimResult;
+use crate::sea::SeaState;
 use crate::{err, interruptible};
 use numpy::IntoPyArray;
 use numpy::ndarray::Array1;
@@ -11,9 +12,11 @@ use pyo3::types::PyDict;
 use std::path::PathBuf;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, Ordering};
+use tac_sea::Spectrum;
 use tac_sim::{
-    Metrics, MetricsRecorder, Scenario as Core, SeriesRecorder, Simulation as CoreSimulation,
-    SweepSpec, Tick, run_all, saturation_onset as onset, simulate_until as run, thread_pool,
+    Metrics, MetricsRecorder, OchiHubble, Scenario as Core, SeriesRecorder,
+    Simulation as CoreSimulation, SpectrumKind, SpectrumTableSpec, SweepSpec, Tick, run_all,
+    saturation_onset as onset, simulate_until as run, thread_pool,
 };
 
 /// A simulation set-up (TOML keys as printed by `to_toml`; see the project README). Values
@@ -125,6 +128,57 @@ impl Scenario {
         Ok(Self { s })
     }
 
+    /// A copy whose `[sea]` is `sea` (any kind: parametric, Ochi-Hubble, a table, a
+    /// directional spectrum), its direction and spreading; the discretisation and the
+    /// steepness check stay the scenario's.
+    fn with_sea(&self, sea: &SeaState) -> PyResult<Self> {
+        let mut s = self.s.clone();
+        let st = &sea.s;
+        let o = &mut s.sea;
+        (o.gamma, o.ochi_hubble, o.table) = (None, None, None);
+        o.heading_deg = st.heading.to_degrees();
+        o.spreading_s = st.spreading.map(|c| c.s());
+        match &st.spectrum {
+            Spectrum::Jonswap { hs, tp, gamma } => {
+                (o.spectrum, o.hs, o.tp, o.gamma) = (SpectrumKind::Jonswap, *hs, *tp, Some(*gamma));
+            }
+            Spectrum::PiersonMoskowitz { hs, tp } => {
+                (o.spectrum, o.hs, o.tp) = (SpectrumKind::PiersonMoskowitz, *hs, *tp);
+            }
+            Spectrum::Torsethaugen { hs, tp } => {
+                (o.spectrum, o.hs, o.tp) = (SpectrumKind::Torsethaugen, *hs, *tp);
+            }
+            Spectrum::OchiHubble(p) => {
+                o.spectrum = SpectrumKind::OchiHubble;
+                o.ochi_hubble = Some(OchiHubble {
+                    hs: [p[0].hs, p[1].hs],
+                    tp: [p[0].tp, p[1].tp],
+                    lambda: [p[0].lambda, p[1].lambda],
+                });
+            }
+            Spectrum::Table(t) => {
+                o.spectrum = SpectrumKind::Table;
+                o.table = Some(SpectrumTableSpec {
+                    omega: t.omega().to_vec(),
+                    theta_deg: None,
+                    density: t.values().to_vec(),
+                });
+            }
+            Spectrum::Directional(t) => {
+                o.spectrum = SpectrumKind::Table;
+                o.heading_deg = 0.0;
+                o.spreading_s = None;
+                o.table = Some(SpectrumTableSpec {
+                    omega: t.omega().to_vec(),
+                    theta_deg: Some(t.theta().iter().map(|t| t.to_degrees()).collect()),
+                    density: t.values().to_vec(),
+                });
+            }
+        }
+        s.validate().map_err(err)?;
+        Ok(Self { s })
+    }
+
     /// Scenario name.
     #[getter]
     fn name(&self) -> String {
@@ -211,6 +265,7 @@ fn simulate(
     progress: Option<Py<PyAny>>,
 ) -> PyResult<SimResult> {
     let s = with_base(scenario_of(scenario), base_dir);
+    steepness_warning(py, &s)?;
     let stop = AtomicBool::new(false);
     let raised: Mutex<Option<PyErr>> = Mutex::new(None);
     let r = interruptible(py, &stop, || {
@@ -233,6 +288,14 @@ fn simulate(
     }
     let r = r.map_err(err)?;
     Ok(SimResult::new(r.metrics, r.series, s))
+}
+
+/// Warns (`tac.TacWarning`) when the scenario's sea is steeper than DNV's limit.
+fn steepness_warning(py: Python<'_>, s: &Core) -> PyResult<()> {
+    match s.sea.steepness_warning() {
+        Some(w) => crate::warn(py, &format!("H_s {} m, T_p {} s: {w}", s.sea.hs, s.sea.tp)),
+        None => Ok(()),
+    }
 }
 
 /// The values of a sweep argument: None keeps the scenario's; an empty list is refused.
@@ -279,9 +342,10 @@ fn sweep<'py>(
         heading_deg: values("heading_deg", heading_deg)?,
         seeds: values("seeds", seeds)?,
     };
-    let runs = spec.scenarios(&base);
+    let runs = spec.scenarios(&base).map_err(err)?;
     for s in &runs {
         s.validate().map_err(err)?;
+        steepness_warning(py, s)?;
     }
     let pool = worker_pool(threads)?;
     let stop = AtomicBool::new(false);
@@ -369,8 +433,13 @@ impl Simulation {
     /// if given, else from the scenario file's folder.
     #[new]
     #[pyo3(signature = (scenario = None, base_dir = None))]
-    fn new(scenario: Option<&Scenario>, base_dir: Option<PathBuf>) -> PyResult<Self> {
+    fn new(
+        py: Python<'_>,
+        scenario: Option<&Scenario>,
+        base_dir: Option<PathBuf>,
+    ) -> PyResult<Self> {
         let sc = with_base(scenario_of(scenario), base_dir);
+        steepness_warning(py, &sc)?;
         sc.check_series_budget().map_err(err)?;
         let sim = sc.resolve().map_err(err)?;
         Ok(Self {

@@ -16,6 +16,13 @@ use tac_sim::{
 
 type Res<T> = Result<T, Box<dyn core::error::Error>>;
 
+/// Prints the scenario's steepness warning, if any, to stderr (with its H_s and T_p).
+pub(crate) fn warn_steep(sc: &Scenario) {
+    if let Some(w) = sc.sea.steepness_warning() {
+        eprintln!("warning: H_s {} m, T_p {} s: {w}", sc.sea.hs, sc.sea.tp);
+    }
+}
+
 /// The scenario of FILE (relative paths in it start from its folder), or the paper's.
 fn load(file: &Option<PathBuf>, o: &Overrides) -> Res<Scenario> {
     let mut sc = match file {
@@ -62,6 +69,7 @@ const CHUNK: usize = 4096;
 /// window is kept, so memory does not grow with the duration.
 pub fn run_one(sc: &Scenario, out: &Path, figures: bool, quiet: bool) -> Res<Metrics> {
     let mut sim = sc.resolve()?;
+    warn_steep(sc);
     let dir = RunDir::begin(out)?;
     let pb = bar(1000, quiet, "simulating");
     let start = Instant::now();
@@ -199,9 +207,12 @@ fn sweep_scenario(sc: &Scenario, a: &SweepArgs) -> Res<SweepRows> {
             .unwrap_or_default(),
         seeds: a.seeds.clone(),
     };
-    let scenarios = spec.scenarios(&sc);
+    let scenarios = spec.scenarios(&sc)?;
     for s in &scenarios {
         s.validate()?;
+        if s.seed == scenarios[0].seed && s.sea.heading_deg == scenarios[0].sea.heading_deg {
+            warn_steep(s);
+        }
     }
     let pool = thread_pool(a.threads)?;
     let pb = bar(scenarios.len() as u64, a.quiet, "sweep");
@@ -213,7 +224,7 @@ fn sweep_scenario(sc: &Scenario, a: &SweepArgs) -> Res<SweepRows> {
         hs: Vec::new(),
         ..spec.clone()
     }
-    .scenarios(&sc);
+    .scenarios(&sc)?;
     let (onsets, rows) = pool.install(|| -> Result<_, tac_sim::SimError> {
         if a.refine > 0.0 {
             let mut onsets = Vec::new();

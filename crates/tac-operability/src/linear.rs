@@ -325,15 +325,16 @@ impl LinearModel {
         }
     }
 
-    /// The prediction for the spectrum `density` (m^2 s/rad, a function of omega) with peak
-    /// frequency `omega_p` (rad/s), through `transfer`.
+    /// The prediction for the spectrum `density` (m^2 s/rad, a function of omega) over the
+    /// simulator's band of it (`Spectrum::band(0.5, 4.0)`: 0.5 .. 4 omega_p for one peak),
+    /// through `transfer`.
     pub fn predict(
         &self,
         transfer: &Transfer,
-        omega_p: f64,
+        band: (f64, f64),
         density: impl Fn(f64) -> f64,
     ) -> Prediction {
-        let (lo, hi) = (0.5 * omega_p, 4.0 * omega_p);
+        let (lo, hi) = band;
         let mut m = [Moments::default(); 3];
         for ((&om, &dw), w) in transfer
             .omega

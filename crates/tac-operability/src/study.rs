@@ -17,7 +17,7 @@ use crate::table::{CellResult, Operability, SeedStats, Source, cell_indices};
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::sync::atomic::AtomicBool;
-use tac_sea::ScatterDiagram;
+use tac_sea::{ScatterDiagram, Spectrum};
 use tac_sim::{Metrics, Scenario, SimError, run_all};
 
 /// What to study.
@@ -119,6 +119,16 @@ impl Study {
         if !(0.0..=10.0).contains(&band) {
             return Err(invalid("band", format!("{band} must be in 0 .. 10")));
         }
+        if !base.sea.parametric() {
+            return Err(invalid(
+                "scenario",
+                format!(
+                    "sea.spectrum = \"{}\": a study sets H_s and T_p per cell, which needs \
+                     jonswap, pierson-moskowitz or torsethaugen",
+                    base.sea.kind_name()
+                ),
+            ));
+        }
         LinearModel::new(&base)?;
         Ok(Self {
             base,
@@ -159,11 +169,13 @@ impl Study {
     }
 
     /// The peak factor that turns a T_z table into T_p: 1 for Pierson-Moskowitz, the
-    /// scenario's JONSWAP gamma, or `None` (the DNV rule per cell).
+    /// scenario's JONSWAP gamma, or `None` (the DNV rule per cell; also for Torsethaugen,
+    /// whose wind-sea peak that rule approximates).
     fn conversion_gamma(&self) -> Option<f64> {
         match self.base.sea.spectrum {
             tac_sim::SpectrumKind::PiersonMoskowitz => Some(1.0),
             tac_sim::SpectrumKind::Jonswap => self.base.sea.gamma,
+            _ => None,
         }
     }
 
@@ -179,34 +191,33 @@ impl Study {
                 self.scatter.tp(i, j, self.conversion_gamma())
             })
             .collect();
-        let (tp_lo, tp_hi) = tp
-            .iter()
-            .fold((f64::INFINITY, 0.0f64), |(a, b), &t| (a.min(t), b.max(t)));
-        let two_pi = 2.0 * core::f64::consts::PI;
-        let grid = log_grid(0.5 * two_pi / tp_hi, 4.0 * two_pi / tp_lo, 0.004);
-        let per_heading: Result<Vec<Vec<Prediction>>, SimError> = self
+        // Each cell's spectrum (the same at every heading), and the band they span.
+        let spectra: Vec<Spectrum> = (0..nh * np)
+            .map(|c| {
+                let (_, i, _) = self.cell_indices(c);
+                let mut sea = self.base.sea.clone();
+                (sea.hs, sea.tp) = (self.scatter.hs[i], tp[c]);
+                Ok(sea.sea_state().map_err(SimError::from)?.spectrum)
+            })
+            .collect::<Result<_, SimError>>()?;
+        let (lo, hi) = spectra.iter().fold((f64::INFINITY, 0.0f64), |(a, b), sp| {
+            let (l, h) = sp.band(0.5, 4.0);
+            (a.min(l), b.max(h))
+        });
+        let grid = log_grid(lo, hi, 0.004);
+        let per_heading: Vec<Vec<Prediction>> = self
             .headings_deg
             .par_iter()
-            .enumerate()
-            .map(|(k, h)| {
+            .map(|h| {
                 let transfer = model.transfer(h.to_radians(), &grid);
-                (0..nh * np)
-                    .map(|c| {
-                        let (_, i, _) = self.cell_indices(c);
-                        let mut sea = self.base.sea;
-                        (sea.hs, sea.tp) = (self.scatter.hs[i], tp[k * nh * np + c]);
-                        let sp = sea.sea_state().map_err(SimError::from)?.spectrum;
-                        Ok(model.predict(&transfer, sp.omega_p(), |w| sp.density(w)))
-                    })
+                spectra
+                    .iter()
+                    .map(|sp| model.predict(&transfer, sp.band(0.5, 4.0), |w| sp.density(w)))
                     .collect()
             })
             .collect();
         Ok(Screen {
-            predictions: per_heading
-                .map_err(StudyError::from)?
-                .into_iter()
-                .flatten()
-                .collect(),
+            predictions: per_heading.into_iter().flatten().collect(),
             tp,
             seconds: start.elapsed().as_secs_f64(),
         })

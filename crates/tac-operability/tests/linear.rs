@@ -21,9 +21,11 @@ fn predicted(s: &Scenario) -> tac_operability::Prediction {
     let grid = log_grid(0.1, 8.0, 0.002);
     let rel = (s.sea.heading_deg - s.vessel.heading_deg).to_radians();
     let sea = s.sea.sea_state().unwrap();
-    model.predict(&model.transfer(rel, &grid), sea.spectrum.omega_p(), |w| {
-        sea.spectrum.density(w)
-    })
+    model.predict(
+        &model.transfer(rel, &grid),
+        sea.spectrum.band(0.5, 4.0),
+        |w| sea.spectrum.density(w),
+    )
 }
 
 #[test]

@@ -8,6 +8,7 @@
 //! Depends on `tac-kinematics` for the frames (R_b^n, T(Theta)) only; it knows nothing of the
 //! TAC, the controller or the simulation.
 
+mod bimodal;
 mod closed_form;
 mod convention;
 mod csv;
@@ -20,10 +21,12 @@ mod scatter;
 mod spectrum;
 mod speeds;
 mod table_text;
+mod tabulated;
 mod veres;
 mod wamit;
 mod waves;
 
+pub use bimodal::OchiHubblePeak;
 pub use closed_form::{NaturalPeriods, ShipParticulars};
 pub use convention::{AngleUnit, Axes, Convention, Phase, from_convention};
 pub use csv::{RAO_CSV_HEADER, rao_from_csv, rao_to_csv};
@@ -37,6 +40,7 @@ pub use scatter::{
 pub use spectrum::{CosTwoS, SeaStateError, Spectrum, dnv_gamma};
 pub use speeds::RaoSpeeds;
 pub use table_text::ParseError;
+pub use tabulated::{DirectionalTable, SpectrumTable};
 pub use veres::{VeresParticulars, parse_re1};
 pub use wamit::parse_4;
 pub use waves::{Discretisation, PhasorBank, RENORMALISE, SeaState, WaveComponent, components};

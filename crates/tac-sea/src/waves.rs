@@ -2,12 +2,14 @@
 //! recurrence (one complex multiply per component per step).
 
 use super::spectrum::{CosTwoS, SeaStateError, Spectrum};
+use super::tabulated::DirectionalTable;
 use core::f64::consts::PI;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-/// A sea state: spectrum, main wave direction and, if short-crested, its spreading.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// A sea state: spectrum, main wave direction and, if short-crested, its spreading (a
+/// directional spectrum brings its own directions: heading and spreading are then unused).
+#[derive(Debug, Clone, PartialEq)]
 pub struct SeaState {
     /// The frequency spectrum.
     pub spectrum: Spectrum,
@@ -99,10 +101,12 @@ pub fn components(
     d: &Discretisation,
     seed: u64,
 ) -> Result<Vec<WaveComponent>, SeaStateError> {
+    if let Spectrum::Directional(table) = &sea.spectrum {
+        return directional_components(table, d, seed);
+    }
     let (nf, nd) = d.check(sea.spreading.is_some())?;
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let wp = sea.spectrum.omega_p();
-    let (lo, hi) = (d.omega_min * wp, d.omega_max * wp);
+    let (lo, hi) = sea.spectrum.band(d.omega_min, d.omega_max);
     let dw = (hi - lo) / nf as f64;
     let dtheta = 2.0 * PI / nd as f64;
     let mut out = Vec::with_capacity(nf * nd);
@@ -121,6 +125,35 @@ pub fn components(
                 omega,
                 heading,
                 amplitude: (2.0 * s * weight).sqrt(),
+                phase: 2.0 * PI * rng.random::<f64>(),
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// A directional spectrum's components: `d.frequencies` bins over the table's frequencies, one
+/// component per bin and tabulated direction (at a random frequency inside the bin and the
+/// tabulated direction), a = sqrt(2 E(omega, theta) d_omega d_theta).
+fn directional_components(
+    table: &DirectionalTable,
+    d: &Discretisation,
+    seed: u64,
+) -> Result<Vec<WaveComponent>, SeaStateError> {
+    let (nf, _) = d.check(false)?;
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let w = table.omega();
+    let (lo, hi) = (w[0], w[w.len() - 1]);
+    let dw = (hi - lo) / nf as f64;
+    let mut out = Vec::with_capacity(nf * table.theta().len());
+    for i in 0..nf {
+        let omega = lo + (i as f64 + rng.random::<f64>()) * dw;
+        for (j, &heading) in table.theta().iter().enumerate() {
+            let (e, dtheta) = table.at(omega, j);
+            out.push(WaveComponent {
+                omega,
+                heading,
+                amplitude: (2.0 * e * dw * dtheta).sqrt(),
                 phase: 2.0 * PI * rng.random::<f64>(),
             });
         }

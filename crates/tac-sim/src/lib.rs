@@ -35,8 +35,8 @@ pub use record::{
 };
 pub use run::{simulate, simulate_until};
 pub use scenario::{
-    Control, Crane, CranePoint, EtaChannel, Fault, FaultKind, Load, Motor, Noise, Output, Scenario,
-    Sea, Sensors, SpectrumKind, Vessel,
+    Control, Crane, CranePoint, EtaChannel, Fault, FaultKind, Load, Motor, Noise, OchiHubble,
+    Output, Scenario, Sea, Sensors, SpectrumKind, SpectrumTableSpec, SteepnessCheck, Vessel,
 };
 pub use sensors::{Encoders, Mru, Reading};
 pub use series::{Quantity, SERIES, Values, quantity};

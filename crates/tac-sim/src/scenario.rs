@@ -56,10 +56,55 @@ pub enum SpectrumKind {
     Jonswap,
     /// Pierson-Moskowitz (DNV-RP-C205 3.5.5).
     PiersonMoskowitz,
+    /// Torsethaugen's wind sea and swell from `hs` and `tp` (DNV-RP-C205 3.5.6).
+    Torsethaugen,
+    /// Ochi-Hubble's two peaks, from `[sea.ochi_hubble]` (`hs`, `tp` unused).
+    OchiHubble,
+    /// A tabulated spectrum, from `[sea.table]` (`hs`, `tp`, heading and spreading unused for
+    /// a directional table).
+    Table,
+}
+
+/// Ochi-Hubble's two peaks (any order).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OchiHubble {
+    /// H_s of each peak, m.
+    pub hs: [f64; 2],
+    /// T_p of each peak, s.
+    pub tp: [f64; 2],
+    /// Shape lambda of each peak.
+    pub lambda: [f64; 2],
+}
+
+/// A tabulated spectrum: S(omega), or with `theta_deg` a directional E(omega, theta).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpectrumTableSpec {
+    /// Frequencies, rad/s, increasing.
+    pub omega: Vec<f64>,
+    /// Directions the waves travel towards in {n}, degrees, increasing in [0, 360) (absent:
+    /// a frequency spectrum spread by `spreading_s` about `heading_deg`).
+    pub theta_deg: Option<Vec<f64>>,
+    /// S(omega) in m^2 s / rad, or E(omega, theta) in m^2 s / rad^2 row by row (all the
+    /// directions of the first frequency, then the second's ...).
+    pub density: Vec<f64>,
+}
+
+/// What to do with a sea steeper than DNV's limit (see `tac_sea::Spectrum::steepness`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SteepnessCheck {
+    /// Run, with a warning (stderr in the CLI, a `TacWarning` in Python).
+    Warn,
+    /// Refuse the scenario.
+    Error,
+    /// Run silently (e.g. an operability study's improbable cells).
+    Ignore,
 }
 
 /// The sea state.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Sea {
     /// Spectrum family.
@@ -80,6 +125,12 @@ pub struct Sea {
     pub frequencies: usize,
     /// Direction components (short-crested only).
     pub directions: usize,
+    /// A sea steeper than DNV's limit: `warn` (the default), `error` or `ignore`.
+    pub steepness: SteepnessCheck,
+    /// The peaks of `spectrum = "ochi-hubble"`.
+    pub ochi_hubble: Option<OchiHubble>,
+    /// The table of `spectrum = "table"`.
+    pub table: Option<SpectrumTableSpec>,
 }
 
 /// The vessel.
@@ -492,6 +543,9 @@ impl Sea {
             spreading_s: None,
             frequencies: 200,
             directions: 24,
+            steepness: SteepnessCheck::Warn,
+            ochi_hubble: None,
+            table: None,
         }
     }
 }

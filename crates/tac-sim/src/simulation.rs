@@ -210,10 +210,18 @@ impl Simulation {
     /// A metrics recorder for this run (from `settle` on).
     pub fn metrics_recorder(&self) -> MetricsRecorder {
         let sc = &self.scenario;
+        // Ochi-Hubble and tables: H_s and the primary peak's T_p of the spectrum itself.
+        let (hs, tp) = match sc.sea.sea_state() {
+            Ok(st) if !sc.sea.parametric() => (
+                st.spectrum.hs(),
+                2.0 * core::f64::consts::PI / st.spectrum.omega_p(),
+            ),
+            _ => (sc.sea.hs, sc.sea.tp),
+        };
         let label = RunLabel {
             name: sc.name.clone(),
-            hs: sc.sea.hs,
-            tp: sc.sea.tp,
+            hs,
+            tp,
             relative_heading_deg: (sc.sea.heading_deg - sc.vessel.heading_deg).rem_euclid(360.0),
             seed: sc.seed,
         };

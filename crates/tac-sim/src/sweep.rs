@@ -6,6 +6,7 @@ use super::scenario::Scenario;
 use crate::error::SimError;
 use crate::record::Metrics;
 use crate::run::simulate_until;
+use crate::validate::ScenarioError;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
@@ -23,8 +24,19 @@ pub struct SweepSpec {
 }
 
 impl SweepSpec {
-    /// Every combination, as scenarios derived from `base` (time series off).
-    pub fn scenarios(&self, base: &Scenario) -> Vec<Scenario> {
+    /// Every combination, as scenarios derived from `base` (time series off). H_s and T_p
+    /// lists need a spectrum they set (not Ochi-Hubble's peaks or a table).
+    pub fn scenarios(&self, base: &Scenario) -> Result<Vec<Scenario>, ScenarioError> {
+        if (!self.hs.is_empty() || !self.tp.is_empty()) && !base.sea.parametric() {
+            return Err(ScenarioError::new(
+                "sea.spectrum",
+                format!(
+                    "\"{}\" is not set by hs and tp: a sweep over them needs jonswap, \
+                     pierson-moskowitz or torsethaugen",
+                    base.sea.kind_name()
+                ),
+            ));
+        }
         let or = |v: &Vec<f64>, d: f64| if v.is_empty() { vec![d] } else { v.clone() };
         let seeds = if self.seeds.is_empty() {
             vec![base.seed]
@@ -47,7 +59,7 @@ impl SweepSpec {
                 }
             }
         }
-        out
+        Ok(out)
     }
 }
 
@@ -108,7 +120,7 @@ pub fn saturation_onset(
         hs: hs.to_vec(),
         ..SweepSpec::default()
     };
-    let mut runs = run_all(&spec.scenarios(base), done, stop)?;
+    let mut runs = run_all(&spec.scenarios(base)?, done, stop)?;
     let Some(first) = runs.iter().position(|m| m.saturated_time > 0.0) else {
         return Ok(Onset {
             bracket: None,
@@ -124,7 +136,7 @@ pub fn saturation_onset(
             hs: probes.to_vec(),
             ..SweepSpec::default()
         };
-        let r = run_all(&spec.scenarios(base), done, stop)?;
+        let r = run_all(&spec.scenarios(base)?, done, stop)?;
         match (r[0].saturated_time > 0.0, r[1].saturated_time > 0.0) {
             (true, _) => hi = probes[0],
             (false, true) => {

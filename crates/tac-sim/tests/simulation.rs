@@ -355,7 +355,7 @@ fn sweep_is_deterministic() {
         seeds: vec![1, 2],
         ..SweepSpec::default()
     };
-    let scenarios = spec.scenarios(&base);
+    let scenarios = spec.scenarios(&base).unwrap();
     assert_eq!(scenarios.len(), 6);
     let par = run_all(
         &scenarios,

@@ -20,6 +20,7 @@ __all__ = [
     "SimResult",
     "Simulation",
     "TacError",
+    "TacWarning",
     "Workspace",
     "__version__",
     "fault_bits",
@@ -40,6 +41,7 @@ _BoolArray = npt.NDArray[np.bool_]
 _ComplexArray = npt.NDArray[np.complex128]
 
 class TacError(ValueError): ...
+class TacWarning(UserWarning): ...
 
 @final
 class Geometry:
@@ -133,13 +135,37 @@ class SeaState:
         spreading_s: Optional[float] = None,
     ) -> Self: ...
     @staticmethod
+    def ochi_hubble(
+        hs: tuple[float, float],
+        tp: tuple[float, float],
+        lam: tuple[float, float],
+        heading_deg: float = 0.0,
+        spreading_s: Optional[float] = None,
+    ) -> SeaState: ...
+    @staticmethod
+    def from_table(
+        omega: npt.ArrayLike,
+        density: npt.ArrayLike,
+        heading_deg: float = 0.0,
+        spreading_s: Optional[float] = None,
+    ) -> SeaState: ...
+    @staticmethod
+    def from_directional(
+        omega: npt.ArrayLike, theta_deg: npt.ArrayLike, density: npt.ArrayLike
+    ) -> SeaState: ...
+    @staticmethod
+    def from_wavespectra(
+        efth: Any, heading_deg: float = 0.0, spreading_s: Optional[float] = None
+    ) -> SeaState: ...
+    @staticmethod
     def _from_state(
-        spectrum: str,
-        hs: float,
-        tp: float,
-        gamma: float,
+        kind: str,
+        params: Sequence[float],
         heading: float,
         spreading_s: Optional[float],
+        omega: Sequence[float],
+        theta: Sequence[float],
+        density: Sequence[float],
     ) -> SeaState: ...
     def __reduce__(self) -> tuple[Any, tuple[Any, ...]]: ...
     def __eq__(self, value: object, /) -> bool: ...
@@ -148,7 +174,10 @@ class SeaState:
     @property
     def tp(self) -> float: ...
     @property
-    def gamma(self) -> float: ...
+    def gamma(self) -> Optional[float]: ...
+    @property
+    def spectrum(self) -> str: ...
+    def steepness(self) -> tuple[float, float]: ...
     def density(self, omega: npt.ArrayLike) -> _Array: ...
     def components(
         self, seed: int = 0, frequencies: int = 200, directions: int = 24
@@ -265,6 +294,7 @@ class Scenario:
     def to_toml(self) -> str: ...
     def to_dict(self) -> dict[str, Any]: ...
     def replace(self, changes: dict[str, Any]) -> Scenario: ...
+    def with_sea(self, sea: SeaState) -> Scenario: ...
     @staticmethod
     def _from_state(toml: str, base_dir: str) -> Scenario: ...
     def __reduce__(self) -> tuple[Any, tuple[str, str]]: ...
