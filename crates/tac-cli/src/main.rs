@@ -13,6 +13,8 @@ macro_rules! say {
     }};
 }
 
+mod formats;
+mod netcdf;
 mod operability;
 mod outdir;
 mod output;
@@ -103,6 +105,10 @@ struct SimulateArgs {
     /// Skip the figures.
     #[arg(long)]
     no_figures: bool,
+    /// The time series' file: csv (series.csv), parquet (series.parquet, streamed) or
+    /// netcdf (series.nc, held in memory within the series budget).
+    #[arg(long, value_enum, default_value = "csv")]
+    format: formats::Format,
     /// No progress bar.
     #[arg(long, short)]
     quiet: bool,

@@ -103,7 +103,8 @@ pub fn operability_cmd(a: &OperabilityArgs) -> Res<()> {
     dir.write("cells.csv", op.cells_csv())?;
     dir.write("limits.csv", op.limits_csv())?;
     dir.write("scatter.csv", study.scatter.to_csv())?;
-    dir.write("scenario.toml", study.base.to_toml())?;
+    let toml = study.base.to_toml();
+    dir.write("scenario.toml", &toml)?;
     dir.write(
         "operability.json",
         serde_json::to_string_pretty(&op).unwrap_or_default(),
@@ -111,7 +112,7 @@ pub fn operability_cmd(a: &OperabilityArgs) -> Res<()> {
     let staging = dir.staging().to_path_buf();
     operability_figure(&staging.join("operability.png"), &op)?;
     polar_figure(&staging.join("polar.png"), &op)?;
-    dir.commit("operability", Some((&study.base.name, study.base.seed)))?;
+    dir.commit("operability", Some((&toml, study.base.seed)))?;
     say!(
         "wrote {}: cells.csv, limits.csv, scatter.csv, operability.json, operability.png, polar.png",
         a.out.display()

@@ -13,28 +13,61 @@ pub fn series_header() -> String {
         .join(",")
 }
 
-/// The series' rows as CSV (one line per sample, no header; modes by name, flags 0/1).
+/// Decimals a CSV value of `unit` is written with: 1 us, 0.1 um, 10 nrad (1e-8 rad/s),
+/// below the simulation's own error (`--format parquet` or `netcdf` keep every bit).
+fn decimals(unit: &str) -> usize {
+    match unit {
+        "s" => 6,
+        "m" => 7,
+        _ => 8,
+    }
+}
+
+/// The series' rows as CSV (one line per sample, no header; modes by name, flags 0/1;
+/// numbers at the resolution of [`decimals`]).
 pub fn series_rows(s: &Series) -> String {
     let mut out = String::with_capacity(s.len() * 400);
-    let columns: Vec<Values<'_>> = SERIES.iter().map(|q| (q.values)(s)).collect();
+    let columns: Vec<(Values<'_>, &tac_sim::Quantity)> =
+        SERIES.iter().map(|q| ((q.values)(s), q)).collect();
+    // Fixed decimals, trailing zeros dropped ("0", "-20.620831", "0.0127"); -0 is written 0.
+    let num = |out: &mut String, sep: &str, x: f64, unit: &str| {
+        out.push_str(sep);
+        let start = out.len();
+        let _ = write!(out, "{x:.*}", decimals(unit));
+        if out[start..].contains('.') {
+            let keep = out.trim_end_matches('0').trim_end_matches('.').len();
+            out.truncate(keep);
+        }
+        if &out[start..] == "-0" {
+            out.truncate(start);
+            out.push('0');
+        }
+    };
     for i in 0..s.len() {
-        for (j, v) in columns.iter().enumerate() {
+        for (j, (v, q)) in columns.iter().enumerate() {
             let sep = if j == 0 { "" } else { "," };
-            let _ = match v {
-                Values::Scalar(x) => write!(out, "{sep}{}", x[i]),
-                Values::Vec3(x) => write!(out, "{sep}{},{},{}", x[i][0], x[i][1], x[i][2]),
-                Values::Vec6(x) => {
-                    let r = &x[i];
-                    write!(
-                        out,
-                        "{sep}{},{},{},{},{},{}",
-                        r[0], r[1], r[2], r[3], r[4], r[5]
-                    )
+            match v {
+                Values::Scalar(x) => num(&mut out, sep, x[i], q.unit(0)),
+                Values::Vec3(x) => {
+                    for (k, &c) in x[i].iter().enumerate() {
+                        num(&mut out, if k == 0 { sep } else { "," }, c, q.unit(k));
+                    }
                 }
-                Values::Mode(x) => write!(out, "{sep}{}", x[i].as_str()),
-                Values::Bits(x) => write!(out, "{sep}{}", x[i]),
-                Values::Flag(x) => write!(out, "{sep}{}", u8::from(x[i])),
-            };
+                Values::Vec6(x) => {
+                    for (k, &c) in x[i].iter().enumerate() {
+                        num(&mut out, if k == 0 { sep } else { "," }, c, q.unit(k));
+                    }
+                }
+                Values::Mode(x) => {
+                    let _ = write!(out, "{sep}{}", x[i].as_str());
+                }
+                Values::Bits(x) => {
+                    let _ = write!(out, "{sep}{}", x[i]);
+                }
+                Values::Flag(x) => {
+                    let _ = write!(out, "{sep}{}", u8::from(x[i]));
+                }
+            }
         }
         out.push('\n');
     }

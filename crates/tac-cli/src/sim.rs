@@ -1,9 +1,8 @@
 //! The `simulate`, `sweep`, `preset` commands and the simulation part of `paper`.
 
+use crate::formats::{Format, SeriesSink};
 use crate::outdir::RunDir;
-use crate::output::{
-    compare_table, metrics_json, series_header, series_rows, summary, sweep_csv, sweep_table,
-};
+use crate::output::{compare_table, metrics_json, summary, sweep_csv, sweep_table};
 use crate::plot::{series_figures, sweep_figure};
 use crate::{Overrides, SimulateArgs, SweepArgs};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -67,7 +66,13 @@ const CHUNK: usize = 4096;
 /// Runs one scenario, writes its files into `out` (all or nothing: see [`RunDir`]), prints the
 /// summary. The time series is streamed to `series.csv` as the run goes and only the figures'
 /// window is kept, so memory does not grow with the duration.
-pub fn run_one(sc: &Scenario, out: &Path, figures: bool, quiet: bool) -> Res<Metrics> {
+pub fn run_one(
+    sc: &Scenario,
+    out: &Path,
+    figures: bool,
+    format: Format,
+    quiet: bool,
+) -> Res<Metrics> {
     let mut sim = sc.resolve()?;
     warn_steep(sc);
     let dir = RunDir::begin(out)?;
@@ -84,12 +89,8 @@ pub fn run_one(sc: &Scenario, out: &Path, figures: bool, quiet: bool) -> Res<Met
     let window_ticks = ((t1 - t0).max(0.0) * sc.control.rate_hz) as u64;
     let mut window =
         SeriesRecorder::new(every.map(|e| e.max(window_ticks.div_ceil(FIGURE_SAMPLES))));
-    let mut csv = match every {
-        Some(_) => {
-            let mut f = dir.create("series.csv")?;
-            f.write(format!("{}\n", series_header()).as_bytes())?;
-            Some(f)
-        }
+    let mut sink = match every {
+        Some(_) => Some(SeriesSink::begin(format, &dir, sc)?),
         None => None,
     };
     let (_, ticks) = sim.progress();
@@ -100,15 +101,15 @@ pub fn run_one(sc: &Scenario, out: &Path, figures: bool, quiet: bool) -> Res<Met
         if figures && (t0..=t1).contains(&tick.t) {
             window.record(&tick);
         }
-        if let Some(f) = csv.as_mut().filter(|_| chunk.len() >= CHUNK) {
-            f.write(series_rows(&chunk.take()).as_bytes())?;
+        if let Some(f) = sink.as_mut().filter(|_| chunk.len() >= CHUNK) {
+            f.write(chunk.take())?;
         }
         if tick.k % progress_every == 0 {
             pb.set_position(tick.k * 1000 / ticks.max(1));
         }
     }
-    if let Some(mut f) = csv {
-        f.write(series_rows(&chunk.take()).as_bytes())?;
+    if let Some(mut f) = sink {
+        f.write(chunk.take())?;
         f.finish()?;
     }
     pb.finish_and_clear();
@@ -152,7 +153,7 @@ pub fn simulate_cmd(a: &SimulateArgs) -> Res<()> {
     if let Some(hs) = a.hs {
         sc.sea.hs = hs;
     }
-    run_one(&sc, &a.out, !a.no_figures, a.quiet).map(|_| ())
+    run_one(&sc, &a.out, !a.no_figures, a.format, a.quiet).map(|_| ())
 }
 
 /// "1,2,3" or "start:stop:step" (inclusive of stop within rounding).
@@ -269,9 +270,10 @@ fn sweep_scenario(sc: &Scenario, a: &SweepArgs) -> Res<SweepRows> {
     sweep_figure(&png, &rows, &format!("{}: sweep over Hs", sc.name))
         .map_err(|e| format!("{}: {e}", png.display()))?;
     let toml = sc.to_toml();
+    dir.write("scenario.toml", &toml)?;
     dir.commit("sweep", Some((&toml, sc.seed)))?;
     say!(
-        "wrote {}/{{sweep.csv, sweep.json, sweep.png, manifest.json}}",
+        "wrote {}/{{sweep.csv, sweep.json, sweep.png, scenario.toml, manifest.json}}",
         a.out.display()
     );
     Ok((rows, onset))
@@ -282,7 +284,7 @@ fn sweep_scenario(sc: &Scenario, a: &SweepArgs) -> Res<SweepRows> {
 pub fn paper_cmd(out: &Path, quiet: bool) -> Res<()> {
     let sc = Scenario::paper();
     say!("\n== the paper's scenario (section 10) ==");
-    run_one(&sc, &out.join("scenario"), true, quiet)?;
+    run_one(&sc, &out.join("scenario"), true, Format::Csv, quiet)?;
     let args = |dir: &str| SweepArgs {
         file: None,
         overrides: Overrides {

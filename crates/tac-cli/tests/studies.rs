@@ -54,6 +54,12 @@ fn operability_writes_its_tables_and_figures() {
     // Header and 2 headings x 4 H_s x 2 T_p cells.
     assert_eq!(cells.lines().count(), 1 + 16);
     assert!(cells.starts_with("heading_deg,hs_m,tp_s,spectrum_tp_s,probability,operable,source"));
+    // Regression: the manifest held the scenario's name where its TOML belongs.
+    let manifest = std::fs::read_to_string(out.join("manifest.json")).unwrap();
+    let manifest: serde_json::Value = serde_json::from_str(&manifest).unwrap();
+    let toml = std::fs::read_to_string(out.join("scenario.toml")).unwrap();
+    assert_eq!(manifest["scenario"].as_str(), Some(toml.as_str()));
+    assert!(manifest["version"].is_string());
 }
 
 #[test]

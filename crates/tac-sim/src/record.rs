@@ -377,6 +377,54 @@ impl Series {
     pub fn is_empty(&self) -> bool {
         self.t.is_empty()
     }
+
+    /// Appends `other`'s samples after these.
+    pub fn append(&mut self, other: Series) {
+        let Series {
+            t,
+            eta,
+            p_ref_t,
+            p_c_t,
+            p_c_n,
+            p_s_n,
+            p_d_n,
+            e_c,
+            e_s,
+            alpha,
+            u,
+            beta,
+            beta_dot,
+            beta_dot_cmd,
+            load_n,
+            load_error_n,
+            sway,
+            sway_offset_n,
+            mode,
+            faults,
+            saturated,
+        } = other;
+        self.t.extend(t);
+        self.eta.extend(eta);
+        self.p_ref_t.extend(p_ref_t);
+        self.p_c_t.extend(p_c_t);
+        self.p_c_n.extend(p_c_n);
+        self.p_s_n.extend(p_s_n);
+        self.p_d_n.extend(p_d_n);
+        self.e_c.extend(e_c);
+        self.e_s.extend(e_s);
+        self.alpha.extend(alpha);
+        self.u.extend(u);
+        self.beta.extend(beta);
+        self.beta_dot.extend(beta_dot);
+        self.beta_dot_cmd.extend(beta_dot_cmd);
+        self.load_n.extend(load_n);
+        self.load_error_n.extend(load_error_n);
+        self.sway.extend(sway);
+        self.sway_offset_n.extend(sway_offset_n);
+        self.mode.extend(mode);
+        self.faults.extend(faults);
+        self.saturated.extend(saturated);
+    }
 }
 
 /// Largest time series kept in memory by [`crate::simulate`] and the Python `simulate`,

@@ -71,6 +71,25 @@ impl Quantity {
             .collect()
     }
 
+    /// The name of the dimension its components span in labelled outputs (netCDF, xarray):
+    /// `axis_n` / `axis_t` for a vector in {n} / {t}, `joint` for the TAC's joints,
+    /// `crane_joint` for the crane's, `component` otherwise; "" for a scalar.
+    pub fn dim(&self) -> &'static str {
+        if self.components.is_empty() {
+            ""
+        } else if core::ptr::eq(self.components, JOINTS) {
+            "joint"
+        } else if core::ptr::eq(self.components, CRANE_JOINTS) {
+            "crane_joint"
+        } else {
+            match self.frame {
+                "{n}" => "axis_n",
+                "{t}" => "axis_t",
+                _ => "component",
+            }
+        }
+    }
+
     /// A label for a figure axis: `e_c (m)`, `eta (m, m, m, rad, rad, rad)`.
     pub fn label(&self) -> String {
         let units = self.units.join(", ");

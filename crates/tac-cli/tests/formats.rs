@@ -1,0 +1,133 @@
+//! `tac simulate --format csv|parquet|netcdf`: the same run written three ways and read back
+//! with each format's own reader (netcdf3, parquet), against each other; units on every
+//! variable; the CSV at its stated resolution.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// `tac simulate --format FORMAT` into its own folder (`tag`: tests run in parallel).
+fn run(format: &str, tag: &str) -> PathBuf {
+    let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("format-{format}-{tag}"));
+    let _ = std::fs::remove_dir_all(&out);
+    let ok = Command::new(env!("CARGO_BIN_EXE_tac"))
+        .args(["simulate", "--duration", "14", "--quiet", "--no-figures"])
+        .args(["--format", format, "--out"])
+        .arg(&out)
+        .status()
+        .unwrap()
+        .success();
+    assert!(ok, "tac simulate --format {format}");
+    out
+}
+
+/// The CSV as columns by header name.
+fn csv(dir: &Path) -> (Vec<String>, Vec<Vec<String>>) {
+    let text = std::fs::read_to_string(dir.join("series.csv")).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows = lines
+        .map(|l| l.split(',').map(String::from).collect())
+        .collect();
+    (header, rows)
+}
+
+fn column(h: &[String], rows: &[Vec<String>], name: &str) -> Vec<f64> {
+    let i = h
+        .iter()
+        .position(|c| c == name)
+        .unwrap_or_else(|| panic!("{name}"));
+    rows.iter().map(|r| r[i].parse().unwrap()).collect()
+}
+
+#[test]
+fn the_three_formats_hold_the_same_series() {
+    let (h, rows) = csv(&run("csv", "same"));
+    let nc_dir = run("netcdf", "same");
+    let pq_dir = run("parquet", "same");
+    assert!(!nc_dir.join("series.csv").exists() && nc_dir.join("series.nc").exists());
+
+    // netCDF: dimensions, units, values (to the CSV's 1e-7 m), flags, attributes.
+    let mut r = netcdf3::FileReader::open(nc_dir.join("series.nc")).unwrap();
+    let p_c_n = r.read_var_f64("p_c_n").unwrap();
+    let phi = r.read_var_f64("eta_euler").unwrap();
+    let in_metrics = r.read_var_i32("in_metrics").unwrap();
+    let t = r.read_var_f64("time").unwrap();
+    let modes = r.read_var_i32("mode").unwrap();
+    let (ds, _) = r.close();
+    let n = rows.len();
+    assert_eq!(ds.get_dim("time").unwrap().size(), n);
+    for v in ds.get_vars() {
+        let units = ds.get_var_attr_as_string(v.name(), "units");
+        assert!(units.is_some(), "{} has no units", v.name());
+        assert!(ds.get_var_attr_as_string(v.name(), "long_name").is_some());
+    }
+    assert_eq!(ds.get_var_attr_as_string("p_c_n", "units").unwrap(), "m");
+    assert_eq!(
+        ds.get_var_attr_as_string("eta_euler", "units").unwrap(),
+        "rad"
+    );
+    let toml = ds.get_global_attr_as_string("scenario_toml").unwrap();
+    assert!(toml.contains("duration = 14.0"));
+    let z = column(&h, &rows, "p_c_n_z_m");
+    for i in 0..n {
+        assert!((p_c_n[3 * i + 2] - z[i]).abs() <= 0.51e-7, "row {i}");
+    }
+    let csv_phi = column(&h, &rows, "eta_phi_rad");
+    assert!((0..n).all(|i| (phi[3 * i] - csv_phi[i]).abs() <= 0.51e-8));
+    assert!((0..n).all(|i| (in_metrics[i] == 1) == (t[i] >= 10.0)));
+    let names = ds.get_var_attr_as_string("mode", "flag_meanings").unwrap();
+    let names: Vec<&str> = names.split(' ').collect();
+    let mode_col = h.iter().position(|c| c == "mode").unwrap();
+    assert!((0..n).all(|i| names[modes[i] as usize] == rows[i][mode_col]));
+
+    // Parquet: the same columns, typed, every bit of the netCDF's doubles.
+    use parquet::file::reader::{FileReader, SerializedFileReader};
+    use parquet::record::RowAccessor;
+    let f = std::fs::File::open(pq_dir.join("series.parquet")).unwrap();
+    let reader = SerializedFileReader::new(f).unwrap();
+    let meta = reader.metadata().file_metadata();
+    assert_eq!(meta.num_rows() as usize, n);
+    let kv = meta.key_value_metadata().unwrap();
+    let units = kv.iter().find(|k| k.key == "units").unwrap();
+    let units: serde_json::Value = serde_json::from_str(units.value.as_ref().unwrap()).unwrap();
+    assert_eq!(units["p_c_n_z_m"], "m");
+    assert_eq!(units["beta_dot_slew_rad_per_s"], "rad/s");
+    let names: Vec<String> = meta
+        .schema_descr()
+        .columns()
+        .iter()
+        .map(|c| c.name().to_string())
+        .collect();
+    let csv_names: Vec<String> = h.iter().map(|c| c.replace('/', "_per_")).collect();
+    assert_eq!(names, csv_names);
+    let zi = names.iter().position(|c| c == "p_c_n_z_m").unwrap();
+    let mut k = 0;
+    for row in reader.get_row_iter(None).unwrap() {
+        let row = row.unwrap();
+        assert_eq!(row.get_double(zi).unwrap(), p_c_n[3 * k + 2]);
+        k += 1;
+    }
+    assert_eq!(k, n);
+}
+
+/// The CSV writes each unit at a fixed resolution, trailing zeros dropped, and no "-0".
+#[test]
+fn csv_numbers_are_short_and_exact_to_their_resolution() {
+    let (h, rows) = csv(&run("csv", "short"));
+    let t = h.iter().position(|c| c == "t_s").unwrap();
+    let x = h.iter().position(|c| c == "p_c_n_x_m").unwrap();
+    for r in &rows {
+        assert!(
+            r[t].split('.')
+                .nth(1)
+                .is_none_or(|d| d.len() <= 6 && !d.ends_with('0'))
+        );
+        assert!(
+            r[x].split('.')
+                .nth(1)
+                .is_none_or(|d| d.len() <= 7 && !d.ends_with('0'))
+        );
+        assert!(r.iter().all(|v| v != "-0"));
+    }
+    assert_eq!(rows[1][t], "0.02");
+}
