@@ -185,7 +185,8 @@ impl SimResult {
 }
 
 /// The description of every series quantity (`tac_sim::SERIES`): name, symbol, description,
-/// frame, components, units, kind (scalar, vec3, vec6, mode, bits, flag).
+/// frame, components, units, CSV columns, the dimension its components span (`dim`), kind
+/// (scalar, vec3, vec6, mode, bits, flag).
 #[pyfunction]
 fn series_quantities<'py>(py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
     let empty = Series::default();
@@ -200,6 +201,7 @@ fn series_quantities<'py>(py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> 
             d.set_item("components", q.components.to_vec())?;
             d.set_item("units", q.units.to_vec())?;
             d.set_item("columns", q.columns())?;
+            d.set_item("dim", q.dim())?;
             let kind = match (q.values)(&empty) {
                 Values::Scalar(_) => "scalar",
                 Values::Vec3(_) => "vec3",

@@ -20,7 +20,11 @@
 //!   formula T_44 = 2 c B / sqrt(GM_T), c = 0.373 + 0.023 B/T - 0.043 L/100 (IMO Intact
 //!   Stability Code, Res. A.749(18), weather criterion; it includes the added inertia),
 //!   linear damping ratio zeta_44, wave moment = restoring x wave slope, with the Smith
-//!   factor at half draught and averaged over the length.
+//!   factor at half draught, summed along the length with each section's share of the roll
+//!   restoring (b^3/12 + S (KB(x) - KG): the waterplane's and the buoyancy's lever per strip;
+//!   midship carries most). JMO average the slope uniformly; in oblique seas that cancels too
+//!   much of the moment, since the ends' phase differs most: the roll RMS at 45 deg in the
+//!   paper's sea was 0.71 of the VERES table's, 0.89 with the weights (no parameter fitted).
 //! - Surge, sway, yaw (no restoring, inertia dominated): the hull takes the rigid motion that
 //!   best fits the water particles' horizontal displacement e^{-k S/(2b)}, weighted by section
 //!   mass (Froude-Krylov plus added mass proportional to the section's mass).
@@ -155,6 +159,40 @@ impl ShipParticulars {
             .collect()
     }
 
+    /// Each strip's share of the roll restoring moment rho g nabla GM_T (eq. of the
+    /// metacentric height split along the length): b^3 / 12 + S (KB(x) - KG), with the
+    /// section's centre of buoyancy KB(x) that of a trapezoid of the strip's breadth and area
+    /// (T/2 for a rectangle, 2T/3 for a V), and KG = KB + BM - GM_T from the whole hull. The
+    /// weights sum to nabla GM_T / dx; midship sections carry most (the ends can be
+    /// negative: they alone would be unstable).
+    fn roll_weights(&self, strips: &[(f64, f64, f64)]) -> Vec<f64> {
+        let t = self.draught;
+        let kb_local = |b: f64, s: f64| {
+            let keel = (2.0 * s / t - b).max(0.0);
+            if b + keel > 0.0 {
+                t * (keel + 2.0 * b) / (3.0 * (keel + b))
+            } else {
+                0.0
+            }
+        };
+        let volume: f64 = strips.iter().map(|&(_, _, s)| s).sum();
+        let kb = strips
+            .iter()
+            .map(|&(_, b, s)| s * kb_local(b, s))
+            .sum::<f64>()
+            / volume;
+        let bm = strips
+            .iter()
+            .map(|&(_, b, _)| b * b * b / 12.0)
+            .sum::<f64>()
+            / volume;
+        let kg = kb + bm - self.gm_t;
+        strips
+            .iter()
+            .map(|&(_, b, s)| b * b * b / 12.0 + s * (kb_local(b, s) - kg))
+            .collect()
+    }
+
     /// The model's natural periods.
     pub fn natural_periods(&self) -> Result<NaturalPeriods, RaoError> {
         self.check()?;
@@ -201,6 +239,7 @@ impl ShipParticulars {
         let nh = (360.0 / heading_step_deg).round() as usize;
         let headings: Vec<f64> = (0..nh).map(|j| 2.0 * PI * j as f64 / nh as f64).collect();
         let strips = self.strips();
+        let roll_weights = self.roll_weights(&strips);
         let nw = omega.len();
         let mut values = vec![[C64::default(); 6]; nw * nh];
         let mut depth = Vec::with_capacity(strips.len());
@@ -215,7 +254,7 @@ impl ShipParticulars {
                 (a * a, (-k * t_mean).exp(), (-k * t_mean / 2.0).exp())
             }));
             for (h, &beta) in headings.iter().enumerate() {
-                values[h * nw + wi] = self.rao(&strips, &depth, speed, w, beta);
+                values[h * nw + wi] = self.rao(&strips, &roll_weights, &depth, speed, w, beta);
             }
         }
         RaoTable::new(
@@ -235,6 +274,7 @@ impl ShipParticulars {
     fn rao(
         &self,
         strips: &[(f64, f64, f64)],
+        roll_weights: &[f64],
         depth: &[(f64, f64, f64)],
         speed: f64,
         w: f64,
@@ -251,13 +291,16 @@ impl ShipParticulars {
         let (mut f3, mut f5) = (C64::default(), C64::default());
         // Horizontal: mass-weighted fit of the particles' displacement.
         let (mut h0, mut h1, mut m0, mut m2) = (C64::default(), C64::default(), 0.0, 0.0);
-        // Roll: length average of the wave phase.
+        // Roll: the wave phase averaged over the length with each strip's share of the roll
+        // restoring.
         let mut phase_mean = C64::default();
         // The strips are evenly spaced: the wave phase e^{-i kx x} advances by one rotation.
         let dx = self.lpp / strips.len() as f64;
         let step = C64::from_polar(1.0, -kx * dx);
         let mut wave = C64::from_polar(1.0, -kx * strips.first().map_or(0.0, |s| s.0));
-        for (&(x, b, s), &(a2, smith, smith_half)) in strips.iter().zip(depth) {
+        for ((&(x, b, s), &(a2, smith, smith_half)), &r) in
+            strips.iter().zip(depth).zip(roll_weights)
+        {
             let damping = RHO * G * G * a2 / (we * we * we);
             let restoring = RHO * G * b;
             let z = C64::new(restoring - we * we * 2.0 * RHO * s, we * damping);
@@ -272,7 +315,7 @@ impl ShipParticulars {
             h1 += d * s * x;
             m0 += s;
             m2 += s * x * x;
-            phase_mean += wave;
+            phase_mean += wave * r;
             wave *= step;
         }
         let det = z33 * z55 - z35 * z35;
@@ -285,7 +328,7 @@ impl ShipParticulars {
         let w44 = 2.0 * PI / self.roll_period();
         let roll_resonance = C64::new(1.0 - (we / w44).powi(2), 2.0 * self.roll_damping * we / w44);
         let roll = i * k * beta.sin() * (-k * self.draught / 2.0).exp() * phase_mean
-            / strips.len() as f64
+            / roll_weights.iter().sum::<f64>()
             / roll_resonance;
         [
             horizontal * beta.cos(),

@@ -81,6 +81,41 @@ fn magnitudes_against_veres() {
     assert!((ratio - 1.0).abs() < 0.30, "{ratio}");
 }
 
+/// Roll in oblique seas: the roll RMS in the paper's sea (JONSWAP H_s 3 m, T_p 9.7 s,
+/// long-crested) at 45 and 135 deg within 30 % of the VERES table's, and at 30 .. 150 deg
+/// within 35 %. The model's roll moment averages the wave slope over the length weighted by
+/// each section's share of the roll restoring (b^3/12 + S (KB(x) - KG)); with a uniform
+/// average it gave 0.71 and 0.78 of VERES at 45 and 135 deg (regression).
+#[test]
+fn oblique_roll_against_veres() {
+    let veres = shipx();
+    let omega: Vec<f64> = (0..4000)
+        .map(|i| 0.324 + 2.268 * f64::from(i) / 3999.0)
+        .collect();
+    let mine = model(&omega);
+    let sea = Spectrum::jonswap(3.0, 9.7, None).unwrap();
+    let rms = |t: &RaoTable, beta: f64| {
+        let dw = omega[1] - omega[0];
+        omega
+            .iter()
+            .map(|&w| t.interpolate(w, beta)[3].norm_sqr() * sea.density(w) * dw)
+            .sum::<f64>()
+            .sqrt()
+    };
+    for (deg, tol) in [
+        (45.0, 0.30),
+        (135.0, 0.30),
+        (30.0, 0.35),
+        (60.0, 0.35),
+        (150.0, 0.35),
+    ] {
+        let beta = f64::to_radians(deg);
+        let ratio = rms(&mine, beta) / rms(&veres, beta);
+        eprintln!("roll RMS at {deg} deg: model / VERES = {ratio:.3}");
+        assert!((ratio - 1.0).abs() < tol, "{deg} deg: {ratio}");
+    }
+}
+
 /// At long waves the hull follows the water surface and particles: heave -> -1 (z down, in
 /// phase with the crest), pitch -> the surface slope dzeta/dx, roll -> -dzeta/dy, surge and
 /// sway -> the particles' horizontal displacement (a sin(omega t), along the travel direction)

@@ -77,9 +77,9 @@ impl Quantity {
     pub fn dim(&self) -> &'static str {
         if self.components.is_empty() {
             ""
-        } else if core::ptr::eq(self.components, JOINTS) {
+        } else if self.components == JOINTS {
             "joint"
-        } else if core::ptr::eq(self.components, CRANE_JOINTS) {
+        } else if self.components == CRANE_JOINTS {
             "crane_joint"
         } else {
             match self.frame {

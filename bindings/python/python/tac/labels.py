@@ -28,9 +28,8 @@ if TYPE_CHECKING:
     import pandas as pd
     import xarray as xr
 
-#: Dimension names by component names: the frame of a position names its axis dimension.
+#: The crane joints (the `crane_joint` labels of the per-joint metrics).
 _CRANE_JOINTS = ("slew", "luff", "jib")
-_JOINT_DIMS = {("1", "2", "3"): "joint", _CRANE_JOINTS: "crane_joint"}
 
 #: eta mixes metres and radians: it is split into its position and its Euler angles.
 _ETA_PARTS = (
@@ -53,14 +52,6 @@ _CONVENTIONS = "CF-1.10"
 
 def _long_name(q: Mapping[str, Any]) -> str:
     return f"{q['symbol']}: {q['description']}"
-
-
-def _axis_dim(q: Mapping[str, Any]) -> str:
-    comps = tuple(q["components"])
-    if comps in _JOINT_DIMS:
-        return _JOINT_DIMS[comps]
-    frame = str(q["frame"]).strip("{}")
-    return f"axis_{frame}" if frame else "component"
 
 
 def _attrs(result: SimResult) -> dict[str, Any]:
@@ -110,7 +101,7 @@ def sim_to_xarray(result: SimResult) -> "xr.Dataset":
                              {"units": unit, "long_name": f"eta: {long_name}"})
                 coords[dim] = (dim, list(comps), {"long_name": _DIM_NAMES[dim]})
         elif kind == "vec3":
-            dim = _axis_dim(q)
+            dim = q["dim"]
             coords[dim] = (dim, list(q["components"]), {"long_name": _DIM_NAMES[dim]})
             data[name] = (("time", dim), np.asarray(values),
                           {"units": q["units"][0], "long_name": _long_name(q)})
