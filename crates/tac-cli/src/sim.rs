@@ -3,7 +3,7 @@
 use crate::formats::{Format, SeriesSink};
 use crate::outdir::RunDir;
 use crate::output::{compare_table, metrics_json, summary, sweep_csv, sweep_table};
-use crate::plot::{series_figures, sweep_figure};
+use crate::plot::{run_title, series_figures, sweep_figure};
 use crate::{Overrides, SimulateArgs, SweepArgs};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::{Path, PathBuf};
@@ -127,7 +127,7 @@ pub fn run_one(
     dir.write("scenario.toml", &toml)?;
     let series = window.finish();
     if figures && !series.is_empty() {
-        series_figures(dir.staging(), &series, t0, t1, &sc.name)
+        series_figures(dir.staging(), &series, t0, t1, &run_title(&m, sc.duration))
             .map_err(|e| format!("{}: {e}", dir.staging().display()))?;
     }
     let manifest = dir.commit("simulate", Some((&toml, sc.seed)))?;

@@ -18,9 +18,37 @@ try:
 except ImportError:  # pragma: no cover - exercised only without matplotlib
     raise ImportError("tac.plot needs matplotlib: pip install 'tac[plot]'") from None
 
-from ._tac import SimResult
+from ._tac import SimResult, Workspace, mode_names
 
 _AXES = ("x", "y", "z")
+
+#: The colours of the command line's figures too: compensated blue, uncompensated or a
+#: reference orange, targets grey; shading red (saturated), purple (sensor fault), grey (not
+#: compensating).
+COLORS = {"compensated": "#1f77b4", "uncompensated": "#e67814", "target": "#6e6e6e",
+          "green": "#2ca02c", "saturated": "#d62728", "fault": "#9467bd",
+          "not_compensating": "#6e6e6e"}
+
+_GREEK = ("alpha", "beta", "theta", "zeta", "eta", "phi", "psi", "omega", "nu")
+
+
+def _mathtext(symbol: str) -> str:
+    """A series symbol in the plain notation of ``tac_sim::SERIES`` (``p_ref^t``, ``u_alpha1``:
+    ``_x``/``^x`` take the alphanumeric run x) as matplotlib mathtext (``$p_{ref}^{t}$``)."""
+    import re
+
+    def word(w: str) -> str:
+        for g in _GREEK:
+            if w.startswith(g):
+                return "\\" + g + (f"{{{w[len(g):]}}}" if w[len(g):] else "")
+        return f"\\mathrm{{{w}}}" if len(w) > 1 else w
+
+    out = re.sub(r"([_^])\{?([A-Za-z0-9]+)\}?", lambda m: f"{m[1]}{{{word(m[2])}}}", symbol)
+    out = out.replace("}_{", ",")  # beta_dot_cmd: one subscript "dot, cmd"
+    head = re.match(r"[A-Za-z]+", out)
+    if head:
+        out = word(head[0]) + out[head.end():]
+    return f"${out}$"
 
 
 def _window(t: np.ndarray, window: Optional[Sequence[float]]) -> np.ndarray:
@@ -33,10 +61,38 @@ def _window(t: np.ndarray, window: Optional[Sequence[float]]) -> np.ndarray:
     return (t >= lo) & (t <= hi)
 
 
-def _stack(rows: int, title: str) -> tuple[Figure, Any]:
-    fig = Figure(figsize=(11, 2.4 * rows + 0.6), layout="constrained")
+def run_title(result: SimResult) -> str:
+    """The line naming a run: its sea, heading, seed and length."""
+    m = result.metrics
+    return (f"{m['name']}: $H_s$ {m['hs']:g} m, $T_p$ {m['tp']:g} s, waves at "
+            f"{m['relative_heading_deg']:.0f}° to the vessel, seed {m['seed']}, "
+            f"{result.scenario.duration:g} s")
+
+
+def _spans(t: np.ndarray, on: np.ndarray) -> list[tuple[float, float]]:
+    """The (start, end) times where ``on`` holds."""
+    edges = np.flatnonzero(np.diff(np.concatenate(([0], on.astype(np.int8), [0]))))
+    return [(float(t[a]), float(t[min(b, t.size) - 1])) for a, b in zip(edges[::2], edges[1::2])]
+
+
+def _shade(axes: Any, t: np.ndarray, s: dict[str, Any], k: np.ndarray) -> None:
+    """Saturation, sensor faults and time outside compensation shaded on every panel, once in
+    the first panel's legend."""
+    modes = np.asarray(s["mode"], dtype=object)[k]
+    kinds = (("reference saturated", np.asarray(s["saturated"])[k], COLORS["saturated"]),
+             ("sensor fault", np.asarray(s["faults"])[k] != 0, COLORS["fault"]),
+             ("not compensating", modes != mode_names()[2], COLORS["not_compensating"]))
+    for label, on, color in kinds:
+        for n, (a, b) in enumerate(_spans(t[k], on)):
+            for i, ax in enumerate(axes):
+                ax.axvspan(a, b, color=color, alpha=0.25, lw=0,
+                           label=label if (n == 0 and i == 0) else None)
+
+
+def _stack(rows: int, what: str, run: str) -> tuple[Figure, Any]:
+    fig = Figure(figsize=(11, 2.4 * rows + 0.9), layout="constrained")
     axes = fig.subplots(rows, 1, sharex=True, squeeze=False)[:, 0]
-    fig.suptitle(title)
+    fig.suptitle(f"{what}\n{run}" if run else what)
     axes[-1].set_xlabel("t (s)")
     return fig, axes
 
@@ -46,7 +102,9 @@ def run_figures(
 ) -> dict[str, Figure]:
     """Figs. 8-12 of the paper for a run, over ``window`` = (start, end) s (default 120 s
     from 10 s in), and, when they moved or exist, the crane's joints ("fig13_crane") and the
-    hanging load's path ("fig14_load"). Returns {"fig08_vessel": Figure, ...}."""
+    hanging load's path ("fig14_load"). Titles name the run (sea state, heading, seed,
+    duration; ``name`` replaces its scenario name); saturation, faults and time outside
+    compensation are shaded. Returns {"fig08_vessel": Figure, ...}."""
     if not isinstance(result, SimResult):
         raise TypeError(f"result: expected tac.SimResult, got {type(result).__name__}")
     s = result.series
@@ -54,76 +112,87 @@ def run_figures(
     if t.size == 0:
         raise ValueError("result has no time series (output.series_hz = 0)")
     k = _window(t, window)
-    tag = f"{name}: " if name else ""
+    run = run_title(result)
+    if name:
+        run = name + run[len(result.metrics["name"]):]
+    blue, orange, grey = COLORS["compensated"], COLORS["uncompensated"], COLORS["target"]
     figs: dict[str, Figure] = {}
 
-    fig, ax = _stack(6, f"{tag}vessel position and orientation eta in {{n}} (Fig. 8)")
-    labels = ("x (m)", "y (m)", "z (m)", "phi (deg)", "theta (deg)", "psi (deg)")
+    def done(key: str, fig: Figure, axes: Any) -> None:
+        _shade(axes, t, s, k)
+        for ax in axes:
+            if ax.get_legend_handles_labels()[0]:
+                ax.legend(loc="upper right", fontsize=8)
+        figs[key] = fig
+
+    fig, ax = _stack(6, f"Fig. 8: vessel position and orientation {_mathtext('eta')} in {{n}}", run)
+    labels = ("x (m)", "y (m)", "z (m)", r"$\phi$ (deg)", r"$\theta$ (deg)", r"$\psi$ (deg)")
     for i in range(6):
         y = s["eta"][k, i]
-        ax[i].plot(t[k], np.degrees(y) if i >= 3 else y)
+        ax[i].plot(t[k], np.degrees(y) if i >= 3 else y, color=blue)
         ax[i].set_ylabel(labels[i])
-    figs["fig08_vessel"] = fig
+    done("fig08_vessel", fig, ax)
 
-    fig, ax = _stack(3, f"{tag}TCP p_c^t and its reference p_ref^t in {{t}} (Fig. 9)")
+    pc, pref = _mathtext("p_c^t"), _mathtext("p_ref^t")
+    fig, ax = _stack(3, f"Fig. 9: TCP {pc} and its reference {pref} in {{t}}", run)
     for i in range(3):
-        ax[i].plot(t[k], s["p_c_t"][k, i], label=f"p_c^t {_AXES[i]}")
-        ax[i].plot(t[k], s["p_ref_t"][k, i], "--", label=f"p_ref^t {_AXES[i]}")
+        ax[i].plot(t[k], s["p_c_t"][k, i], color=blue, label=f"{pc} {_AXES[i]}")
+        ax[i].plot(t[k], s["p_ref_t"][k, i], "--", color=orange, label=f"{pref} {_AXES[i]}")
         ax[i].set_ylabel(f"{_AXES[i]} (m)")
-        ax[i].legend(loc="upper right")
-    figs["fig09_tcp_t"] = fig
+    done("fig09_tcp_t", fig, ax)
 
-    fig, ax = _stack(3, f"{tag}TCP in {{n}}: compensated p_c^n against uncompensated p_s^n (Fig. 10)")
+    pcn, psn, pdn = _mathtext("p_c^n"), _mathtext("p_s^n"), _mathtext("p_d^n")
+    fig, ax = _stack(3, f"Fig. 10: TCP in {{n}}, compensated {pcn} against uncompensated {psn}", run)
     for i in range(3):
-        ax[i].plot(t[k], s["p_s_n"][k, i], label=f"p_s^n {_AXES[i]} (uncompensated)")
-        ax[i].plot(t[k], s["p_c_n"][k, i], label=f"p_c^n {_AXES[i]} (compensated)")
-        ax[i].plot(t[k], s["p_d_n"][k, i], ":", color="grey", label=f"p_d^n {_AXES[i]}")
+        ax[i].plot(t[k], s["p_s_n"][k, i], color=orange, label=f"{psn} {_AXES[i]} (uncompensated)")
+        ax[i].plot(t[k], s["p_c_n"][k, i], color=blue, label=f"{pcn} {_AXES[i]} (compensated)")
+        ax[i].plot(t[k], s["p_d_n"][k, i], "--", color=grey, label=f"{pdn} {_AXES[i]}")
         ax[i].set_ylabel(f"{_AXES[i]} (m)")
-        ax[i].legend(loc="upper right")
-    figs["fig10_tcp_n"] = fig
+    done("fig10_tcp_n", fig, ax)
 
-    fig, ax = _stack(2, f"{tag}position error e_c against e_s (Fig. 11, eq. 61)")
-    ax[0].plot(t[k], s["e_s"][k], label="e_s (uncompensated)")
-    ax[0].plot(t[k], s["e_c"][k], label="e_c (compensated)")
-    ax[0].set_ylabel("error (m)")
-    ax[0].legend(loc="upper right")
-    ax[1].plot(t[k], 1e3 * s["e_c"][k], label="e_c (compensated)")
-    ax[1].set_ylabel("e_c (mm)")
-    figs["fig11_error"] = fig
+    ec, es = _mathtext("e_c"), _mathtext("e_s")
+    fig, ax = _stack(2, f"Fig. 11: compensated {ec} against uncompensated {es} (eq. 61)", run)
+    ax[0].semilogy(t[k], 1e3 * s["e_s"][k], color=orange, label=f"{es} (uncompensated)")
+    ax[0].semilogy(t[k], 1e3 * s["e_c"][k], color=blue, label=f"{ec} (compensated)")
+    ax[0].set_ylabel("error (mm, log scale)")
+    ax[1].plot(t[k], 1e3 * s["e_c"][k], color=blue, label=f"{ec} (compensated)")
+    ax[1].set_ylabel("compensated error (mm)")
+    done("fig11_error", fig, ax)
 
-    fig, ax = _stack(3, f"{tag}joint angles alpha and motor commands u_alpha (Fig. 12)")
+    fig, ax = _stack(3, f"Fig. 12: joint angles {_mathtext('alpha')} and motor commands "
+                        f"{_mathtext('u_alpha')}", run)
     for i in range(3):
-        ax[i].plot(t[k], np.degrees(s["alpha"][k, i]), label=f"alpha_{i + 1}")
-        ax[i].plot(t[k], np.degrees(s["u"][k, i]), "--", label=f"u_alpha{i + 1}")
+        ax[i].plot(t[k], np.degrees(s["alpha"][k, i]), color=blue, label=_mathtext(f"alpha_{i + 1}"))
+        ax[i].plot(t[k], np.degrees(s["u"][k, i]), "--", color=orange,
+                   label=_mathtext(f"u_alpha{i + 1}"))
         ax[i].set_ylabel(f"joint {i + 1} (deg)")
-        ax[i].legend(loc="upper right")
-    figs["fig12_joints"] = fig
+    done("fig12_joints", fig, ax)
 
     if np.any(s["beta_dot"][k] != 0.0):
-        fig, ax = _stack(4, f"{tag}crane joint rates, their commands, and the joint angles")
-        names = ("slew beta_0", "luff beta_1", "jib beta_2")
+        fig, ax = _stack(4, "crane joint rates, their commands, and the joint angles", run)
+        names = [f"{j} {_mathtext(f'beta_{i}')}" for i, j in enumerate(("slew", "luff", "jib"))]
         for i in range(3):
-            ax[i].plot(t[k], np.degrees(s["beta_dot"][k, i]), label=f"{names[i]} rate")
-            ax[i].plot(t[k], np.degrees(s["beta_dot_cmd"][k, i]), "--", label=f"{names[i]} rate command")
+            ax[i].plot(t[k], np.degrees(s["beta_dot"][k, i]), color=blue, label=f"{names[i]} rate")
+            ax[i].plot(t[k], np.degrees(s["beta_dot_cmd"][k, i]), "--", color=orange,
+                       label=f"{names[i]} rate command")
             ax[i].set_ylabel(f"{names[i]} (deg/s)")
-            ax[i].legend(loc="upper right")
             b = s["beta"][k, i]
-            ax[3].plot(t[k], np.degrees(b - b[0]), label=names[i])
+            ax[3].plot(t[k], np.degrees(b - b[0]), color=(blue, orange, COLORS["green"])[i],
+                       label=names[i])
         ax[3].set_ylabel("angle change (deg)")
-        ax[3].legend(loc="upper right")
-        figs["fig13_crane"] = fig
+        done("fig13_crane", fig, ax)
 
     if np.any(s["load_n"][k] != 0.0):
         fig = Figure(figsize=(11, 5.5), layout="constrained")
         above, side = fig.subplots(1, 2)
-        fig.suptitle(f"{tag}the load around where it should hang (below the target), and the TCP")
+        fig.suptitle(f"the load around where it should hang (below the target), and the TCP\n{run}")
         e = 1e3 * s["load_error_n"][k]
         tcp = 1e3 * (s["p_c_n"][k] - s["p_d_n"][k])
-        above.plot(e[:, 1], e[:, 0], label="load")
-        above.plot(tcp[:, 1], tcp[:, 0], "--", label="TCP")
+        above.plot(e[:, 1], e[:, 0], color=blue, label="load")
+        above.plot(tcp[:, 1], tcp[:, 0], "--", color=orange, label="TCP")
         above.set(xlabel="east (mm)", ylabel="north (mm)", title="from above", aspect="equal")
-        side.plot(e[:, 0], e[:, 2], label="load")
-        side.plot(tcp[:, 0], tcp[:, 2], "--", label="TCP")
+        side.plot(e[:, 0], e[:, 2], color=blue, label="load")
+        side.plot(tcp[:, 0], tcp[:, 2], "--", color=orange, label="TCP")
         side.set(xlabel="north (mm)", ylabel="down (mm)", title="from the side")
         side.invert_yaxis()
         above.legend(loc="upper right")
@@ -132,24 +201,92 @@ def run_figures(
 
 
 def sweep_figure(rows: Sequence[dict[str, Any]], title: str = "sweep over Hs") -> Figure:
-    """Errors (log scale), time saturated and the smallest workspace margin against Hs, from
-    the metrics dicts of ``tac.sweep`` or ``tac.saturation_onset(...)["runs"]``."""
+    """Errors (log scale) against H_s from the metrics dicts of ``tac.sweep`` or
+    ``tac.saturation_onset(...)["runs"]``: one panel (facet) per (T_p, heading), a line per
+    seed sorted by H_s, the H_s range where a run saturated shaded. With one facet, the time
+    saturated and the smallest workspace margin follow in two more panels."""
     if not rows:
         raise ValueError("rows: no runs to plot")
-    rows = sorted(rows, key=lambda m: float(m["hs"]))
-    hs = np.array([m["hs"] for m in rows], dtype=float)
-    fig, ax = _stack(3, title)
-    ax[0].semilogy(hs, [m["e_s"]["norm"]["rms"] for m in rows], "o-", label="e_s RMS")
-    ax[0].semilogy(hs, [m["e_c"]["norm"]["rms"] for m in rows], "o-", label="e_c RMS")
-    ax[0].semilogy(hs, [m["e_c"]["norm"]["max"] for m in rows], "o-", label="e_c max")
-    ax[0].set_ylabel("error (m)")
-    ax[0].legend(loc="upper left")
-    ax[1].plot(hs, [100.0 * m["saturated_fraction"] for m in rows], "o-")
-    ax[1].set_ylabel("saturated (% of time)")
-    ax[2].plot(hs, [m["min_margin"] for m in rows], "o-")
-    ax[2].axhline(0.0, color="grey", lw=0.8)
-    ax[2].set_ylabel("min margin (m)")
-    ax[2].set_xlabel("significant wave height Hs (m)")
+    facets: dict[tuple[float, float], list[dict[str, Any]]] = {}
+    for m in rows:
+        facets.setdefault((float(m["tp"]), float(m["relative_heading_deg"])), []).append(m)
+    single = len(facets) == 1
+    fig = Figure(figsize=(11, 2.6 * (3 if single else len(facets)) + 0.6), layout="constrained")
+    axes = fig.subplots(3 if single else len(facets), 1, sharex=True, squeeze=False)[:, 0]
+    fig.suptitle(title)
+    for ax, ((tp, heading), ms) in zip(axes, sorted(facets.items())):
+        seeds = sorted({int(m["seed"]) for m in ms})
+        for n, seed in enumerate(seeds):
+            run = sorted((m for m in ms if int(m["seed"]) == seed), key=lambda m: float(m["hs"]))
+            hs = [float(m["hs"]) for m in run]
+            tag = f" ({len(seeds)} seeds)" if len(seeds) > 1 else ""
+            for key, stat, color, label in (("e_s", "rms", COLORS["uncompensated"], "$e_s$ RMS"),
+                                            ("e_c", "rms", COLORS["compensated"], "$e_c$ RMS"),
+                                            ("e_c", "max", COLORS["target"], "$e_c$ max")):
+                ax.semilogy(hs, [m[key]["norm"][stat] for m in run], "o-", color=color,
+                            label=label + tag if n == 0 else None)
+        saturated = [float(m["hs"]) for m in ms if m["saturated_time"] > 0]
+        if saturated:
+            first = min(saturated)
+            below = [float(m["hs"]) for m in ms if float(m["hs"]) < first]
+            start = 0.5 * (max(below) + first) if below else first
+            ax.axvspan(start, max(float(m["hs"]) for m in ms),
+                       color=COLORS["saturated"], alpha=0.2, lw=0,
+                       label="a run saturated (from midway)")
+        ax.set_ylabel("error (m)" if single else f"$T_p$ {tp:g} s, {heading:.0f}°\nerror (m)")
+        ax.legend(loc="upper left", fontsize=8)
+    if single:
+        ms = sorted(rows, key=lambda m: (int(m["seed"]), float(m["hs"])))
+        for seed in sorted({int(m["seed"]) for m in ms}):
+            run = [m for m in ms if int(m["seed"]) == seed]
+            hs = [float(m["hs"]) for m in run]
+            axes[1].plot(hs, [100.0 * m["saturated_fraction"] for m in run], "o-", color=COLORS["green"])
+            axes[2].plot(hs, [m["min_margin"] for m in run], "o-", color=COLORS["green"])
+        axes[1].set_ylabel("saturated (% of time)")
+        axes[2].axhline(0.0, color="grey", lw=0.8)
+        axes[2].set_ylabel("min margin (m)")
+    axes[-1].set_xlabel("significant wave height $H_s$ (m)")
+    return fig
+
+
+def workspace_figure(workspace: Workspace, home: Optional[Sequence[float]] = None,
+                     points: Optional[np.ndarray] = None) -> Figure:
+    """The runtime workspace hull in {t} (m): its faces in 3D and its sections through
+    ``home`` (default the home point x_d on the x_t axis) in the x-y and x-z planes; ``points`` (N, 3), e.g. a run's ``p_ref_t``, are
+    drawn over it (outside the hull in red)."""
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # type: ignore[import-untyped]
+
+    v = np.asarray(workspace.vertices, dtype=float)
+    polygons = [v[np.asarray(f, dtype=int)] for f in workspace.faces]
+    fig = Figure(figsize=(12, 4.6), layout="constrained")
+    ax3 = fig.add_subplot(1, 3, 1, projection="3d")
+    ax3.add_collection3d(Poly3DCollection(polygons, alpha=0.25, facecolor=COLORS["compensated"],
+                                          edgecolor="k", lw=0.3))
+    lo, hi = v.min(axis=0), v.max(axis=0)
+    ax3.set(xlim=(lo[0], hi[0]), ylim=(lo[1], hi[1]), zlim=(lo[2], hi[2]),
+            xlabel="$x_t$ (m)", ylabel="$y_t$ (m)", zlabel="$z_t$ (m)",
+            title=f"hull: {len(v)} vertices, {workspace.volume:.2f} m³")
+    centre = np.asarray(home if home is not None else (workspace.x_d, 0.0, 0.0), dtype=float)
+    for n, (a, b, name) in enumerate(((0, 1, "x-y"), (0, 2, "x-z")), start=2):
+        ax = fig.add_subplot(1, 3, n)
+        u = np.linspace(lo[a] - 0.1, hi[a] + 0.1, 241)
+        w = np.linspace(lo[b] - 0.1, hi[b] + 0.1, 241)
+        grid = np.zeros((w.size * u.size, 3)) + centre
+        gu, gw = np.meshgrid(u, w)
+        grid[:, a], grid[:, b] = gu.ravel(), gw.ravel()
+        inside = np.asarray(workspace.contains(grid)).reshape(gw.shape)
+        ax.contourf(gu, gw, inside.astype(float), levels=[0.5, 1.5], colors=[COLORS["compensated"]],
+                    alpha=0.3)
+        ax.contour(gu, gw, inside.astype(float), levels=[0.5], colors="k", linewidths=0.8)
+        ax.plot(centre[a], centre[b], "k+", ms=10)
+        if points is not None:
+            p = np.asarray(points, dtype=float)
+            out = ~np.asarray(workspace.contains(p), dtype=bool)
+            ax.plot(p[~out, a], p[~out, b], ".", ms=1, color=COLORS["uncompensated"])
+            ax.plot(p[out, a], p[out, b], ".", ms=2, color=COLORS["saturated"])
+        ax.set(xlabel=f"${'xyz'[a]}_t$ (m)", ylabel=f"${'xyz'[b]}_t$ (m)",
+               title=f"{name} section", aspect="equal")
+    fig.suptitle("The runtime workspace (convex hull of Table 4's reachable set) in {t}")
     return fig
 
 
@@ -170,7 +307,8 @@ def save_run_figures(
     return paths
 
 
-__all__ = ["run_figures", "save_run_figures", "sweep_figure"]
+__all__ = ["COLORS", "run_figures", "run_title", "save_run_figures", "sweep_figure",
+           "workspace_figure"]
 
 
 def operability_figure(result: Any, headings_deg: Optional[Sequence[float]] = None) -> Figure:

@@ -4,10 +4,12 @@
 
 mod operability;
 mod series;
+mod stacked;
+mod text;
 mod workspace;
 
 pub use operability::{operability_figure, polar_figure};
-pub use series::{series_figures, sweep_figure};
+pub use series::{run_title, series_figures, sweep_figure};
 pub use workspace::workspace_figure;
 
 use core::fmt;

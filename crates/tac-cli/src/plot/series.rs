@@ -1,161 +1,98 @@
-//! Time-series figures of a simulation, as in the paper's Figs. 8-12, and the sweep figure.
+//! Time-series figures of a simulation, as in the paper's Figs. 8-12 (and 13-14 for the crane
+//! and the load), and the sweep figure. Titles name the run (sea state, heading, seed,
+//! duration); saturation and time outside compensation are shaded in every time panel.
 
-use super::{PlotError, draw_err, ensure_font};
+use super::PlotError;
+use super::stacked::{BLUE, GREEN, GREY, Line, ORANGE, PURPLE, Panel, RED, Shade, line, stacked};
+use plotters::prelude::RGBColor;
+use std::path::Path;
+use tac_control::Mode;
 use tac_sim::{Metrics, Series, quantity};
 
-/// The paper's symbol of a series quantity (from the one series description, `tac_sim::SERIES`).
-fn sym(name: &'static str) -> &'static str {
-    quantity(name).map_or(name, |q| q.symbol)
+/// The paper's symbol of a series quantity as `$symbol$` (from the one series description,
+/// `tac_sim::SERIES`).
+fn sym(name: &'static str) -> String {
+    format!("${}$", quantity(name).map_or(name, |q| q.symbol))
 }
 
-/// `symbol: description` of a series quantity.
+/// `$symbol$: description` of a series quantity, the symbols in the description (words with
+/// `_` or `^`, as `|p_d^n - p_c^n|`) marked too.
 fn legend(name: &'static str) -> String {
+    let mark = |d: &str| {
+        d.split(' ')
+            .map(|w| {
+                let core = w.trim_matches(|c: char| !c.is_alphanumeric() && c != '_' && c != '^');
+                if core.contains(['_', '^']) {
+                    w.replacen(core, &format!("${core}$"), 1)
+                } else {
+                    w.to_string()
+                }
+            })
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
     quantity(name).map_or_else(
         || name.to_string(),
-        |q| format!("{}: {}", q.symbol, q.description),
+        |q| format!("${}$: {}", q.symbol, mark(q.description)),
     )
 }
-use plotters::prelude::*;
-use std::path::Path;
 
-/// One curve: label, colour, dashed, points.
-struct Line {
-    label: String,
+/// The title line naming a run: its sea, heading, seed and length.
+pub fn run_title(m: &Metrics, duration: f64) -> String {
+    format!(
+        "{}: $H_s$ {} m, $T_p$ {} s, waves at {:.0} deg to the vessel, seed {}, {:.0} s",
+        m.name, m.hs, m.tp, m.relative_heading_deg, m.seed, duration
+    )
+}
+
+/// The window's intervals where `on(i)` holds, as shades.
+fn spans(
+    s: &Series,
+    idx: &[usize],
+    on: impl Fn(usize) -> bool,
     color: RGBColor,
-    dashed: bool,
-    points: Vec<(f64, f64)>,
-}
-
-/// One panel of a stacked figure.
-struct Panel {
-    y_label: String,
-    log_y: bool,
-    lines: Vec<Line>,
-}
-
-const BLUE: RGBColor = RGBColor(31, 119, 180);
-const ORANGE: RGBColor = RGBColor(230, 120, 20);
-const GREEN: RGBColor = RGBColor(44, 160, 44);
-const GREY: RGBColor = RGBColor(110, 110, 110);
-
-fn line(label: &str, color: RGBColor, dashed: bool, points: Vec<(f64, f64)>) -> Line {
-    Line {
-        label: label.into(),
-        color,
-        dashed,
-        points,
-    }
-}
-
-/// Panels stacked vertically over a shared x axis.
-fn stacked(path: &Path, title: &str, x_label: &str, panels: &[Panel]) -> Result<(), PlotError> {
-    ensure_font()?;
-    let height = 60 + 260 * panels.len() as u32;
-    let root = BitMapBackend::new(path, (1200, height)).into_drawing_area();
-    root.fill(&WHITE).map_err(draw_err)?;
-    let root = root.titled(title, ("sans-serif", 26)).map_err(draw_err)?;
-    let areas = root.split_evenly((panels.len(), 1));
-    for (area, panel) in areas.iter().zip(panels) {
-        let pts = panel.lines.iter().flat_map(|l| l.points.iter());
-        let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
-        for &(x, y) in pts {
-            if x.is_finite() && y.is_finite() && (!panel.log_y || y > 0.0) {
-                x0 = x0.min(x);
-                x1 = x1.max(x);
-                y0 = y0.min(y);
-                y1 = y1.max(y);
+    label: &'static str,
+) -> Vec<Shade> {
+    let mut out = Vec::new();
+    let mut start: Option<f64> = None;
+    for (n, &i) in idx.iter().enumerate() {
+        match (on(i), start) {
+            (true, None) => start = Some(s.t[i]),
+            (false, Some(a)) => {
+                out.push(Shade {
+                    from: a,
+                    to: s.t[idx[n - 1]],
+                    color,
+                    label,
+                });
+                start = None;
             }
-        }
-        if x0 > x1 {
-            continue;
-        }
-        if x1 <= x0 {
-            x1 = x0 + 1.0;
-        }
-        let mut builder = ChartBuilder::on(area);
-        builder
-            .margin(12)
-            .x_label_area_size(36)
-            .y_label_area_size(90);
-        if panel.log_y {
-            let (lo, hi) = (y0.max(1e-9) / 2.0, y1.max(y0.max(1e-9) * 10.0) * 2.0);
-            let mut chart = builder
-                .build_cartesian_2d(x0..x1, (lo..hi).log_scale())
-                .map_err(draw_err)?;
-            chart
-                .configure_mesh()
-                .x_desc(x_label)
-                .y_desc(panel.y_label.as_str())
-                .label_style(("sans-serif", 15))
-                .draw()
-                .map_err(draw_err)?;
-            for l in &panel.lines {
-                let style = ShapeStyle::from(&l.color).stroke_width(2);
-                let pts: Vec<_> = l.points.iter().copied().filter(|p| p.1 > 0.0).collect();
-                let color = l.color;
-                chart
-                    .draw_series(LineSeries::new(pts.clone(), style))
-                    .map_err(draw_err)?
-                    .label(l.label.as_str())
-                    .legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(3))
-                    });
-                chart
-                    .draw_series(pts.iter().map(|&p| Circle::new(p, 3, color.filled())))
-                    .map_err(draw_err)?;
-            }
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .label_font(("sans-serif", 15))
-                .position(SeriesLabelPosition::UpperLeft)
-                .draw()
-                .map_err(draw_err)?;
-        } else {
-            let pad = ((y1 - y0) * 0.08).max(1e-9);
-            let mut chart = builder
-                .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))
-                .map_err(draw_err)?;
-            chart
-                .configure_mesh()
-                .x_desc(x_label)
-                .y_desc(panel.y_label.as_str())
-                .label_style(("sans-serif", 15))
-                .draw()
-                .map_err(draw_err)?;
-            for l in &panel.lines {
-                let color = l.color;
-                let style = ShapeStyle::from(&color).stroke_width(if l.dashed { 1 } else { 2 });
-                if l.dashed {
-                    chart
-                        .draw_series(DashedLineSeries::new(l.points.iter().copied(), 8, 5, style))
-                        .map_err(draw_err)?
-                        .label(l.label.as_str())
-                        .legend(move |(x, y)| {
-                            PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(1))
-                        });
-                } else {
-                    chart
-                        .draw_series(LineSeries::new(l.points.iter().copied(), style))
-                        .map_err(draw_err)?
-                        .label(l.label.as_str())
-                        .legend(move |(x, y)| {
-                            PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(3))
-                        });
-                }
-            }
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .label_font(("sans-serif", 15))
-                .position(SeriesLabelPosition::UpperRight)
-                .draw()
-                .map_err(draw_err)?;
+            _ => {}
         }
     }
-    root.present().map_err(draw_err)
+    if let (Some(a), Some(&last)) = (start, idx.last()) {
+        out.push(Shade {
+            from: a,
+            to: s.t[last],
+            color,
+            label,
+        });
+    }
+    out
+}
+
+/// Saturation, faults and time outside compensation in the window, shaded.
+fn run_shades(s: &Series, idx: &[usize]) -> Vec<Shade> {
+    let mut v = spans(s, idx, |i| s.saturated[i], RED, "reference saturated");
+    v.extend(spans(s, idx, |i| s.faults[i] != 0, PURPLE, "sensor fault"));
+    v.extend(spans(
+        s,
+        idx,
+        |i| !matches!(s.mode[i], Mode::Compensating),
+        GREY,
+        "not compensating",
+    ));
+    v
 }
 
 /// Sample indices inside the window [t0, t1].
@@ -186,74 +123,74 @@ fn per_component(
     y_label: impl Fn(usize) -> String,
     curves: &[Curve<'_>],
 ) -> Vec<Panel> {
+    let shades = run_shades(s, idx);
     (0..n)
         .map(|k| Panel {
-            y_label: y_label(k),
-            log_y: false,
-            lines: curves
-                .iter()
-                .map(|c| {
-                    line(
-                        &(c.label)(k),
-                        c.color,
-                        c.dashed,
-                        pick(s, idx, |i| (c.value)(i, k)),
-                    )
-                })
-                .collect(),
+            shades: shades.clone(),
+            ..Panel::new(
+                y_label(k),
+                curves
+                    .iter()
+                    .map(|c| {
+                        line(
+                            &(c.label)(k),
+                            c.color,
+                            c.dashed,
+                            pick(s, idx, |i| (c.value)(i, k)),
+                        )
+                    })
+                    .collect(),
+            )
         })
         .collect()
 }
 
 /// Writes the five figures of a run into `dir` (fig08_vessel.png .. fig12_joints.png) for the
-/// time window [t0, t1] s; returns the paths.
+/// time window [t0, t1] s, each titled with `run` (`run_title`); returns the paths.
 pub fn series_figures(
     dir: &Path,
     s: &Series,
     t0: f64,
     t1: f64,
-    name: &str,
+    run: &str,
 ) -> Result<Vec<std::path::PathBuf>, PlotError> {
     let idx = window(s, t0, t1);
+    let shades = run_shades(s, &idx);
     let mut written = Vec::new();
     let axes = ["x", "y", "z"];
-    let mut out = |file: &str, title: String, panels: Vec<Panel>| -> Result<(), PlotError> {
+    let mut out = |file: &str, what: String, panels: Vec<Panel>| -> Result<(), PlotError> {
         let path = dir.join(file);
-        stacked(&path, &title, "t (s)", &panels)?;
+        stacked(&path, &format!("{what}\n{run}"), "t (s)", &panels)?;
         written.push(path);
         Ok(())
     };
 
     // Fig. 8: eta.
-    let names = [
-        "x (m)",
-        "y (m)",
-        "z (m)",
-        "phi (deg)",
-        "theta (deg)",
-        "psi (deg)",
-    ];
+    let names = ["x (m)", "y (m)", "z (m)", "φ (deg)", "θ (deg)", "ψ (deg)"];
+    let comps = ["x", "y", "z", "phi", "theta", "psi"];
     let panels = (0..6)
         .map(|k| Panel {
-            y_label: names[k].into(),
-            log_y: false,
-            lines: vec![line(
-                &format!("eta {}", names[k]),
-                BLUE,
-                false,
-                pick(s, &idx, |i| {
-                    if k >= 3 {
-                        s.eta[i][k].to_degrees()
-                    } else {
-                        s.eta[i][k]
-                    }
-                }),
-            )],
+            shades: shades.clone(),
+            ..Panel::new(
+                names[k],
+                vec![line(
+                    &format!("$eta_{}$", comps[k]),
+                    BLUE,
+                    false,
+                    pick(s, &idx, |i| {
+                        if k >= 3 {
+                            s.eta[i][k].to_degrees()
+                        } else {
+                            s.eta[i][k]
+                        }
+                    }),
+                )],
+            )
         })
         .collect();
     out(
         "fig08_vessel.png",
-        format!("{name}: vessel position and orientation eta in {{n}} (Fig. 8)"),
+        "Fig. 8: vessel position and orientation $eta$ in {n}".into(),
         panels,
     )?;
 
@@ -281,7 +218,7 @@ pub fn series_figures(
     );
     out(
         "fig09_tcp_t.png",
-        format!("{name}: TCP p_c^t and its reference p_ref^t in {{t}} (Fig. 9)"),
+        "Fig. 9: TCP $p_c^t$ and its reference $p_ref^t$ in {t}".into(),
         panels,
     )?;
 
@@ -314,36 +251,49 @@ pub fn series_figures(
     );
     out(
         "fig10_tcp_n.png",
-        format!("{name}: TCP in {{n}}, compensated p_c^n against uncompensated p_s^n (Fig. 10)"),
+        "Fig. 10: TCP in {n}, compensated $p_c^n$ against uncompensated $p_s^n$".into(),
         panels,
     )?;
 
-    // Fig. 11: e_c and e_s.
+    // Fig. 11: e_c and e_s, on a log scale (they differ a hundredfold), then e_c alone.
     let panels = vec![
         Panel {
-            y_label: "error (m)".into(),
-            log_y: false,
-            lines: vec![
-                line(&legend("e_s"), ORANGE, false, pick(s, &idx, |i| s.e_s[i])),
-                line(&legend("e_c"), BLUE, false, pick(s, &idx, |i| s.e_c[i])),
-            ],
+            log_y: true,
+            shades: shades.clone(),
+            ..Panel::new(
+                "error (mm, log scale)",
+                vec![
+                    line(
+                        &legend("e_s"),
+                        ORANGE,
+                        false,
+                        pick(s, &idx, |i| s.e_s[i] * 1e3),
+                    ),
+                    line(
+                        &legend("e_c"),
+                        BLUE,
+                        false,
+                        pick(s, &idx, |i| s.e_c[i] * 1e3),
+                    ),
+                ],
+            )
         },
         Panel {
-            y_label: "e_c (mm)".into(),
-            log_y: false,
-            lines: vec![line(
-                "e_c (compensated), mm",
-                BLUE,
-                false,
-                pick(s, &idx, |i| s.e_c[i] * 1e3),
-            )],
+            shades: shades.clone(),
+            ..Panel::new(
+                "compensated error (mm)",
+                vec![line(
+                    "$e_c$ (compensated)",
+                    BLUE,
+                    false,
+                    pick(s, &idx, |i| s.e_c[i] * 1e3),
+                )],
+            )
         },
     ];
     out(
         "fig11_error.png",
-        format!(
-            "{name}: position error, compensated e_c against uncompensated e_s (Fig. 11, eq. 61)"
-        ),
+        "Fig. 11: compensated $e_c$ against uncompensated $e_s$ (eq. 61)".into(),
         panels,
     )?;
 
@@ -355,13 +305,13 @@ pub fn series_figures(
         |k| format!("joint {} (deg)", k + 1),
         &[
             Curve {
-                label: &|k| format!("alpha_{}", k + 1),
+                label: &|k| format!("$alpha_{}$", k + 1),
                 color: BLUE,
                 dashed: false,
                 value: &|i, k| s.alpha[i][k].to_degrees(),
             },
             Curve {
-                label: &|k| format!("u_alpha{}", k + 1),
+                label: &|k| format!("$u_alpha{}$", k + 1),
                 color: ORANGE,
                 dashed: true,
                 value: &|i, k| s.u[i][k].to_degrees(),
@@ -370,14 +320,14 @@ pub fn series_figures(
     );
     out(
         "fig12_joints.png",
-        format!("{name}: joint angles alpha and motor commands u_alpha (Fig. 12)"),
+        "Fig. 12: joint angles $alpha$ and motor commands $u_alpha$".into(),
         panels,
     )?;
 
     // The crane's joints, when they moved (in the loop, or on a path).
     let moved = s.beta_dot.iter().any(|b| b.iter().any(|v| *v != 0.0));
     if moved {
-        let names = ["slew beta_0", "luff beta_1", "jib beta_2"];
+        let names = ["slew $beta_0$", "luff $beta_1$", "jib $beta_2$"];
         let mut panels = per_component(
             s,
             &idx,
@@ -398,10 +348,9 @@ pub fn series_figures(
                 },
             ],
         );
-        panels.push(Panel {
-            y_label: "angle change (deg)".into(),
-            log_y: false,
-            lines: (0..3)
+        panels.push(Panel::new(
+            "angle change (deg)",
+            (0..3)
                 .map(|k| {
                     let b0 = idx.first().map_or(0.0, |&i| s.beta[i][k]);
                     line(
@@ -412,10 +361,10 @@ pub fn series_figures(
                     )
                 })
                 .collect(),
-        });
+        ));
         out(
             "fig13_crane.png",
-            format!("{name}: crane joint rates, their commands, and the joint angles"),
+            "crane joint rates, their commands, and the joint angles".into(),
             panels,
         )?;
     }
@@ -425,23 +374,24 @@ pub fn series_figures(
         let mm = |i: usize, k: usize| s.load_error_n[i][k] * 1e3;
         let tcp = |i: usize, k: usize| (s.p_c_n[i][k] - s.p_d_n[i][k]) * 1e3;
         // A view: the load's and the TCP's (horizontal axis, vertical axis) components.
-        let view = |y_label: &str, label: &str, (h, v): (usize, usize)| Panel {
-            y_label: y_label.into(),
-            log_y: false,
-            lines: vec![
-                Line {
-                    label: label.into(),
-                    color: BLUE,
-                    dashed: false,
-                    points: idx.iter().map(|&i| (mm(i, h), mm(i, v))).collect(),
-                },
-                Line {
-                    label: "TCP".into(),
-                    color: ORANGE,
-                    dashed: true,
-                    points: idx.iter().map(|&i| (tcp(i, h), tcp(i, v))).collect(),
-                },
-            ],
+        let view = |y_label: &str, label: &str, (h, v): (usize, usize)| {
+            Panel::new(
+                y_label,
+                vec![
+                    Line {
+                        label: label.into(),
+                        color: BLUE,
+                        dashed: false,
+                        points: idx.iter().map(|&i| (mm(i, h), mm(i, v))).collect(),
+                    },
+                    Line {
+                        label: "TCP".into(),
+                        color: ORANGE,
+                        dashed: true,
+                        points: idx.iter().map(|&i| (tcp(i, h), tcp(i, v))).collect(),
+                    },
+                ],
+            )
         };
         let panels = vec![
             view("north (mm)", "load, from above (x: east, mm)", (1, 0)),
@@ -451,7 +401,7 @@ pub fn series_figures(
         stacked(
             &path,
             &format!(
-                "{name}: the load around where it should hang (below the target), and the TCP"
+                "the load around where it should hang (below the target), and the TCP   |   {run}"
             ),
             "east (top) / north (bottom), mm",
             &panels,
@@ -461,95 +411,111 @@ pub fn series_figures(
     Ok(written)
 }
 
-/// The sweep figure: errors (log scale) and saturation against H_s, one curve set per
-/// (T_p, heading, seed) group in `rows` (sorted by H_s within each group).
+/// The sweep figure against H_s. One (T_p, heading) group: errors (log scale), time saturated
+/// and the workspace margin, a curve per seed. Several: a panel of errors per group (a facet:
+/// its T_p and heading in the axis label), seeds as curves of the same colours, the H_s range
+/// where a run saturated shaded; no legend grows with the number of runs.
 pub fn sweep_figure(path: &Path, rows: &[Metrics], title: &str) -> Result<(), PlotError> {
-    let mut groups: Vec<(String, Vec<&Metrics>)> = Vec::new();
+    let mut groups: Vec<((f64, f64), Vec<&Metrics>)> = Vec::new();
     for m in rows {
-        let key = format!(
-            "Tp {} s, beta {:.0} deg, seed {}",
-            m.tp, m.relative_heading_deg, m.seed
-        );
+        let key = (m.tp, m.relative_heading_deg);
         match groups.iter_mut().find(|g| g.0 == key) {
             Some(g) => g.1.push(m),
             None => groups.push((key, vec![m])),
         }
     }
-    let palette = [
-        BLUE,
-        ORANGE,
-        GREEN,
-        RGBColor(214, 39, 40),
-        RGBColor(148, 103, 189),
-    ];
-    let mut errors = Vec::new();
-    let mut saturation = Vec::new();
-    let mut margin = Vec::new();
-    for (j, (key, ms)) in groups.iter_mut().enumerate() {
-        ms.sort_by(|a, b| a.hs.total_cmp(&b.hs));
-        let c = palette[j % palette.len()];
-        let tag = if groups_len_is_one(rows) {
-            String::new()
+    let curves = |ms: &[&Metrics], f: &dyn Fn(&Metrics) -> f64, label: &str, color| {
+        let mut seeds: Vec<u64> = ms.iter().map(|m| m.seed).collect();
+        seeds.sort_unstable();
+        seeds.dedup();
+        seeds
+            .iter()
+            .enumerate()
+            .map(|(n, &seed)| {
+                let mut pts: Vec<(f64, f64)> = ms
+                    .iter()
+                    .filter(|m| m.seed == seed)
+                    .map(|m| (m.hs, f(m)))
+                    .collect();
+                pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+                let label = if n == 0 && seeds.len() > 1 {
+                    format!("{label} ({} seeds)", seeds.len())
+                } else if n == 0 {
+                    label.to_string()
+                } else {
+                    String::new()
+                };
+                line(&label, color, false, pts)
+            })
+            .collect::<Vec<_>>()
+    };
+    let errors = |ms: &[&Metrics]| {
+        let mut v = curves(ms, &|m| m.e_s.norm.rms, "$e_s$ RMS", ORANGE);
+        v.extend(curves(ms, &|m| m.e_c.norm.rms, "$e_c$ RMS", BLUE));
+        v.extend(curves(ms, &|m| m.e_c.norm.max, "$e_c$ max", GREY));
+        v
+    };
+    let saturated = |ms: &[&Metrics]| {
+        let hs: Vec<f64> = ms
+            .iter()
+            .filter(|m| m.saturated_time > 0.0)
+            .map(|m| m.hs)
+            .collect();
+        let lo = hs.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = ms.iter().map(|m| m.hs).fold(f64::NEG_INFINITY, f64::max);
+        if hs.is_empty() {
+            Vec::new()
         } else {
-            format!(" ({key})")
-        };
-        errors.push(line(
-            &format!("e_s RMS{tag}"),
-            ORANGE,
-            false,
-            ms.iter().map(|m| (m.hs, m.e_s.norm.rms)).collect(),
-        ));
-        errors.push(line(
-            &format!("e_c RMS{tag}"),
-            c,
-            false,
-            ms.iter().map(|m| (m.hs, m.e_c.norm.rms)).collect(),
-        ));
-        errors.push(line(
-            &format!("e_c max{tag}"),
-            GREY,
-            false,
-            ms.iter().map(|m| (m.hs, m.e_c.norm.max)).collect(),
-        ));
-        saturation.push(line(
-            &format!("time saturated (%){tag}"),
-            c,
-            false,
-            ms.iter()
-                .map(|m| (m.hs, 100.0 * m.saturated_fraction))
-                .collect(),
-        ));
-        margin.push(line(
-            &format!("min workspace margin (m){tag}"),
-            c,
-            false,
-            ms.iter().map(|m| (m.hs, m.min_margin)).collect(),
-        ));
-    }
-    let panels = vec![
-        Panel {
-            y_label: "error (m)".into(),
-            log_y: true,
-            lines: errors,
-        },
-        Panel {
-            y_label: "saturated (% of time)".into(),
-            log_y: false,
-            lines: saturation,
-        },
-        Panel {
-            y_label: "min margin (m)".into(),
-            log_y: false,
-            lines: margin,
-        },
-    ];
+            vec![Shade {
+                from: lo,
+                to: hi,
+                color: RED,
+                label: "a run saturated",
+            }]
+        }
+    };
+    let panels = if groups.len() == 1 {
+        let ms = &groups[0].1;
+        vec![
+            Panel {
+                log_y: true,
+                markers: true,
+                shades: saturated(ms),
+                ..Panel::new("error (m)", errors(ms))
+            },
+            Panel {
+                markers: true,
+                ..Panel::new(
+                    "saturated (% of time)",
+                    curves(
+                        ms,
+                        &|m| 100.0 * m.saturated_fraction,
+                        "time saturated",
+                        GREEN,
+                    ),
+                )
+            },
+            Panel {
+                markers: true,
+                ..Panel::new(
+                    "min margin (m)",
+                    curves(ms, &|m| m.min_margin, "min workspace margin", GREEN),
+                )
+            },
+        ]
+    } else {
+        groups
+            .iter()
+            .map(|((tp, heading), ms)| Panel {
+                log_y: true,
+                markers: true,
+                shades: saturated(ms),
+                ..Panel::new(
+                    format!("Tp {tp} s, {heading:.0} deg: error (m)"),
+                    errors(ms),
+                )
+            })
+            .collect()
+    };
     stacked(path, title, "significant wave height Hs (m)", &panels)
-}
-
-fn groups_len_is_one(rows: &[Metrics]) -> bool {
-    rows.windows(2).all(|w| {
-        w[0].tp == w[1].tp
-            && w[0].relative_heading_deg == w[1].relative_heading_deg
-            && w[0].seed == w[1].seed
-    })
 }
