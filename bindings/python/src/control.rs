@@ -6,8 +6,8 @@ use numpy::ndarray::Array1;
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
-use tac_control::{Command, Controller as Core, ControllerConfig, Inputs};
+use pyo3::types::{PyBytes, PyDict};
+use tac_control::{Command, Controller as Core, ControllerConfig, Inputs, State};
 use tac_kinematics::crane::ElbowCrane;
 use tac_kinematics::workspace::table4;
 
@@ -55,6 +55,71 @@ impl Controller {
             core: Core::new(cfg, alpha).map_err(err)?,
             mru_sequence: 0,
             encoder_sequence: 0,
+        })
+    }
+
+    /// Rebuilds a controller from its pickled state: the constructor's parameters, the
+    /// controller's `State` (postcard bytes) and the sample counters.
+    #[staticmethod]
+    #[allow(clippy::too_many_arguments)]
+    fn _from_state(
+        dt: f64,
+        kp: f64,
+        ki: f64,
+        kd: f64,
+        feedforward: bool,
+        ramp_time: f64,
+        state: &[u8],
+        mru_sequence: u32,
+        encoder_sequence: u32,
+    ) -> PyResult<Self> {
+        let fresh = Self::new(dt, kp, ki, kd, feedforward, ramp_time, None)?;
+        let (prepared, _) = fresh.core.into_parts();
+        let state: State<f64> = postcard::from_bytes(state).map_err(err)?;
+        Ok(Self {
+            core: Core::from_parts(prepared, state),
+            mru_sequence,
+            encoder_sequence,
+        })
+    }
+
+    /// Pickles exactly: the parameters, every integrator, filter, blend and supervision state
+    /// of the tick it stands at, and the sample counters; the unpickled controller's next
+    /// step gives the same outputs as this one's.
+    #[allow(clippy::type_complexity)]
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(
+        Bound<'py, PyAny>,
+        (f64, f64, f64, f64, bool, f64, Bound<'py, PyBytes>, u32, u32),
+    )> {
+        let me = slf.borrow();
+        let c = me.core.config();
+        let state = postcard::to_stdvec(me.core.state()).map_err(err)?;
+        Ok((
+            slf.get_type().getattr("_from_state")?,
+            (
+                c.dt,
+                c.gains.kp,
+                c.gains.ki,
+                c.gains.kd,
+                c.feedforward,
+                c.ramp_time,
+                PyBytes::new(slf.py(), &state),
+                me.mru_sequence,
+                me.encoder_sequence,
+            ),
+        ))
+    }
+
+    /// Equal when the configuration, the state and the sample counters are.
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other.cast::<Self>().is_ok_and(|o| {
+            let o = o.borrow();
+            o.core.prepared() == self.core.prepared()
+                && o.core.state() == self.core.state()
+                && (o.mru_sequence, o.encoder_sequence)
+                    == (self.mru_sequence, self.encoder_sequence)
         })
     }
 

@@ -74,6 +74,20 @@ impl Crane {
             .map_err(err)
     }
 
+    /// Pickles as its DH table (exact: `from_dh` of it is this crane).
+    #[allow(clippy::type_complexity)]
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyArray2<f64>>,))> {
+        let dh = slf.get().dh(slf.py());
+        Ok((slf.get_type().getattr("from_dh")?, (dh,)))
+    }
+
+    /// Equal when the chains (and so every derived length) are.
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other.cast::<Self>().is_ok_and(|o| o.get().c == self.c)
+    }
+
     /// The DH table, shape (4, 4), rows [a, alpha, d, theta].
     #[getter]
     fn dh<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {

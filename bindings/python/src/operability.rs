@@ -172,6 +172,24 @@ impl ScatterDiagram {
 pub struct OperabilityStudy {
     study: Study,
     state: Option<(Screen, Search)>,
+    /// What the study was made from and what was recorded, for pickling by replay.
+    args: StudyArgs,
+}
+
+/// One `record` call: the probes (cell, seed) and their metrics as JSON.
+type Record = (Vec<(usize, u64)>, Vec<String>);
+
+/// A study's constructor arguments and its recorded results (probes and metrics JSON).
+#[derive(Clone, PartialEq)]
+struct StudyArgs {
+    scenario: tac_sim::Scenario,
+    scatter: tac_sea::ScatterDiagram,
+    headings_deg: Vec<f64>,
+    criteria: Vec<String>,
+    seeds: Vec<u64>,
+    band: f64,
+    screened: bool,
+    records: Vec<Record>,
 }
 
 fn criteria_of(texts: &[String]) -> PyResult<Vec<Criterion>> {
@@ -193,6 +211,16 @@ impl OperabilityStudy {
         seeds: Vec<u64>,
         band: f64,
     ) -> PyResult<Self> {
+        let args = StudyArgs {
+            scenario: scenario.s.clone(),
+            scatter: scatter.d.clone(),
+            headings_deg: headings_deg.clone(),
+            criteria: criteria.clone(),
+            seeds: seeds.clone(),
+            band,
+            screened: false,
+            records: Vec::new(),
+        };
         let study = Study::new(
             scenario.s.clone(),
             scatter.d.clone(),
@@ -202,7 +230,77 @@ impl OperabilityStudy {
             band,
         )
         .map_err(err)?;
-        Ok(Self { study, state: None })
+        Ok(Self {
+            study,
+            state: None,
+            args,
+        })
+    }
+
+    /// Rebuilds a study from its arguments and replays its screen and records (the screen is
+    /// deterministic): the pickle's state.
+    #[staticmethod]
+    #[allow(clippy::too_many_arguments)]
+    fn _from_state(
+        py: Python<'_>,
+        scenario: &Scenario,
+        scatter: &ScatterDiagram,
+        headings_deg: Vec<f64>,
+        criteria: Vec<String>,
+        seeds: Vec<u64>,
+        band: f64,
+        screened: bool,
+        records: Vec<Record>,
+    ) -> PyResult<Self> {
+        let mut me = Self::new(scenario, scatter, headings_deg, criteria, seeds, band)?;
+        if screened {
+            me.screen(py)?;
+        }
+        for (probes, metrics) in records {
+            me.record(probes, metrics)?;
+        }
+        Ok(me)
+    }
+
+    /// Pickles as its arguments and what it recorded (a client can hand a study half done to
+    /// another process).
+    #[allow(clippy::type_complexity)]
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(
+        Bound<'py, PyAny>,
+        (
+            Scenario,
+            ScatterDiagram,
+            Vec<f64>,
+            Vec<String>,
+            Vec<u64>,
+            f64,
+            bool,
+            Vec<Record>,
+        ),
+    )> {
+        let a = slf.borrow().args.clone();
+        Ok((
+            slf.get_type().getattr("_from_state")?,
+            (
+                Scenario { s: a.scenario },
+                ScatterDiagram { d: a.scatter },
+                a.headings_deg,
+                a.criteria,
+                a.seeds,
+                a.band,
+                a.screened,
+                a.records,
+            ),
+        ))
+    }
+
+    /// Equal when made from the same arguments and fed the same records.
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<Self>()
+            .is_ok_and(|o| o.borrow().args == self.args)
     }
 
     /// Number of cells (headings x H_s bins x periods).
@@ -217,6 +315,8 @@ impl OperabilityStudy {
         let screen = py.detach(|| study.screen()).map_err(err)?;
         let search = study.search(&screen);
         self.state = Some((screen, search));
+        self.args.screened = true;
+        self.args.records.clear();
         Ok(())
     }
 
@@ -257,6 +357,7 @@ impl OperabilityStudy {
             .iter()
             .map(|t| serde_json::from_str::<Metrics>(t).map_err(err))
             .collect::<PyResult<Vec<_>>>()?;
+        let kept = (probes.clone(), metrics_json.clone());
         let probes: Vec<Probe> = probes
             .into_iter()
             .map(|(cell, seed)| Probe { cell, seed })
@@ -267,6 +368,7 @@ impl OperabilityStudy {
             .as_mut()
             .ok_or_else(|| err("call screen() first"))?;
         search.record(study, &probes, metrics);
+        self.args.records.push(kept);
         Ok(())
     }
 

@@ -468,6 +468,60 @@ impl Simulation {
         self.sim.progress()
     }
 
+    /// Rebuilds a simulation `ticks` ticks into `scenario`: resolved afresh and stepped there
+    /// (runs are deterministic, so the state is the pickled one's exactly).
+    #[staticmethod]
+    fn _from_state(py: Python<'_>, scenario: &Scenario, ticks: u64) -> PyResult<Self> {
+        let mut me = Self::new(py, Some(scenario), None)?;
+        let stop = AtomicBool::new(false);
+        let Self {
+            sim,
+            metrics,
+            series,
+            ..
+        } = &mut me;
+        interruptible(py, &stop, || -> Result<(), tac_sim::SimError> {
+            while sim.progress().0 < ticks {
+                match sim.step()? {
+                    Some(tick) => {
+                        metrics.record(&tick);
+                        series.record(&tick);
+                    }
+                    None => break,
+                }
+            }
+            Ok(())
+        })?
+        .map_err(err)?;
+        Ok(me)
+    }
+
+    /// Pickles as its scenario and the ticks done; unpickling replays them (deterministic),
+    /// so a worker can carry on from the same state.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (Scenario, u64))> {
+        let me = slf.borrow();
+        Ok((
+            slf.get_type().getattr("_from_state")?,
+            (
+                Scenario {
+                    s: me.scenario.clone(),
+                },
+                me.sim.progress().0,
+            ),
+        ))
+    }
+
+    /// Equal when the scenarios and the ticks done are (the state follows from them) and the
+    /// recorded series agree.
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other.cast::<Self>().is_ok_and(|o| {
+            let o = o.borrow();
+            o.scenario == self.scenario
+                && o.sim.progress() == self.sim.progress()
+                && o.series.clone().finish() == self.series.clone().finish()
+        })
+    }
+
     /// The metrics and series of the ticks stepped so far.
     fn finish(&self) -> SimResult {
         SimResult::new(

@@ -87,6 +87,38 @@ impl Workspace {
         })
     }
 
+    /// Rebuilds a workspace from its planes ([n_x, n_y, n_z, d] rows: n . p <= d) and home
+    /// point: the pickle's state.
+    #[staticmethod]
+    fn _from_state(planes: Vec<[f64; 4]>, x_d: f64) -> PyResult<Self> {
+        let planes: Vec<(Vector3<f64>, f64)> = planes
+            .iter()
+            .map(|p| (Vector3::new(p[0], p[1], p[2]), p[3]))
+            .collect();
+        Ok(Self {
+            polytope: Polytope::from_planes(&planes).map_err(err)?,
+            x_d,
+        })
+    }
+
+    /// Pickles as its planes and home point (the vertices and faces follow from the planes).
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyAny>, (Vec<[f64; 4]>, f64))> {
+        let me = slf.get();
+        Ok((
+            slf.get_type().getattr("_from_state")?,
+            (me.polytope.planes().to_vec(), me.x_d),
+        ))
+    }
+
+    /// Equal when the polytopes and home points are.
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<Self>()
+            .is_ok_and(|o| o.get().polytope == self.polytope && o.get().x_d == self.x_d)
+    }
+
     /// Volume, m^3.
     #[getter]
     fn volume(&self) -> f64 {

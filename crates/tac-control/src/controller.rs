@@ -28,6 +28,7 @@ pub struct Prepared<'a, T: Real = f64> {
 
 /// Which command was active last tick (to detect changes).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub(crate) enum Active<T> {
     Off,
     HoldHere,
@@ -48,6 +49,7 @@ impl<T: Copy> Active<T> {
 
 /// A sensor's sample counter and how many ticks it has not changed.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub(crate) struct Staleness {
     sequence: u32,
     unchanged: u32,
@@ -69,6 +71,7 @@ impl Staleness {
 /// What the controller carries from one tick to the next. Built by [`Prepared::state_at`];
 /// advanced only by [`Prepared::process`].
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct State<T: Real = f64> {
     pub(crate) pid: [JointPid<T>; 3],
     pub(crate) mode: Mode,

@@ -24,6 +24,7 @@ use tac_kinematics::Real;
 
 /// One joint's supervision state.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub(crate) struct JointWatch<T> {
     /// Last accepted reading, rad.
     pub(crate) accepted: T,

@@ -11,6 +11,7 @@ use tac_kinematics::Real;
 
 /// The per-joint state.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub(crate) struct JointPid<T: Real> {
     /// K_i times the integral of the error, rad.
     pub integral: T,

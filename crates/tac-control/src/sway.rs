@@ -67,7 +67,8 @@ pub struct LoadInput<T> {
 
 /// The anti-sway part of the state.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct SwayState<T> {
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub(crate) struct SwayState<T: Real> {
     /// TCP offset in {n}, m.
     pub(crate) offset: Vector3<T>,
     /// Its rate, m/s.

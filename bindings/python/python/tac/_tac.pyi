@@ -88,6 +88,10 @@ class Geometry:
 @final
 class Workspace:
     @staticmethod
+    def _from_state(planes: Sequence[Sequence[float]], x_d: float) -> Workspace: ...
+    def __reduce__(self) -> tuple[Any, tuple[Any, float]]: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    @staticmethod
     def table4() -> Workspace: ...
     @staticmethod
     def build(geometry: Geometry) -> Workspace: ...
@@ -109,6 +113,8 @@ def paper_grid_hull(geometry: Geometry, h: float = 0.2) -> dict[str, Any]: ...
 
 @final
 class Crane:
+    def __reduce__(self) -> tuple[Any, tuple[_Array]]: ...
+    def __eq__(self, value: object, /) -> bool: ...
     @staticmethod
     def table4() -> Crane: ...
     @staticmethod
@@ -257,6 +263,20 @@ def vessel_motion(
 
 @final
 class Controller:
+    @staticmethod
+    def _from_state(
+        dt: float,
+        kp: float,
+        ki: float,
+        kd: float,
+        feedforward: bool,
+        ramp_time: float,
+        state: bytes,
+        mru_sequence: int,
+        encoder_sequence: int,
+    ) -> Controller: ...
+    def __reduce__(self) -> tuple[Any, tuple[Any, ...]]: ...
+    def __eq__(self, value: object, /) -> bool: ...
     def __new__(
         cls,
         dt: float = 0.001,
@@ -330,6 +350,10 @@ def fault_bits() -> list[tuple[str, int]]: ...
 
 @final
 class Simulation:
+    @staticmethod
+    def _from_state(scenario: Scenario, ticks: int) -> Simulation: ...
+    def __reduce__(self) -> tuple[Any, tuple[Scenario, int]]: ...
+    def __eq__(self, value: object, /) -> bool: ...
     def __new__(
         cls,
         scenario: Optional[Scenario] = None,
@@ -394,6 +418,19 @@ class ScatterDiagram:
 
 @final
 class OperabilityStudy:
+    @staticmethod
+    def _from_state(
+        scenario: Scenario,
+        scatter: ScatterDiagram,
+        headings_deg: Sequence[float],
+        criteria: Sequence[str],
+        seeds: Sequence[int],
+        band: float,
+        screened: bool,
+        records: Sequence[tuple[Sequence[tuple[int, int]], Sequence[str]]],
+    ) -> OperabilityStudy: ...
+    def __reduce__(self) -> tuple[Any, tuple[Any, ...]]: ...
+    def __eq__(self, value: object, /) -> bool: ...
     def __new__(
         cls,
         scenario: Scenario,
