@@ -102,6 +102,7 @@ impl Workspace {
     }
 
     /// Pickles as its planes and home point (the vertices and faces follow from the planes).
+    #[allow(clippy::type_complexity)]
     fn __reduce__<'py>(
         slf: &Bound<'py, Self>,
     ) -> PyResult<(Bound<'py, PyAny>, (Vec<[f64; 4]>, f64))> {
