@@ -17,6 +17,7 @@ mod plant;
 mod record;
 mod run;
 mod scenario;
+mod sea_state;
 mod sensors;
 mod series;
 mod setup;

@@ -43,7 +43,7 @@ fn crane_path_is_followed() {
 }
 
 /// The crane in the loop on the paper's scenario at Hs 4.5 m (the TAC alone saturates from
-/// 2.88 m): no saturation, e_c RMS within 25 mm with the paper's PID and 10 mm with
+/// 2.84 m): no saturation, e_c RMS within 25 mm with the paper's PID and 10 mm with
 /// feed-forward, no crane joint over its rate or acceleration limit, and the TAC alone worse.
 #[test]
 fn crane_in_the_loop_compensates_hs_4_5() {
