@@ -75,8 +75,19 @@ pub fn series_rows(s: &Series) -> String {
 }
 
 /// The metrics as pretty JSON.
+/// The metrics as pretty JSON, with a `units` object beside them: each key (dotted for nested
+/// fields, a prefix for a statistic's keys) and its UDUNITS unit, from `tac_sim::METRIC_UNITS`.
+/// A reader of the metrics alone ignores it (unknown fields are skipped).
 pub fn metrics_json(m: &Metrics) -> String {
-    serde_json::to_string_pretty(m).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
+    let mut v = serde_json::to_value(m).unwrap_or_default();
+    let units: serde_json::Map<String, serde_json::Value> = tac_sim::METRIC_UNITS
+        .iter()
+        .map(|u| (u.key.to_string(), u.unit.into()))
+        .collect();
+    if let Some(o) = v.as_object_mut() {
+        o.insert("units".into(), units.into());
+    }
+    serde_json::to_string_pretty(&v).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
 }
 
 /// A few lines for the terminal.

@@ -131,3 +131,15 @@ fn csv_numbers_are_short_and_exact_to_their_resolution() {
     }
     assert_eq!(rows[1][t], "0.02");
 }
+
+/// metrics.json carries the units of its keys and still reads back as the metrics.
+#[test]
+fn metrics_json_has_units_and_reads_as_metrics() {
+    let dir = run("csv", "metrics");
+    let text = std::fs::read_to_string(dir.join("metrics.json")).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(v["units"]["e_c"], "m");
+    assert_eq!(v["units"]["roll_rms_deg"], "degree");
+    let m: tac_sim::Metrics = serde_json::from_str(&text).unwrap();
+    assert_eq!(m.e_c.norm.rms, v["e_c"]["norm"]["rms"].as_f64().unwrap());
+}

@@ -9,7 +9,9 @@ name says ``_deg``; frames are part of the names (``p_c_t`` is the TCP in the TA
 - ``Workspace``: the convex runtime workspace (contains, project, vertices, faces, volume) and
   ``paper_grid_hull`` (the paper's method).
 - ``Crane``: the elbow crane (Table 4, dimensions or a DH table).
-- ``SeaState``, ``RaoTable``, ``vessel_motion``, ``supply_vessel_periods``: waves and vessels.
+- ``SeaState`` (JONSWAP, Pierson-Moskowitz, Torsethaugen, Ochi-Hubble, tables, directional
+  spectra, wavespectra), ``RaoTable`` (files, arrays in any convention, Capytaine),
+  ``vessel_motion``, ``supply_vessel_periods``: waves and vessels.
 - ``Controller``: the fixed-rate controller, one ``step`` per tick.
 - ``Scenario``, ``simulate``, ``sweep``, ``saturation_onset``: the closed-loop simulator.
 - ``SimResult.to_xarray``/``to_pandas``, ``sweep_to_xarray``: labelled results (units on
