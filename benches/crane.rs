@@ -33,6 +33,18 @@ fn crane(c: &mut Criterion) {
     group.bench_function("jacobian", |b| {
         b.iter(|| crane.jacobian(black_box(&betas[next()])))
     });
+    // The pose and Jacobian the control step takes, closed form, against the generic DH
+    // chain's products it replaced (same crane, same poses).
+    group.bench_function("forward_and_jacobian", |b| {
+        b.iter(|| crane.forward_and_jacobian(black_box(&betas[next()])))
+    });
+    group.bench_function("forward_and_jacobian_dh_chain", |b| {
+        b.iter(|| {
+            crane
+                .chain()
+                .forward_and_jacobian(black_box(&betas[next()]))
+        })
+    });
     group.bench_function("baseline_load", |b| b.iter(|| black_box(betas[next()])));
     // The floor: the three sin_cos any closed-form FK of three revolute joints needs.
     group.bench_function("baseline_3_sin_cos", |b| {

@@ -372,3 +372,45 @@ fn tac_base_velocity_is_the_time_derivative() {
         assert!((skew(&m.w_t_n) + skew(&m.w_t_n).transpose()).amax() == 0.0);
     }
 }
+
+proptest! {
+    /// The closed-form pose and Jacobian against the generic DH chain's products (the path
+    /// they replace): within 1e-12 m, rad (and m/rad for J) for any joint angles and any
+    /// elbow crane of this structure, twists included.
+    #[test]
+    fn closed_form_matches_the_dh_chain(
+        beta in prop::array::uniform3(-7.0..7.0f64),
+        dims in prop::array::uniform5(0.5..30.0f64),
+        offsets in prop::array::uniform3(-3.2..3.2f64),
+        twist_4 in -3.2..3.2f64,
+        sign in any::<bool>(),
+    ) {
+        let half_pi = if sign { std::f64::consts::FRAC_PI_2 } else { -std::f64::consts::FRAC_PI_2 };
+        let chain = DhChain::new([
+            DhLink::fixed(-dims[0], 3.0, -dims[1], 0.4),
+            DhLink::revolute(0.0, half_pi, dims[2], offsets[0]),
+            DhLink::revolute(dims[3], 0.0, 0.0, offsets[1]),
+            DhLink::revolute(dims[4], twist_4, 0.0, offsets[2]),
+        ])
+        .unwrap();
+        let crane = ElbowCrane::with_chain(chain).unwrap();
+        let beta = Vector3::from(beta);
+        let (t, j) = crane.forward_and_jacobian(&beta).unwrap();
+        let (t0, j0) = chain.forward_and_jacobian(&beta).unwrap();
+        prop_assert!((t.r - t0.r).abs().max() < 1e-12);
+        prop_assert!((t.o - t0.o).abs().max() < 1e-12 * (1.0 + t0.o.norm()));
+        prop_assert!((j - j0).abs().max() < 1e-12 * (1.0 + j0.abs().max()));
+        prop_assert_eq!(crane.forward(&beta).unwrap(), t);
+    }
+}
+
+#[test]
+fn closed_form_refuses_non_finite_angles_like_the_chain() {
+    let crane = ElbowCrane::<f64>::table4();
+    let bad = Vector3::new(0.0, f64::NAN, 0.0);
+    assert_eq!(
+        crane.forward(&bad).unwrap_err(),
+        crane.chain().forward(&bad).unwrap_err()
+    );
+    assert!(crane.forward_and_jacobian(&bad).is_err());
+}
