@@ -2,9 +2,50 @@
 //! Run: `cargo bench -p tac-benches --bench kinematics`; results and machine in RESULTS.md.
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use nalgebra::Vector3;
 use std::hint::black_box;
 use tac_benches::{POSES, poses};
-use tac_kinematics::{Real, TacGeometry};
+use tac_kinematics::{Arm, Real, TacGeometry};
+
+/// The leanest IPK a user would write from eqs. (12)-(15): per arm, the point in the arm's
+/// plane, the quadratic's coefficients, one square root and one arctangent of the knee-out
+/// half-angle tangent; no reachability, limit or assembly-mode checks. Same math library as
+/// the crate (nalgebra's, `libm`), so the ratio is the checks' and the robust forms' cost.
+struct LeanIpk<T: Real> {
+    /// (cos, sin) of each arm frame's angle, from R_{t_i}^t.
+    arms: [(T, T); 3],
+    a: T,
+    l_a: T,
+    l_r: T,
+}
+
+impl<T: Real> LeanIpk<T> {
+    fn new(g: &TacGeometry<T>) -> Self {
+        let cs = |arm| {
+            let r = g.r_ti_t(arm);
+            (r[(1, 1)], r[(2, 1)])
+        };
+        Self {
+            arms: [cs(Arm::One), cs(Arm::Two), cs(Arm::Three)],
+            a: g.a(),
+            l_a: g.l_a(),
+            l_r: g.l_r(),
+        }
+    }
+
+    #[inline(always)]
+    fn ipk(&self, p: &Vector3<T>) -> Vector3<T> {
+        let two: T = nalgebra::convert(2.0);
+        let arm = |(co, si): (T, T)| {
+            let dy = co * p.y + si * p.z - self.a;
+            let z = -si * p.y + co * p.z;
+            let (e, f) = (two * self.l_a * dy, -two * self.l_a * p.x);
+            let g = p.x * p.x + dy * dy + z * z + self.l_a * self.l_a - self.l_r * self.l_r;
+            two * ((-f - (e * e + f * f - g * g).sqrt()) / (g - e)).atan()
+        };
+        Vector3::new(arm(self.arms[0]), arm(self.arms[1]), arm(self.arms[2]))
+    }
+}
 
 fn bench_float<T: Real>(c: &mut Criterion, name: &str) {
     let g = TacGeometry::<T>::table4();
@@ -16,6 +57,15 @@ fn bench_float<T: Real>(c: &mut Criterion, name: &str) {
         i
     };
     group.bench_function("ipk", |b| b.iter(|| g.ipk(black_box(&points[next()]))));
+    let lean = LeanIpk::new(&g);
+    let tol = T::default_epsilon().sqrt();
+    for p in &points {
+        let (want, got) = (g.ipk(p).expect("poses are reachable"), lean.ipk(p));
+        assert!((want - got).amax() < tol, "the baseline computes IPK");
+    }
+    group.bench_function("baseline_lean_ipk", |b| {
+        b.iter(|| lean.ipk(black_box(&points[next()])))
+    });
     group.bench_function("fpk", |b| b.iter(|| g.fpk(black_box(&alphas[next()]))));
     group.bench_function("jacobian", |b| {
         b.iter(|| {
