@@ -113,24 +113,38 @@ pub(crate) fn array<'py>(
                 .map_or_else(|_| "?".to_string(), |n| n.to_string())
         ))
     })?;
-    let got = a.shape();
+    shape_mismatch(name, a.shape(), shape).map_or(Ok(a), |m| Err(PyValueError::new_err(m)))
+}
+
+/// The message when an array's shape `got` is not `shape` (None: any length), or None.
+pub(crate) fn shape_mismatch(name: &str, got: &[usize], shape: &[Option<usize>]) -> Option<String> {
     let fits = got.len() == shape.len()
         && got
             .iter()
             .zip(shape)
             .all(|(g, w)| w.is_none_or(|w| *g == w));
-    if !fits {
-        let want: Vec<String> = shape
-            .iter()
-            .map(|w| w.map_or_else(|| "N".to_string(), |w| w.to_string()))
-            .collect();
-        return Err(PyValueError::new_err(format!(
-            "{name}: expected shape ({}), got {:?}",
-            want.join(", "),
-            got
-        )));
+    if fits {
+        return None;
     }
-    Ok(a)
+    let want: Vec<String> = shape
+        .iter()
+        .map(|w| w.map_or_else(|| "N".to_string(), |w| w.to_string()))
+        .collect();
+    Some(format!(
+        "{name}: expected shape ({}), got {got:?}",
+        want.join(", ")
+    ))
+}
+
+/// Calls `module.function(*args)` of the package's Python part (labelling with xarray,
+/// Capytaine and wavespectra readers live there, beside the libraries they use).
+pub(crate) fn python<'py>(
+    py: Python<'py>,
+    module: &str,
+    function: &str,
+    args: impl pyo3::call::PyCallArgs<'py>,
+) -> PyResult<Bound<'py, PyAny>> {
+    py.import(module)?.call_method1(function, args)
 }
 
 /// Three floats from an array-like of shape (3,).

@@ -172,25 +172,12 @@ impl ScatterDiagram {
 pub struct OperabilityStudy {
     study: Study,
     state: Option<(Screen, Search)>,
-    /// What the study was made from and what was recorded, for pickling by replay.
-    args: StudyArgs,
+    /// What was recorded since the screen, for pickling by replay.
+    records: Vec<Record>,
 }
 
 /// One `record` call: the probes (cell, seed) and their metrics as JSON.
 type Record = (Vec<(usize, u64)>, Vec<String>);
-
-/// A study's constructor arguments and its recorded results (probes and metrics JSON).
-#[derive(Clone, PartialEq)]
-struct StudyArgs {
-    scenario: tac_sim::Scenario,
-    scatter: tac_sea::ScatterDiagram,
-    headings_deg: Vec<f64>,
-    criteria: Vec<String>,
-    seeds: Vec<u64>,
-    band: f64,
-    screened: bool,
-    records: Vec<Record>,
-}
 
 fn criteria_of(texts: &[String]) -> PyResult<Vec<Criterion>> {
     texts
@@ -211,16 +198,6 @@ impl OperabilityStudy {
         seeds: Vec<u64>,
         band: f64,
     ) -> PyResult<Self> {
-        let args = StudyArgs {
-            scenario: scenario.s.clone(),
-            scatter: scatter.d.clone(),
-            headings_deg: headings_deg.clone(),
-            criteria: criteria.clone(),
-            seeds: seeds.clone(),
-            band,
-            screened: false,
-            records: Vec::new(),
-        };
         let study = Study::new(
             scenario.s.clone(),
             scatter.d.clone(),
@@ -233,7 +210,7 @@ impl OperabilityStudy {
         Ok(Self {
             study,
             state: None,
-            args,
+            records: Vec::new(),
         })
     }
 
@@ -280,27 +257,33 @@ impl OperabilityStudy {
             Vec<Record>,
         ),
     )> {
-        let a = slf.borrow().args.clone();
+        let me = slf.borrow();
+        let st = &me.study;
         Ok((
             slf.get_type().getattr("_from_state")?,
             (
-                Scenario { s: a.scenario },
-                ScatterDiagram { d: a.scatter },
-                a.headings_deg,
-                a.criteria,
-                a.seeds,
-                a.band,
-                a.screened,
-                a.records,
+                Scenario { s: st.base.clone() },
+                ScatterDiagram {
+                    d: st.scatter.clone(),
+                },
+                st.headings_deg.clone(),
+                st.criteria.iter().map(ToString::to_string).collect(),
+                st.seeds.clone(),
+                st.band,
+                me.state.is_some(),
+                me.records.clone(),
             ),
         ))
     }
 
     /// Equal when made from the same arguments and fed the same records.
     fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
-        other
-            .cast::<Self>()
-            .is_ok_and(|o| o.borrow().args == self.args)
+        other.cast::<Self>().is_ok_and(|o| {
+            let o = o.borrow();
+            o.study == self.study
+                && o.state.is_some() == self.state.is_some()
+                && o.records == self.records
+        })
     }
 
     /// Number of cells (headings x H_s bins x periods).
@@ -315,8 +298,7 @@ impl OperabilityStudy {
         let screen = py.detach(|| study.screen()).map_err(err)?;
         let search = study.search(&screen);
         self.state = Some((screen, search));
-        self.args.screened = true;
-        self.args.records.clear();
+        self.records.clear();
         Ok(())
     }
 
@@ -368,7 +350,7 @@ impl OperabilityStudy {
             .as_mut()
             .ok_or_else(|| err("call screen() first"))?;
         search.record(study, &probes, metrics);
-        self.args.records.push(kept);
+        self.records.push(kept);
         Ok(())
     }
 

@@ -83,20 +83,10 @@ fn complex_array<'py>(
     let a: PyReadonlyArrayDyn<'py, Complex64> = a
         .extract()
         .map_err(|e: PyErr| err(format!("{name}: {e}")))?;
-    let got = a.shape().to_vec();
-    let fits = got.len() == shape.len()
-        && got
-            .iter()
-            .zip(shape)
-            .all(|(g, w)| w.is_none_or(|w| *g == w));
-    if !fits {
-        return Err(err(format!(
-            "{name}: expected shape (headings {}, frequencies {}, 6), got {got:?}",
-            shape[0].map_or("N".into(), |n| n.to_string()),
-            shape[1].map_or("N".into(), |n| n.to_string()),
-        )));
+    match crate::shape_mismatch(name, a.shape(), shape) {
+        Some(m) => Err(err(m)),
+        None => Ok(a),
     }
-    Ok(a)
 }
 
 /// Motion RAOs H_k(omega, beta) of a vessel in the project's convention: Fossen body axes
@@ -188,8 +178,7 @@ impl RaoTable {
         mirror: bool,
         speed: Option<f64>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        py.import("tac.bem")?
-            .call_method1("from_capytaine", (dataset, mirror, speed))
+        crate::python(py, "tac.bem", "from_capytaine", (dataset, mirror, speed))
     }
 
     /// The built-in supply vessel (Lpp 82.8 m, B 19.2 m, T 6.0 m, 6362 t, GM_T 2.144 m) from

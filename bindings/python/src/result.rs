@@ -54,11 +54,6 @@ fn rows<'py, const N: usize>(py: Python<'py>, v: &[[f64; N]]) -> Bound<'py, PyAr
     Array2::from_shape_fn((v.len(), N), |(i, k)| v[i][k]).into_pyarray(py)
 }
 
-/// Calls `tac.labels.<name>(result)`: the labelling lives in Python, beside xarray and pandas.
-fn labels<'py>(slf: &Bound<'py, SimResult>, name: &str) -> PyResult<Bound<'py, PyAny>> {
-    slf.py().import("tac.labels")?.call_method1(name, (slf,))
-}
-
 #[pymethods]
 impl SimResult {
     /// The metrics (eq. 61 and the workspace, saturation and fault figures) as a dict; units
@@ -115,14 +110,14 @@ impl SimResult {
     /// CF `units` and `long_name` on every variable, `in_metrics` marking t >= settle, and the
     /// scenario (TOML), version and metrics (JSON) in the attributes. Needs xarray.
     fn to_xarray<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
-        labels(slf, "sim_to_xarray")
+        crate::python(slf.py(), "tac.labels", "sim_to_xarray", (slf,))
     }
 
     /// The series as a flat `pandas.DataFrame` indexed by time, one column per component
     /// (named as in `series.csv`: `p_c_n_x_m`), `mode` categorical; `attrs` hold the units,
     /// settle time, scenario and version. Needs pandas.
     fn to_pandas<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
-        labels(slf, "sim_to_pandas")
+        crate::python(slf.py(), "tac.labels", "sim_to_pandas", (slf,))
     }
 
     /// Rebuilds a result from its pickled state.
@@ -227,6 +222,20 @@ fn metric_units<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
     Ok(d)
 }
 
+/// (unit, description) of a dotted metric key (`e_c.norm.rms`), from the longest entry of
+/// `metric_units()` that is the key or its prefix (`tac_sim::metric_unit`); KeyError for a
+/// key the metrics do not have.
+#[pyfunction]
+fn metric_unit(key: &str) -> PyResult<(&'static str, &'static str)> {
+    tac_sim::metric_unit(key)
+        .map(|u| (u.unit, u.description))
+        .ok_or_else(|| {
+            pyo3::exceptions::PyKeyError::new_err(format!(
+                "{key}: not a metric of tac (see tac.metric_units())"
+            ))
+        })
+}
+
 /// The controller's modes in code order (a mode's code in labelled outputs is its index).
 #[pyfunction]
 fn mode_names() -> Vec<&'static str> {
@@ -246,6 +255,7 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<SimResult>()?;
     m.add_function(wrap_pyfunction!(series_quantities, m)?)?;
     m.add_function(wrap_pyfunction!(metric_units, m)?)?;
+    m.add_function(wrap_pyfunction!(metric_unit, m)?)?;
     m.add_function(wrap_pyfunction!(mode_names, m)?)?;
     m.add_function(wrap_pyfunction!(fault_bits, m)?)
 }

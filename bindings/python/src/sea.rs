@@ -167,8 +167,12 @@ impl SeaState {
         heading_deg: f64,
         spreading_s: Option<f64>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        py.import("tac.spectra")?
-            .call_method1("from_wavespectra", (efth, heading_deg, spreading_s))
+        crate::python(
+            py,
+            "tac.spectra",
+            "from_wavespectra",
+            (efth, heading_deg, spreading_s),
+        )
     }
 
     /// Rebuilds a sea state from the pickle's state: the spectrum's kind and parameters (or

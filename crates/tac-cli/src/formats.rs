@@ -9,7 +9,6 @@ use crate::outdir::{RunDir, StagedFile};
 use crate::output::series_rows;
 use std::fs::File;
 use std::sync::Arc;
-use tac_control::{Faults, Mode};
 use tac_sim::{Quantity, SERIES, Scenario, Series, Values};
 
 type Res<T> = Result<T, Box<dyn std::error::Error>>;
@@ -221,14 +220,4 @@ impl ParquetSink {
         self.writer.close()?;
         Ok(())
     }
-}
-
-/// The modes' names in code order and the fault bits' names, for CF flag attributes.
-pub fn flag_meanings() -> (String, Vec<i32>, String) {
-    let modes: Vec<&str> = Mode::ALL.iter().map(|m| m.as_str()).collect();
-    let (masks, names): (Vec<i32>, Vec<String>) = Faults::all()
-        .iter_names()
-        .map(|(n, f)| (i32::from(f.bits()), n.to_ascii_lowercase()))
-        .unzip();
-    (modes.join(" "), masks, names.join(" "))
 }

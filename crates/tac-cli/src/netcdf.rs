@@ -10,6 +10,7 @@
 
 use netcdf3::{DataSet, FileWriter, Version};
 use std::path::Path;
+use tac_control::{Faults, Mode};
 use tac_sim::{SERIES, Scenario, Series, Values};
 
 type Res<T> = Result<T, Box<dyn std::error::Error>>;
@@ -62,12 +63,7 @@ fn variables(s: &Series, settle: f64) -> Vec<Var> {
             Values::Mode(x) => {
                 let codes = x
                     .iter()
-                    .map(|m| {
-                        tac_control::Mode::ALL
-                            .iter()
-                            .position(|a| a == m)
-                            .unwrap_or(0) as i32
-                    })
+                    .map(|m| Mode::ALL.iter().position(|a| a == m).unwrap_or(0) as i32)
                     .collect();
                 out.push(var(q.name, "", "1", Data::I32(codes)));
             }
@@ -96,10 +92,20 @@ fn variables(s: &Series, settle: f64) -> Vec<Var> {
     out
 }
 
+/// The modes' names in code order and the fault bits' names, for CF flag attributes.
+fn flag_meanings() -> (String, Vec<i32>, String) {
+    let modes: Vec<&str> = Mode::ALL.iter().map(|m| m.as_str()).collect();
+    let (masks, names): (Vec<i32>, Vec<String>) = Faults::all()
+        .iter_names()
+        .map(|(n, f)| (i32::from(f.bits()), n.to_ascii_lowercase()))
+        .unzip();
+    (modes.join(" "), masks, names.join(" "))
+}
+
 /// Writes `s` (of the run of `sc`) to `path`.
 pub fn write(path: &Path, s: &Series, sc: &Scenario) -> Res<()> {
     let vars = variables(s, sc.settle);
-    let (mode_meanings, fault_masks, fault_meanings) = crate::formats::flag_meanings();
+    let (mode_meanings, fault_masks, fault_meanings) = flag_meanings();
     let mut ds = DataSet::new();
     ds.add_fixed_dim("time", s.len())?;
     for d in ["axis_n", "axis_t", "euler_zyx", "joint", "crane_joint"] {
@@ -125,11 +131,7 @@ pub fn write(path: &Path, s: &Series, sc: &Scenario) -> Res<()> {
             ds.add_var_attr_string(&v.name, "components", &v.components)?;
         }
     }
-    ds.add_var_attr_i32(
-        "mode",
-        "flag_values",
-        (0..tac_control::Mode::ALL.len() as i32).collect(),
-    )?;
+    ds.add_var_attr_i32("mode", "flag_values", (0..Mode::ALL.len() as i32).collect())?;
     ds.add_var_attr_string("mode", "flag_meanings", mode_meanings)?;
     ds.add_var_attr_i32("faults", "flag_masks", fault_masks)?;
     ds.add_var_attr_string("faults", "flag_meanings", fault_meanings)?;

@@ -11,7 +11,7 @@
 //! - units: headings in degrees or radians; rotations per metre of wave amplitude in degrees
 //!   or radians.
 
-use super::rao::{C64, MIRROR, RaoError, RaoTable};
+use super::rao::{C64, RaoError, RaoTable, same_direction, wrap_2pi};
 use core::f64::consts::PI;
 
 /// Sign of each DOF under the rotation by pi about x (y and z flip).
@@ -110,10 +110,7 @@ impl Convention {
     /// A heading in this crate's convention, rad in [0, 2 pi).
     fn heading(&self, h: f64) -> f64 {
         let h = h * self.heading_unit.to_rad();
-        let h = if self.axes == Axes::ZUp { -h } else { h };
-        // + 0.0 turns -0.0 into 0.0; rem_euclid may round a tiny negative up to 2 pi itself.
-        let h = h.rem_euclid(2.0 * PI) + 0.0;
-        if h >= 2.0 * PI { 0.0 } else { h }
+        wrap_2pi(if self.axes == Axes::ZUp { -h } else { h })
     }
 }
 
@@ -154,38 +151,20 @@ pub fn from_convention(
             )
         })
         .collect();
-    let same = |a: f64, b: f64| {
-        let d = (a - b).rem_euclid(2.0 * PI);
-        d.min(2.0 * PI - d) < 1e-9
-    };
-    if mirror {
-        let images: Vec<(f64, Vec<[C64; 6]>)> = rows
-            .iter()
-            .filter_map(|(h, row)| {
-                let image = (2.0 * PI - h).rem_euclid(2.0 * PI);
-                let image = if image >= 2.0 * PI { 0.0 } else { image };
-                let mirrored = row
-                    .iter()
-                    .map(|v| core::array::from_fn(|k| v[k] * MIRROR[k]))
-                    .collect();
-                (!rows.iter().any(|(g, _)| same(*g, image))).then_some((image, mirrored))
-            })
-            .collect();
-        rows.extend(images);
-    }
     rows.sort_by(|a, b| a.0.total_cmp(&b.0));
-    if let Some(w) = rows.windows(2).find(|w| same(w[0].0, w[1].0)) {
+    if let Some(w) = rows.windows(2).find(|w| same_direction(w[0].0, w[1].0)) {
         return Err(RaoError::Axis(format!(
             "two headings give the same direction, {:.6} rad in this crate's convention",
             w[0].0
         )));
     }
-    if rows.len() > 1 && same(rows[0].0, rows[rows.len() - 1].0) {
+    if rows.len() > 1 && same_direction(rows[0].0, rows[rows.len() - 1].0) {
         return Err(RaoError::Axis(
             "two headings give the same direction, 0 and 2 pi".into(),
         ));
     }
     let heading = rows.iter().map(|r| r.0).collect();
     let values = rows.into_iter().flat_map(|r| r.1).collect();
-    RaoTable::new(omega, heading, values, speed, description)
+    let table = RaoTable::new(omega, heading, values, speed, description)?;
+    if mirror { table.mirrored() } else { Ok(table) }
 }

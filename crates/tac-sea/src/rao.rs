@@ -130,29 +130,35 @@ impl RaoTable {
         })
     }
 
-    /// Completes a table given for one side (headings within [0, pi]) by the port-starboard
-    /// mirror: H(2 pi - beta) = MIRROR . H(beta). The vessel must be symmetric about its
-    /// centre plane, as every importer here assumes.
+    /// Completes a table given for one side by the port-starboard mirror:
+    /// H(2 pi - beta) = MIRROR . H(beta), for every heading whose image the table lacks (0 and
+    /// pi are their own). The vessel must be symmetric about its centre plane, as every
+    /// importer here assumes.
     pub fn mirrored(self) -> Result<Self, RaoError> {
-        if self.heading.iter().any(|&h| h > PI + 1e-9) {
-            return Err(RaoError::Axis(
-                "mirroring needs headings within [0, pi]".into(),
-            ));
-        }
         let nw = self.omega.len();
-        let mut heading = self.heading.clone();
-        let mut values = self.values.clone();
-        for (h, &beta) in self.heading.iter().enumerate().rev() {
-            let image = 2.0 * PI - beta;
-            if beta < 1e-9 || (beta - PI).abs() < 1e-9 || image >= 2.0 * PI {
-                continue;
-            }
-            heading.push(image);
-            for w in 0..nw {
-                let v = self.values[h * nw + w];
-                values.push(core::array::from_fn(|k| v[k] * MIRROR[k]));
+        // (heading, source row, mirrored?), sorted by heading.
+        let mut rows: Vec<(f64, usize, bool)> = self
+            .heading
+            .iter()
+            .enumerate()
+            .map(|(h, &b)| (b, h, false))
+            .collect();
+        for (h, &beta) in self.heading.iter().enumerate() {
+            let image = wrap_2pi(2.0 * PI - beta);
+            if !self.heading.iter().any(|&g| same_direction(g, image)) {
+                rows.push((image, h, true));
             }
         }
+        rows.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let heading = rows.iter().map(|r| r.0).collect();
+        let values = rows
+            .iter()
+            .flat_map(|&(_, h, mirror)| {
+                self.values[h * nw..(h + 1) * nw].iter().map(move |v| {
+                    core::array::from_fn(|k| if mirror { v[k] * MIRROR[k] } else { v[k] })
+                })
+            })
+            .collect();
         Self::new(self.omega, heading, values, self.speed, self.description)
     }
 
@@ -193,6 +199,19 @@ impl RaoTable {
             lo * (1.0 - th) + hi * th
         })
     }
+}
+
+/// An angle wrapped into [0, 2 pi) (+ 0.0 turns -0.0 into 0.0; rem_euclid may round a tiny
+/// negative up to 2 pi itself).
+pub(crate) fn wrap_2pi(a: f64) -> f64 {
+    let a = a.rem_euclid(2.0 * PI) + 0.0;
+    if a >= 2.0 * PI { 0.0 } else { a }
+}
+
+/// Whether two headings are one direction (within 1e-9 rad, modulo 2 pi).
+pub(crate) fn same_direction(a: f64, b: f64) -> bool {
+    let d = (a - b).rem_euclid(2.0 * PI);
+    d.min(2.0 * PI - d) < 1e-9
 }
 
 /// Indices and weight of x among increasing xs, clamped to the ends.

@@ -18,9 +18,9 @@ import numpy as np
 from ._tac import (
     SimResult,
     __version__,
+    metric_unit,
     series_quantities,
     fault_bits,
-    metric_units,
     mode_names,
 )
 
@@ -179,19 +179,6 @@ def flat_metrics(metrics: Mapping[str, Any], prefix: str = "") -> dict[str, Any]
         else:
             out[key] = v
     return out
-
-
-def metric_unit(key: str) -> tuple[str, str]:
-    """(unit, description) of a dotted metric key (the longest entry of ``metric_units()``
-    that is the key or a prefix of it ending at a dot)."""
-    table = metric_units()
-    best: Optional[str] = None
-    for k in table:
-        if (key == k or key.startswith(k + ".")) and (best is None or len(k) > len(best)):
-            best = k
-    if best is None:
-        raise KeyError(f"{key}: not a metric of tac (see tac.metric_units())")
-    return table[best]
 
 
 _SWEEP_DIMS = (

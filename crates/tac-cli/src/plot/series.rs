@@ -123,11 +123,9 @@ fn per_component(
     y_label: impl Fn(usize) -> String,
     curves: &[Curve<'_>],
 ) -> Vec<Panel> {
-    let shades = run_shades(s, idx);
     (0..n)
-        .map(|k| Panel {
-            shades: shades.clone(),
-            ..Panel::new(
+        .map(|k| {
+            Panel::new(
                 y_label(k),
                 curves
                     .iter()
@@ -158,8 +156,16 @@ pub fn series_figures(
     let shades = run_shades(s, &idx);
     let mut written = Vec::new();
     let axes = ["x", "y", "z"];
+    // Every time panel gets the run's shaded intervals.
     let mut out = |file: &str, what: String, panels: Vec<Panel>| -> Result<(), PlotError> {
         let path = dir.join(file);
+        let panels: Vec<Panel> = panels
+            .into_iter()
+            .map(|p| Panel {
+                shades: shades.clone(),
+                ..p
+            })
+            .collect();
         stacked(&path, &format!("{what}\n{run}"), "t (s)", &panels)?;
         written.push(path);
         Ok(())
@@ -169,9 +175,8 @@ pub fn series_figures(
     let names = ["x (m)", "y (m)", "z (m)", "φ (deg)", "θ (deg)", "ψ (deg)"];
     let comps = ["x", "y", "z", "phi", "theta", "psi"];
     let panels = (0..6)
-        .map(|k| Panel {
-            shades: shades.clone(),
-            ..Panel::new(
+        .map(|k| {
+            Panel::new(
                 names[k],
                 vec![line(
                     &format!("$eta_{}$", comps[k]),
@@ -259,7 +264,6 @@ pub fn series_figures(
     let panels = vec![
         Panel {
             log_y: true,
-            shades: shades.clone(),
             ..Panel::new(
                 "error (mm, log scale)",
                 vec![
@@ -278,18 +282,15 @@ pub fn series_figures(
                 ],
             )
         },
-        Panel {
-            shades: shades.clone(),
-            ..Panel::new(
-                "compensated error (mm)",
-                vec![line(
-                    "$e_c$ (compensated)",
-                    BLUE,
-                    false,
-                    pick(s, &idx, |i| s.e_c[i] * 1e3),
-                )],
-            )
-        },
+        Panel::new(
+            "compensated error (mm)",
+            vec![line(
+                "$e_c$ (compensated)",
+                BLUE,
+                false,
+                pick(s, &idx, |i| s.e_c[i] * 1e3),
+            )],
+        ),
     ];
     out(
         "fig11_error.png",

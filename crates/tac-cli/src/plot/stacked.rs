@@ -6,6 +6,7 @@
 use super::text;
 use super::{PlotError, draw_err, ensure_font};
 use plotters::coord::Shift;
+use plotters::coord::ranged1d::ValueFormatter;
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -175,70 +176,53 @@ pub fn stacked(path: &Path, title: &str, x_label: &str, panels: &[Panel]) -> Res
             let mut chart = builder
                 .build_cartesian_2d(x0..x1, (lo..hi).log_scale())
                 .map_err(draw_err)?;
-            chart
-                .configure_mesh()
-                .x_desc(x_label)
-                .y_desc(panel.y_label.as_str())
-                .label_style(("sans-serif", 15))
-                .draw()
-                .map_err(draw_err)?;
-            for s in &panel.shades {
-                chart
-                    .draw_series([Rectangle::new(
-                        [(s.from, lo), (s.to, hi)],
-                        s.color.mix(0.25).filled(),
-                    )])
-                    .map_err(draw_err)?;
-            }
-            draw_lines(&mut chart, panel, |p| p.1 > 0.0)?;
-            legend(
-                &chart.plotting_area().strip_coord_spec(),
-                &panel.lines,
-                &panel.shades,
-            )?;
+            draw_panel(&mut chart, panel, x_label, (lo, hi))?;
         } else {
             let pad = ((y1 - y0) * 0.08).max(1e-9);
             let (lo, hi) = (y0 - pad, y1 + pad);
             let mut chart = builder
                 .build_cartesian_2d(x0..x1, lo..hi)
                 .map_err(draw_err)?;
-            chart
-                .configure_mesh()
-                .x_desc(x_label)
-                .y_desc(panel.y_label.as_str())
-                .label_style(("sans-serif", 15))
-                .draw()
-                .map_err(draw_err)?;
-            for s in &panel.shades {
-                chart
-                    .draw_series([Rectangle::new(
-                        [(s.from, lo), (s.to, hi)],
-                        s.color.mix(0.25).filled(),
-                    )])
-                    .map_err(draw_err)?;
-            }
-            draw_lines(&mut chart, panel, |_| true)?;
-            legend(
-                &chart.plotting_area().strip_coord_spec(),
-                &panel.lines,
-                &panel.shades,
-            )?;
+            draw_panel(&mut chart, panel, x_label, (lo, hi))?;
         }
     }
     root.present().map_err(draw_err)
 }
 
-fn draw_lines<'a, X, Y>(
+/// One panel on its chart (linear or log y over [lo, hi]): the grid and labels, the shaded
+/// intervals, the lines (a log axis drops points <= 0) and the legend.
+fn draw_panel<'a, X, Y>(
     chart: &mut ChartContext<'a, BitMapBackend<'a>, Cartesian2d<X, Y>>,
     panel: &Panel,
-    keep: impl Fn(&(f64, f64)) -> bool,
+    x_label: &str,
+    (lo, hi): (f64, f64),
 ) -> Result<(), PlotError>
 where
-    X: Ranged<ValueType = f64>,
-    Y: Ranged<ValueType = f64>,
+    X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
 {
+    chart
+        .configure_mesh()
+        .x_desc(x_label)
+        .y_desc(panel.y_label.as_str())
+        .label_style(("sans-serif", 15))
+        .draw()
+        .map_err(draw_err)?;
+    for s in &panel.shades {
+        chart
+            .draw_series([Rectangle::new(
+                [(s.from, lo), (s.to, hi)],
+                s.color.mix(0.25).filled(),
+            )])
+            .map_err(draw_err)?;
+    }
     for l in &panel.lines {
-        let pts: Vec<_> = l.points.iter().copied().filter(|p| keep(p)).collect();
+        let pts: Vec<_> = l
+            .points
+            .iter()
+            .copied()
+            .filter(|p| !panel.log_y || p.1 > 0.0)
+            .collect();
         let style = ShapeStyle::from(&l.color).stroke_width(if l.dashed { 1 } else { 2 });
         if l.dashed {
             chart
@@ -255,5 +239,9 @@ where
                 .map_err(draw_err)?;
         }
     }
-    Ok(())
+    legend(
+        &chart.plotting_area().strip_coord_spec(),
+        &panel.lines,
+        &panel.shades,
+    )
 }

@@ -182,6 +182,18 @@ impl<T: Real, const N: usize, const M: usize> DhChain<T, N, M> {
         &self.links
     }
 
+    /// (sin, cos) of link `j`'s twist (0-based), computed once.
+    pub(crate) fn twist(&self, j: usize) -> (T, T) {
+        self.cache
+            .get(j)
+            .map_or((T::zero(), T::one()), |c| (c.0, c.1))
+    }
+
+    /// A_j of link `j` (0-based) if it is fixed, computed once.
+    pub(crate) fn fixed(&self, j: usize) -> Option<Transform<T>> {
+        self.cache.get(j).and_then(|c| c.2)
+    }
+
     /// A_1 .. A_N (eq. 38) at joint values `q`: all trigonometry first, so that the
     /// independent sin_cos calls can overlap.
     #[inline(always)]
@@ -279,7 +291,7 @@ impl<T: Real, const N: usize, const M: usize> DhChain<T, N, M> {
     }
 }
 
-fn check_finite<T: Real, const M: usize>(q: &SVector<T, M>) -> Result<(), CraneError> {
+pub(crate) fn check_finite<T: Real, const M: usize>(q: &SVector<T, M>) -> Result<(), CraneError> {
     if q.iter().all(|v| v.is_finite()) {
         Ok(())
     } else {

@@ -1,6 +1,6 @@
 //! The paper's crane: a fixed base link and an elbow manipulator (Table 3, eqs. 42-44).
 
-use super::dh::{DhChain, DhLink, JointKind};
+use super::dh::{DhChain, DhLink, JointKind, check_finite};
 use super::error::CraneError;
 use crate::scalar::{Real, c, to_f64};
 use crate::transform::Transform;
@@ -55,11 +55,6 @@ pub struct ElbowCrane<T: Real = f64> {
     l_2: T,
     /// sign(z_1 . y_2): +1 if y_2 points up the slewing axis, -1 if down.
     up_sign: T,
-    /// A_1 (the fixed link): R_1^b and o_1^b.
-    base: (Matrix3<T>, Vector3<T>),
-    /// (sin, cos) of the slew and jib links' twists alpha_2, alpha_4.
-    twist_2: (T, T),
-    twist_4: (T, T),
 }
 
 impl<T: Real> ElbowCrane<T> {
@@ -106,21 +101,11 @@ impl<T: Real> ElbowCrane<T> {
             DhLink::revolute(c(19.20), o, o, o),
             DhLink::revolute(c(9.60), pi, o, o),
         ]);
-        Self::from_parts(chain, c(19.20), c(9.60), -T::one())
-    }
-
-    /// The crane with its per-chain constants (A_1, the twists' sin and cos) computed.
-    fn from_parts(chain: DhChain<T, 4, 3>, l_1: T, l_2: T, up_sign: T) -> Self {
-        let [link1, link2, _, link4] = *chain.links();
-        let a_1 = link1.transform(T::zero());
         Self {
             chain,
-            l_1,
-            l_2,
-            up_sign,
-            base: (a_1.r, a_1.o),
-            twist_2: link2.alpha.sin_cos(),
-            twist_4: link4.alpha.sin_cos(),
+            l_1: c(19.20),
+            l_2: c(9.60),
+            up_sign: -T::one(),
         }
     }
 
@@ -150,7 +135,12 @@ impl<T: Real> ElbowCrane<T> {
         } else {
             -T::one()
         };
-        Ok(Self::from_parts(chain, l3.a, l4.a, up_sign))
+        Ok(Self {
+            chain,
+            l_1: l3.a,
+            l_2: l4.a,
+            up_sign,
+        })
     }
 
     /// The DH chain.
@@ -176,8 +166,8 @@ impl<T: Real> ElbowCrane<T> {
         let (t, Axes { z_2, o_2, o_3 }) = self.closed_form(beta)?;
         // eqs. (45)-(48): joint j turns about z_{j-1} through o_{j-1}; z_1 is the fixed link's
         // z, z_2 = z_3 (the boom and jib axes are parallel).
-        let (r_1, o_1) = self.base;
-        let z_1 = r_1.column(2).into_owned();
+        let a_1 = self.base();
+        let (o_1, z_1) = (a_1.o, a_1.r.column(2).into_owned());
         let mut jac = SMatrix::<T, 6, 3>::zeros();
         for (k, (z, o)) in [(z_1, o_1), (z_2, o_2), (z_2, o_3)].into_iter().enumerate() {
             jac.fixed_view_mut::<3, 1>(0, k)
@@ -192,24 +182,24 @@ impl<T: Real> ElbowCrane<T> {
         Ok(self.forward_and_jacobian(beta)?.1)
     }
 
+    /// A_1, the fixed link (the chain computed it once; `with_chain` checked it is fixed).
+    fn base(&self) -> Transform<T> {
+        self.chain.fixed(0).unwrap_or_else(Transform::identity)
+    }
+
     /// eq. (41) in closed form: T_t^b = A_1 A_2(beta_0) A_3(beta_1) A_4(beta_2) with A_1 and
-    /// the twists precomputed and the planar boom-jib pair summed as angles (theta_3 + theta_4),
+    /// the twists precomputed by the chain and the planar boom-jib pair summed as angles (theta_3 + theta_4),
     /// so that three sin_cos and two 3 x 3 products make the pose; with the joint axes the
     /// Jacobian needs. Equal to the generic DH chain's product to rounding (test
     /// `closed_form_matches_the_dh_chain`).
     fn closed_form(&self, beta: &Vector3<T>) -> Result<(Transform<T>, Axes<T>), CraneError> {
-        if !(beta.x.is_finite() && beta.y.is_finite() && beta.z.is_finite()) {
-            return Err(CraneError::NonFinite {
-                field: "q",
-                link: 0,
-            });
-        }
+        check_finite(beta)?;
         let [_, link2, link3, link4] = *self.chain.links();
         let (s2, c2) = (link2.theta + beta.x).sin_cos();
         let theta_3 = link3.theta + beta.y;
         let (s3, c3) = theta_3.sin_cos();
         let (s34, c34) = (theta_3 + link4.theta + beta.z).sin_cos();
-        let ((sa2, ca2), (sa4, ca4)) = (self.twist_2, self.twist_4);
+        let ((sa2, ca2), (sa4, ca4)) = (self.chain.twist(1), self.chain.twist(3));
         let o = T::zero();
         // A_2 (a_2 = 0) and the boom-jib pair A_3 A_4 (alpha_3 = 0, d_3 = d_4 = 0).
         let r_2 = Matrix3::new(
@@ -236,9 +226,9 @@ impl<T: Real> ElbowCrane<T> {
         );
         let elbow = Vector3::new(self.l_1 * c3, self.l_1 * s3, o);
         let tip = elbow + Vector3::new(self.l_2 * c34, self.l_2 * s34, o);
-        let (r_1, o_1) = self.base;
-        let m = r_1 * r_2;
-        let o_2 = o_1 + r_1.column(2) * link2.d;
+        let a_1 = self.base();
+        let m = a_1.r * r_2;
+        let o_2 = a_1.o + a_1.r.column(2) * link2.d;
         let t = Transform {
             r: m * r_34,
             o: o_2 + m * tip,
