@@ -1,0 +1,360 @@
+//! NMEA 0183 motion and heading sentences: `$PASHR` (attitude), `$PSXN,23` (Kongsberg Seapath
+//! roll, pitch, heading, heave) and `$--HDT` (true heading, any talker).
+//!
+//! Framing (NMEA 0183): `$`, at most 82 bytes up to and including CR LF, fields separated by
+//! commas, `*hh` the XOR of the bytes between `$` and `*` in hex. A sentence without its
+//! checksum is refused (all three always carry one).
+//!
+//! - `$PASHR,hhmmss.sss,HHH.HH,T,RRR.RR,PPP.PP,xHHH.HH,a.aaa,b.bbb,c.ccc,d[,e]*hh` (Trimble,
+//!   NovAtel OEM7 "PASHR", Applanix POS MV "$PASHR"): UTC time, true heading, roll, pitch,
+//!   heave (m; an empty or reserved field on some units), accuracies, aiding flags. POS MV
+//!   sends roll in either convention (a setting); the sign of heave is not fixed by the public
+//!   documents: both are decoder settings ([`NmeaSettings`]).
+//! - `$PSXN,23,roll,pitch,heading,heave*hh` (Kongsberg Seapath): roll positive port side up,
+//!   pitch bow up, heading true, heave m; other `$PSXN` numbers are counted as ignored.
+//! - `$--HDT,x.x,T*hh`: true heading, deg.
+//!
+//! Every angle arrives in degrees and leaves in rad; any other well-formed sentence is counted
+//! as ignored, not bad.
+
+use crate::number::{decimal, digits, hex_digit};
+use crate::sample::{Counters, DEG, Decoder, HeaveSign, MotionSample, Quality, RollConvention};
+
+/// Longest sentence, `$` to LF (NMEA 0183).
+pub const MAX_LEN: usize = 82;
+
+/// What the public documents leave to the unit's configuration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct NmeaSettings {
+    /// Roll convention of `$PASHR` and `$PSXN,23`.
+    pub roll_convention: RollConvention,
+    /// Sign of `$PASHR`'s heave.
+    pub pashr_heave: HeaveSign,
+    /// Sign of `$PSXN,23`'s heave.
+    pub psxn_heave: HeaveSign,
+}
+
+impl Default for NmeaSettings {
+    /// Tait-Bryan roll, heave positive up in `$PASHR` (as the TSS family it imitates), positive
+    /// down in `$PSXN,23` (Seapath's sign for heave in its NMEA output). Check both against the
+    /// unit's configuration.
+    fn default() -> Self {
+        Self {
+            roll_convention: RollConvention::TaitBryan,
+            pashr_heave: HeaveSign::Up,
+            psxn_heave: HeaveSign::Down,
+        }
+    }
+}
+
+/// The streaming NMEA decoder.
+#[derive(Debug, Clone)]
+pub struct Nmea {
+    buf: [u8; MAX_LEN],
+    len: usize,
+    settings: NmeaSettings,
+    counters: Counters,
+}
+
+impl Nmea {
+    /// A decoder with these settings, waiting for a `$`.
+    pub fn new(settings: NmeaSettings) -> Self {
+        Self {
+            buf: [0; MAX_LEN],
+            len: 0,
+            settings,
+            counters: Counters::default(),
+        }
+    }
+}
+
+/// Outcome of one sentence.
+enum Sentence {
+    Sample(MotionSample),
+    Ignored,
+    Bad,
+}
+
+/// The fields of a sentence body (between `$` and `*`), at most 16.
+fn fields(body: &[u8]) -> ([&[u8]; 16], usize) {
+    let mut out: [&[u8]; 16] = [&[]; 16];
+    let mut n = 0;
+    for f in body.split(|&b| b == b',') {
+        if let Some(slot) = out.get_mut(n) {
+            *slot = f;
+        }
+        n += 1;
+    }
+    (out, n)
+}
+
+fn degrees(f: &[u8]) -> Option<f64> {
+    decimal(f).map(|d| d * DEG)
+}
+
+fn heave(f: &[u8], sign: HeaveSign) -> Option<f64> {
+    decimal(f).map(|h| match sign {
+        HeaveSign::Up => h,
+        HeaveSign::Down => -h,
+    })
+}
+
+/// hhmmss[.sss] as seconds of the day.
+fn time_of_day(f: &[u8]) -> Option<f64> {
+    let h = f64::from(digits(f.get(0..2)?)?);
+    let m = f64::from(digits(f.get(2..4)?)?);
+    let s = decimal(f.get(4..)?)?;
+    (h < 24.0 && m < 60.0 && s < 61.0).then_some(h * 3600.0 + m * 60.0 + s)
+}
+
+fn heading_in_range(h: f64) -> Option<f64> {
+    (0.0..360.0 * DEG).contains(&h).then_some(h)
+}
+
+fn parse(body: &[u8], s: &NmeaSettings) -> Sentence {
+    let (f, n) = fields(body);
+    let id = f[0];
+    let sample = |roll, pitch, heading, heave_up, time_of_day| MotionSample {
+        roll,
+        pitch,
+        heading,
+        heave_up,
+        accel_up: None,
+        time_of_day,
+        quality: Quality::Good,
+        roll_convention: s.roll_convention,
+    };
+    let attitude = |roll: Option<f64>, pitch: Option<f64>| {
+        roll.zip(pitch)
+            .filter(|(r, p)| r.abs() <= 180.0 * DEG && p.abs() <= 90.0 * DEG)
+    };
+    if id == b"PASHR" {
+        if !(11..=12).contains(&n) {
+            return if f[1] == b"ATT" || f[1] == b"AT2" {
+                Sentence::Ignored
+            } else {
+                Sentence::Bad
+            };
+        }
+        let Some((roll, pitch)) = attitude(degrees(f[4]), degrees(f[5])) else {
+            return Sentence::Bad;
+        };
+        let heading = if f[2].is_empty() {
+            None
+        } else {
+            match degrees(f[2]).and_then(heading_in_range) {
+                Some(h) => Some(h),
+                None => return Sentence::Bad,
+            }
+        };
+        if f[3] != b"T" && !f[3].is_empty() {
+            return Sentence::Bad;
+        }
+        let time = if f[1].is_empty() {
+            None
+        } else {
+            match time_of_day(f[1]) {
+                Some(t) => Some(t),
+                None => return Sentence::Bad,
+            }
+        };
+        return Sentence::Sample(sample(
+            Some(roll),
+            Some(pitch),
+            heading,
+            heave(f[6], s.pashr_heave),
+            time,
+        ));
+    }
+    if id == b"PSXN" {
+        if f[1] != b"23" {
+            return Sentence::Ignored;
+        }
+        if n != 6 {
+            return Sentence::Bad;
+        }
+        let Some((roll, pitch)) = attitude(degrees(f[2]), degrees(f[3])) else {
+            return Sentence::Bad;
+        };
+        let Some(heading) = degrees(f[4]).and_then(heading_in_range) else {
+            return Sentence::Bad;
+        };
+        let Some(h) = heave(f[5], s.psxn_heave) else {
+            return Sentence::Bad;
+        };
+        return Sentence::Sample(sample(
+            Some(roll),
+            Some(pitch),
+            Some(heading),
+            Some(h),
+            None,
+        ));
+    }
+    if id.len() == 5 && id[2..] == *b"HDT" && id[..2].iter().all(u8::is_ascii_uppercase) {
+        if n != 3 || f[2] != b"T" {
+            return Sentence::Bad;
+        }
+        return match degrees(f[1]).and_then(heading_in_range) {
+            Some(h) => Sentence::Sample(sample(None, None, Some(h), None, None)),
+            None => Sentence::Bad,
+        };
+    }
+    Sentence::Ignored
+}
+
+/// The XOR checksum of a sentence body.
+pub fn checksum(body: &[u8]) -> u8 {
+    body.iter().fold(0, |a, b| a ^ b)
+}
+
+/// Checks framing and checksum of a whole sentence (`$` .. `*hh`, CR LF or LF stripped) and
+/// returns the body.
+fn body(sentence: &[u8]) -> Option<&[u8]> {
+    let (&first, rest) = sentence.split_first()?;
+    if first != b'$' || rest.len() < 3 {
+        return None;
+    }
+    let (body, tail) = rest.split_at(rest.len() - 3);
+    if tail[0] != b'*' {
+        return None;
+    }
+    let sum = (hex_digit(tail[1])? << 4) | hex_digit(tail[2])?;
+    if body
+        .iter()
+        .any(|&b| !(0x20..0x7f).contains(&b) || b == b'$' || b == b'*')
+    {
+        return None;
+    }
+    (checksum(body) == sum).then_some(body)
+}
+
+/// Decodes one whole sentence (with or without its CR LF); `None` for a bad or an ignored one.
+pub fn decode(sentence: &[u8], settings: &NmeaSettings) -> Option<MotionSample> {
+    let s = sentence.strip_suffix(b"\n").unwrap_or(sentence);
+    let s = s.strip_suffix(b"\r").unwrap_or(s);
+    match parse(body(s)?, settings) {
+        Sentence::Sample(x) => Some(x),
+        _ => None,
+    }
+}
+
+impl Decoder for Nmea {
+    fn push(&mut self, byte: u8) -> Option<MotionSample> {
+        if byte == b'$' {
+            if self.len > 0 {
+                self.counters.bad_frames += 1;
+            }
+            self.buf[0] = byte;
+            self.len = 1;
+            return None;
+        }
+        if self.len == 0 {
+            self.counters.skipped_bytes += 1;
+            return None;
+        }
+        if byte != b'\n' {
+            match self.buf.get_mut(self.len) {
+                Some(slot) => {
+                    *slot = byte;
+                    self.len += 1;
+                }
+                None => {
+                    // Longer than a sentence can be: refused; wait for the next `$`.
+                    self.counters.bad_frames += 1;
+                    self.len = 0;
+                }
+            }
+            return None;
+        }
+        let end = core::mem::replace(&mut self.len, 0);
+        let line = self.buf.get(..end).unwrap_or(&[]);
+        let line = line.strip_suffix(b"\r").unwrap_or(line);
+        let parsed = body(line).map(|b| parse(b, &self.settings));
+        match parsed {
+            Some(Sentence::Sample(x)) => {
+                self.counters.frames += 1;
+                Some(x)
+            }
+            Some(Sentence::Ignored) => {
+                self.counters.ignored += 1;
+                None
+            }
+            Some(Sentence::Bad) | None => {
+                self.counters.bad_frames += 1;
+                None
+            }
+        }
+    }
+
+    fn counters(&self) -> Counters {
+        self.counters
+    }
+}
+
+/// A fixed buffer that `core::fmt` writes a sentence into.
+struct Line {
+    buf: [u8; MAX_LEN],
+    len: usize,
+}
+
+impl core::fmt::Write for Line {
+    fn write_str(&mut self, s: &str) -> core::fmt::Result {
+        let end = self.len + s.len();
+        self.buf
+            .get_mut(self.len..end)
+            .ok_or(core::fmt::Error)?
+            .copy_from_slice(s.as_bytes());
+        self.len = end;
+        Ok(())
+    }
+}
+
+/// Frames a body (`PSXN,23,...`) as a sentence with its checksum and CR LF into `out`;
+/// returns the length, or `None` if it would exceed [`MAX_LEN`].
+pub fn frame(body: core::fmt::Arguments<'_>, out: &mut [u8; MAX_LEN]) -> Option<usize> {
+    use core::fmt::Write;
+    let mut line = Line {
+        buf: [0; MAX_LEN],
+        len: 1,
+    };
+    line.buf[0] = b'$';
+    line.write_fmt(body).ok()?;
+    let sum = checksum(line.buf.get(1..line.len)?);
+    write!(line, "*{sum:02X}\r\n").ok()?;
+    *out = line.buf;
+    Some(line.len)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn documented_examples() {
+        let st = NmeaSettings::default();
+        // NovAtel's PASHR example.
+        let s = decode(
+            b"$PASHR,163029.000,158.09,T,-0.30,+0.31,+0.01,0.029,0.029,0.059,1,1*3B\r\n",
+            &st,
+        )
+        .expect("NovAtel's example decodes");
+        assert!((s.heading.unwrap() - 158.09 * DEG).abs() < 1e-12);
+        assert!((s.roll.unwrap() + 0.30 * DEG).abs() < 1e-12);
+        assert!((s.pitch.unwrap() - 0.31 * DEG).abs() < 1e-12);
+        assert!((s.heave_up.unwrap() - 0.01).abs() < 1e-12);
+        assert!((s.time_of_day.unwrap() - (16.0 * 3600.0 + 30.0 * 60.0 + 29.0)).abs() < 1e-9);
+        // Seapath's PSXN,23 example (UHDAS documentation), heave positive down.
+        let s = decode(b"$PSXN,23,0.05,0.05,89.40,0.00*0D", &st).unwrap();
+        assert!((s.heading.unwrap() - 89.4 * DEG).abs() < 1e-12);
+        let s = decode(b"$INHDT,235.18,T*18", &st).unwrap();
+        assert!((s.heading.unwrap() - 235.18 * DEG).abs() < 1e-12);
+        assert_eq!(decode(b"$INHDT,235.18,T*19", &st), None, "wrong checksum");
+    }
+
+    #[test]
+    fn framing_writes_the_checksum() {
+        let mut out = [0; MAX_LEN];
+        let n = frame(format_args!("INHDT,235.18,T"), &mut out).unwrap();
+        assert_eq!(&out[..n], b"$INHDT,235.18,T*18\r\n");
+    }
+}

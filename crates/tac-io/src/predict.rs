@@ -1,0 +1,349 @@
+//! Bridging the motion sensor's latency and rate to the control tick: a Kalman filter per
+//! degree of freedom on a wave-frequency model fitted online, predicting to the tick.
+//!
+//! Model (per channel y of eta): y = m + xi, m a slowly varying mean (the vessel's heading,
+//! a mean heel or trim, set-down), xi the wave-frequency motion, a harmonic oscillator at
+//! omega driven by white acceleration noise of intensity q:
+//! d/dt [xi, xi_dot] = [[0, 1], [-omega^2, 0]] [xi, xi_dot] + [0, w]. Its transition over
+//! tau is exact, Phi(tau) = [[cos, sin / omega], [-omega sin, cos]] (omega tau), and so is the
+//! prediction: the state at the sample, moved by Phi(age) to the tick.
+//!
+//! Fitted online: m and the variances of xi and xi_dot are running means over `memory`;
+//! omega^2 = var(xi_dot) / var(xi) (the mean-square frequency m2 / m0 of the motion's
+//! spectrum), kept in [omega_min, omega_max]; q proportional to omega^3 var(xi), which scales
+//! the filter's bandwidth with the sea state (the oscillator's acceleration variance is
+//! omega^4 var(xi), taken as white over a correlation time 1 / omega; `Q_SCALE`). Rates, when
+//! the sensor sends them (the simulator's ideal MRU), are a second measurement of xi_dot;
+//! protocols with angles and heave only (TSS1, EM3000) get their rates from the filter.
+//!
+//! Why this predictor: the horizon is short (a 5-20 ms latency plus up to one sample period,
+//! omega tau < 0.1), where any consistent second-order model predicts well, but the filter
+//! must also produce the rates the reference generation needs (eqs. 52-55) from angle-only
+//! protocols, and stay bounded when samples stop (the oscillator does not run away as a
+//! polynomial extrapolation does; the horizon is capped besides). Küchler et al. (2011), the
+//! paper's source, predict seconds ahead for a crane's slow winch from a sum of sinusoids fitted
+//! by FFT; a one-mode oscillator suffices for milliseconds and runs in fixed time without
+//! buffers. Fossen (2011, sec. 11.3) uses the same wave model in DP wave filters.
+//!
+//! Fixed work: [`Predictor::update`] (at the sensor's rate) and [`Predictor::predict`] (every
+//! tick) run the same operations whatever the data; no allocation; no panics.
+
+use nalgebra::{Matrix3, Vector3};
+use tac_kinematics::Real;
+use tac_kinematics::frames::{euler_rate_matrix, euler_rate_matrix_inverse, r_b_n};
+
+/// q = Q_SCALE omega^3 var(xi): the white-acceleration intensity relative to the oscillator's
+/// own (omega^4 var(xi) over a correlation time 1 / omega). Chosen on irregular JONSWAP heave
+/// (tests/predictor.rs) between 0.5 and 500: 5 halves the prediction error of 0.5 with
+/// TSS1's resolution; larger values gain little and pass more measurement noise to the rates.
+const Q_SCALE: f64 = 5.0;
+
+/// How the predictor is set up.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PredictorConfig<T> {
+    /// Age of a sample when it reaches the controller (sensor latency and transport), s.
+    pub latency: T,
+    /// Longest prediction, s: older samples are predicted this far and no further.
+    pub max_horizon: T,
+    /// Time constant of the running mean and variances, s.
+    pub memory: T,
+    /// Lowest and highest wave frequency the fit may take, rad/s.
+    pub omega_min: T,
+    /// See `omega_min`.
+    pub omega_max: T,
+    /// Standard deviation of a position measurement (m) and of an angle (rad).
+    pub sigma_position: T,
+    /// See `sigma_position`.
+    pub sigma_angle: T,
+    /// Standard deviation of a velocity (m/s) and of a rate (rad/s) measurement.
+    pub sigma_velocity: T,
+    /// See `sigma_velocity`.
+    pub sigma_rate: T,
+}
+
+impl<T: Real> PredictorConfig<T> {
+    /// For a sensor `latency` s late: horizon capped at 0.5 s, 60 s memory, omega in
+    /// 0.2-3 rad/s (periods 2-30 s), positions to 3 mm and angles to 0.003 deg (the rounding
+    /// error of TSS1's and EM3000's 1 cm and 0.01 deg, resolution / sqrt 12), rates to 1 cm/s
+    /// and 0.05 deg/s.
+    pub fn new(latency: T) -> Self {
+        let c = |x: f64| nalgebra::convert::<f64, T>(x);
+        Self {
+            latency,
+            max_horizon: c(0.5),
+            memory: c(60.0),
+            omega_min: c(0.2),
+            omega_max: c(3.0),
+            sigma_position: c(0.003),
+            sigma_angle: c(0.003f64.to_radians()),
+            sigma_velocity: c(0.01),
+            sigma_rate: c(0.05f64.to_radians()),
+        }
+    }
+}
+
+/// One degree of freedom.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Channel<T> {
+    /// Running mean m.
+    mean: T,
+    /// [xi, xi_dot] at the last sample.
+    x: [T; 2],
+    /// Covariance of x.
+    p: [[T; 2]; 2],
+    var_xi: T,
+    var_v: T,
+    omega: T,
+    /// The last raw measurement and its unwrapped value (for the heading).
+    last_raw: T,
+    last_unwrapped: T,
+    measured: bool,
+}
+
+fn phi<T: Real>(omega: T, tau: T) -> [[T; 2]; 2] {
+    let (s, c) = (omega * tau).sin_cos();
+    [[c, s / omega], [-omega * s, c]]
+}
+
+fn wrap_pi<T: Real>(a: T) -> T {
+    let (pi, two_pi) = (T::pi(), T::two_pi());
+    a - two_pi * ((a + pi) / two_pi).floor()
+}
+
+impl<T: Real> Channel<T> {
+    fn new() -> Self {
+        let z = T::zero();
+        Self {
+            mean: z,
+            x: [z, z],
+            p: [[z, z], [z, z]],
+            var_xi: z,
+            var_v: z,
+            omega: nalgebra::convert(core::f64::consts::TAU / 8.0),
+            last_raw: z,
+            last_unwrapped: z,
+            measured: false,
+        }
+    }
+
+    /// Scalar measurement `z` of state component `k` with variance `r`.
+    fn measure(&mut self, k: usize, z: T, r: T) {
+        let s = self.p[k][k] + r;
+        if !(s > T::zero()) {
+            return;
+        }
+        let gain = [self.p[0][k] / s, self.p[1][k] / s];
+        let innovation = z - self.x[k];
+        let pk = [self.p[k][0], self.p[k][1]];
+        for (i, g) in gain.iter().enumerate() {
+            self.x[i] += *g * innovation;
+            self.p[i][0] -= *g * pk[0];
+            self.p[i][1] -= *g * pk[1];
+        }
+    }
+
+    fn update(
+        &mut self,
+        dt: T,
+        raw: T,
+        rate: Option<T>,
+        r: (T, T),
+        cfg: &PredictorConfig<T>,
+        wraps: bool,
+    ) {
+        // A wrapping angle (the heading) is unwrapped: each step taken the short way round.
+        let y = if wraps && self.measured {
+            self.last_unwrapped + wrap_pi(raw - self.last_raw)
+        } else {
+            raw
+        };
+        self.last_raw = raw;
+        self.last_unwrapped = y;
+        if !self.measured {
+            *self = Self::new();
+            self.mean = y;
+            self.x = [T::zero(), rate.unwrap_or(T::zero())];
+            self.p = [[r.0, T::zero()], [T::zero(), T::one()]];
+            self.last_raw = raw;
+            self.last_unwrapped = y;
+            self.measured = true;
+            return;
+        }
+        // Time update over dt: Phi P Phi^T + Q (white acceleration, intensity q).
+        let f = phi(self.omega, dt);
+        let x = self.x;
+        self.x = [
+            f[0][0] * x[0] + f[0][1] * x[1],
+            f[1][0] * x[0] + f[1][1] * x[1],
+        ];
+        let p = self.p;
+        let mut fp = [[T::zero(); 2]; 2];
+        for i in 0..2 {
+            for j in 0..2 {
+                fp[i][j] = f[i][0] * p[0][j] + f[i][1] * p[1][j];
+            }
+        }
+        let half: T = nalgebra::convert(0.5);
+        let third: T = nalgebra::convert(1.0 / 3.0);
+        let q = nalgebra::convert::<f64, T>(Q_SCALE)
+            * self.omega
+            * self.omega
+            * self.omega
+            * self.var_xi.max(r.0);
+        let qm = [
+            [q * dt * dt * dt * third, q * dt * dt * half],
+            [q * dt * dt * half, q * dt],
+        ];
+        for i in 0..2 {
+            for j in 0..2 {
+                self.p[i][j] = fp[i][0] * f[j][0] + fp[i][1] * f[j][1] + qm[i][j];
+            }
+        }
+        // The running mean moves; xi moves the other way by as much.
+        let a = dt / (cfg.memory + dt);
+        let shift = a * (y - self.mean);
+        self.mean += shift;
+        self.x[0] -= shift;
+        self.measure(0, y - self.mean, r.0);
+        if let Some(v) = rate {
+            self.measure(1, v, r.1);
+        }
+        let xi = y - self.mean;
+        self.var_xi += a * (xi * xi - self.var_xi);
+        self.var_v += a * (self.x[1] * self.x[1] - self.var_v);
+        let tiny: T = nalgebra::convert(1e-12);
+        if self.var_xi > tiny {
+            self.omega = (self.var_v / self.var_xi)
+                .sqrt()
+                .clamp(cfg.omega_min, cfg.omega_max);
+        }
+    }
+
+    /// Value and rate `tau` s after the last sample.
+    fn at(&self, tau: T) -> (T, T) {
+        if !self.measured {
+            return (T::zero(), T::zero());
+        }
+        let f = phi(self.omega, tau);
+        (
+            self.mean + f[0][0] * self.x[0] + f[0][1] * self.x[1],
+            f[1][0] * self.x[0] + f[1][1] * self.x[1],
+        )
+    }
+}
+
+/// The prediction at a tick.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Estimate<T> {
+    /// eta = [x y z phi theta psi] in {n} (eq. 35), m and rad; psi in [-pi, pi).
+    pub eta: [T; 6],
+    /// d eta / dt, m/s and rad/s.
+    pub eta_dot: [T; 6],
+    /// How far the prediction reached past the newest sample, s.
+    pub horizon: T,
+}
+
+impl<T: Real> Estimate<T> {
+    /// nu = [u v w p q r] in {b} from eta_dot: R_b^n^T times the linear part, T(Theta)^-1
+    /// times the Euler rates (eq. 53, Fossen 2011 eq. 2.41).
+    pub fn nu(&self) -> [T; 6] {
+        let [_, _, _, ph, th, ps] = self.eta;
+        let e = &self.eta_dot;
+        let v: Vector3<T> = r_b_n(ph, th, ps).transpose() * Vector3::new(e[0], e[1], e[2]);
+        let w: Vector3<T> = euler_rate_matrix_inverse(ph, th) * Vector3::new(e[3], e[4], e[5]);
+        [v.x, v.y, v.z, w.x, w.y, w.z]
+    }
+}
+
+/// eta_dot from eta and nu (eqs. 35, 53): the inverse of [`Estimate::nu`]; `None` at
+/// +-90 deg pitch.
+pub fn eta_dot<T: Real>(eta: &[T; 6], nu: &[T; 6]) -> Option<[T; 6]> {
+    let r: Matrix3<T> = r_b_n(eta[3], eta[4], eta[5]);
+    let v = r * Vector3::new(nu[0], nu[1], nu[2]);
+    let t = euler_rate_matrix(eta[3], eta[4]).ok()?;
+    let w = t * Vector3::new(nu[3], nu[4], nu[5]);
+    Some([v.x, v.y, v.z, w.x, w.y, w.z])
+}
+
+/// The six-channel predictor.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Predictor<T> {
+    cfg: PredictorConfig<T>,
+    ch: [Channel<T>; 6],
+    /// Sample time of the newest sample, s (on the caller's clock).
+    t_sample: T,
+    started: bool,
+}
+
+impl<T: Real> Predictor<T> {
+    /// A predictor that has seen nothing yet.
+    pub fn new(cfg: PredictorConfig<T>) -> Self {
+        Self {
+            cfg,
+            ch: [Channel::new(); 6],
+            t_sample: T::zero(),
+            started: false,
+        }
+    }
+
+    /// Its configuration.
+    pub fn config(&self) -> &PredictorConfig<T> {
+        &self.cfg
+    }
+
+    /// A sample received at `t_arrival` (s): eta measured channel by channel (`None`:
+    /// not measured) and, where the sensor sends them, the rates d eta / dt. The sample
+    /// time is `t_arrival - latency`; a sample not newer than the last one is ignored (false).
+    pub fn update(&mut self, t_arrival: T, eta: &[Option<T>; 6], rates: &[Option<T>; 6]) -> bool {
+        let t = t_arrival - self.cfg.latency;
+        if self.started && !(t > self.t_sample) {
+            return false;
+        }
+        let dt = if self.started {
+            t - self.t_sample
+        } else {
+            T::zero()
+        };
+        let (c, cfg) = (&mut self.ch, &self.cfg);
+        for (k, ch) in c.iter_mut().enumerate() {
+            let angle = k >= 3;
+            let r = if angle {
+                (
+                    cfg.sigma_angle * cfg.sigma_angle,
+                    cfg.sigma_rate * cfg.sigma_rate,
+                )
+            } else {
+                (
+                    cfg.sigma_position * cfg.sigma_position,
+                    cfg.sigma_velocity * cfg.sigma_velocity,
+                )
+            };
+            if let Some(y) = eta[k] {
+                ch.update(dt, y, rates[k], r, cfg, k == 5);
+            }
+        }
+        self.t_sample = t;
+        self.started = true;
+        true
+    }
+
+    /// The motion at `t_now` (s, the clock of [`Predictor::update`]): each measured channel
+    /// moved by its oscillator from the newest sample, at most `max_horizon` ahead; channels
+    /// never measured are 0.
+    pub fn predict(&self, t_now: T) -> Estimate<T> {
+        let horizon = (t_now - self.t_sample).clamp(T::zero(), self.cfg.max_horizon);
+        let mut eta = [T::zero(); 6];
+        let mut eta_dot = [T::zero(); 6];
+        for k in 0..6 {
+            let (y, v) = self.ch[k].at(horizon);
+            eta[k] = y;
+            eta_dot[k] = v;
+        }
+        eta[5] = wrap_pi(eta[5]);
+        Estimate {
+            eta,
+            eta_dot,
+            horizon,
+        }
+    }
+}

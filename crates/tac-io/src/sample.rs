@@ -1,0 +1,82 @@
+//! What a motion sensor reports, protocol-neutral: angles in rad, heave in m positive up, each
+//! channel present only if the protocol carries it; and the counters every decoder keeps.
+
+/// How the sensor defines roll (the part of the attitude where MRU conventions differ).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum RollConvention {
+    /// Euler (Tait-Bryan, zyx) roll: the rotation about the pitched x axis, as tac's
+    /// Theta = [phi theta psi] (paper eq. 37, Fossen's zyx).
+    #[default]
+    TaitBryan,
+    /// Roll measured from the horizontal plane: the angle of the sensor's y axis below the
+    /// horizon, sin(roll) = sin(phi) cos(theta) (the TSS or "Hippy 120" convention; Kongsberg
+    /// EM series and Applanix POS MV manuals).
+    Horizontal,
+}
+
+/// Which way the protocol's heave is positive.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum HeaveSign {
+    /// Positive up (TSS1, EM3000).
+    Up,
+    /// Positive down.
+    Down,
+}
+
+/// The sensor's own statement of its data.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Quality {
+    /// Valid, full accuracy.
+    #[default]
+    Good,
+    /// Valid, reduced accuracy or still settling.
+    Reduced,
+    /// Not valid (calibration, alignment, sensor error): not to be used.
+    Invalid,
+}
+
+/// One decoded message. Angles rad (roll and pitch positive port up and bow up in every
+/// protocol here; heading clockwise from true north), heave m positive up at the sensor.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct MotionSample {
+    /// Roll, rad, in [`MotionSample::roll_convention`].
+    pub roll: Option<f64>,
+    /// Pitch, rad, bow up.
+    pub pitch: Option<f64>,
+    /// True heading, rad, clockwise from north, in [0, 2 pi).
+    pub heading: Option<f64>,
+    /// Heave at the sensor, m, positive up (the decoder has applied the protocol's sign).
+    pub heave_up: Option<f64>,
+    /// Vertical acceleration, m/s^2, positive up (TSS1).
+    pub accel_up: Option<f64>,
+    /// UTC time of day of the data, s (NMEA sentences that carry it).
+    pub time_of_day: Option<f64>,
+    /// The sensor's status.
+    pub quality: Quality,
+    /// How [`MotionSample::roll`] is defined.
+    pub roll_convention: RollConvention,
+}
+
+/// What a decoder has seen: frames decoded, frames refused, bytes skipped looking for a start.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Counters {
+    /// Frames decoded into samples.
+    pub frames: u32,
+    /// Frames refused: bad checksum, wrong length, a field out of its format or range.
+    pub bad_frames: u32,
+    /// Well-formed frames of a kind not decoded (e.g. other NMEA sentences).
+    pub ignored: u32,
+    /// Bytes dropped while looking for the start of a frame.
+    pub skipped_bytes: u32,
+}
+
+/// A byte-by-byte streaming decoder of one protocol. Each byte costs bounded work; a bad
+/// frame is counted and skipped and the decoder resynchronises on the next frame start.
+pub trait Decoder {
+    /// Feeds one byte; a complete, valid frame gives its sample.
+    fn push(&mut self, byte: u8) -> Option<MotionSample>;
+    /// What has been seen so far.
+    fn counters(&self) -> Counters;
+}
+
+pub(crate) const DEG: f64 = core::f64::consts::PI / 180.0;
