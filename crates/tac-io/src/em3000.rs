@@ -73,9 +73,9 @@ pub fn decode(f: &[u8; FRAME_LEN], roll_convention: RollConvention) -> Option<Mo
         heading: Some(f64::from(heading) * 0.01 * DEG),
         heave_up: Some(f64::from(heave) * 0.01),
         accel_up: None,
-        time_of_day: None,
         quality,
         roll_convention,
+        ..MotionSample::default()
     })
 }
 

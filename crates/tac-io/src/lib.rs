@@ -7,7 +7,8 @@
 //!   format has one, else every byte's form and every value's range), counts and skips bad
 //!   frames and resynchronises on the next frame start: [`Tss1`] (heave, roll, pitch;
 //!   [`tss1`]), [`Nmea`] (`$PASHR`, `$PSXN,23`, `$--HDT`; [`nmea`]), [`Em3000`] (Kongsberg's
-//!   binary attitude datagram; [`em3000`]); [`Protocol`] picks one at run time.
+//!   binary attitude datagram; [`em3000`]), [`KmBinary`] (Kongsberg's KM Binary, the one with
+//!   position, velocities and rates; [`kmbinary`]); [`Protocol`] picks one at run time.
 //! - Conventions, explicit in the types: heave positive up in [`MotionSample`] (each decoder
 //!   applies its protocol's sign, [`HeaveSign`]); roll either Tait-Bryan or measured from the
 //!   horizontal ([`RollConvention`]); degrees on the wire, rad out. [`Mounting`]: the
@@ -16,6 +17,9 @@
 //! - [`Predictor`]: a Kalman filter per degree of freedom on a wave-frequency oscillator
 //!   fitted online; samples in at the sensor's rate with their age, eta and nu out every
 //!   tick ([`predict`] for the model and why).
+//! - [`MotionInput`]: the three in one, bytes in, the controller's eta, nu and sample counter
+//!   out every tick; [`Wire`]: the sending side (what a mounted sensor reports, in a protocol),
+//!   for rigs, simulators and tests.
 //! - [`datagram`]: the readings and commands datagrams of `tac run` and `tac rig`.
 //!
 //! `no_std`, no allocation, bounded work per byte and per tick, no panics (the firmware link
@@ -25,19 +29,25 @@
 
 pub mod datagram;
 pub mod em3000;
+mod input;
+pub mod kmbinary;
 mod mounting;
 pub mod nmea;
 mod number;
 pub mod predict;
 mod sample;
 pub mod tss1;
+mod wire;
 
 pub use em3000::Em3000;
-pub use mounting::{Mounting, euler_zyx, tait_bryan_roll};
+pub use input::{Motion, MotionInput};
+pub use kmbinary::KmBinary;
+pub use mounting::{Mounting, VesselMotion, euler_zyx, tait_bryan_roll};
 pub use nmea::{Nmea, NmeaSettings};
 pub use predict::{Estimate, Predictor, PredictorConfig};
 pub use sample::{Counters, Decoder, HeaveSign, MotionSample, Quality, RollConvention};
 pub use tss1::Tss1;
+pub use wire::{MAX_FRAME, SensorView, Wire};
 
 /// A decoder chosen at run time.
 #[derive(Debug, Clone)]
@@ -48,6 +58,8 @@ pub enum Protocol {
     Nmea(Nmea),
     /// Kongsberg EM Attitude 3000.
     Em3000(Em3000),
+    /// Kongsberg KM Binary.
+    KmBinary(KmBinary),
 }
 
 impl Decoder for Protocol {
@@ -56,6 +68,7 @@ impl Decoder for Protocol {
             Protocol::Tss1(d) => d.push(byte),
             Protocol::Nmea(d) => d.push(byte),
             Protocol::Em3000(d) => d.push(byte),
+            Protocol::KmBinary(d) => d.push(byte),
         }
     }
 
@@ -64,6 +77,7 @@ impl Decoder for Protocol {
             Protocol::Tss1(d) => d.counters(),
             Protocol::Nmea(d) => d.counters(),
             Protocol::Em3000(d) => d.counters(),
+            Protocol::KmBinary(d) => d.counters(),
         }
     }
 }

@@ -1,15 +1,22 @@
-//! From what the sensor reports to the vessel's eta (paper eq. 35): the roll convention, the
-//! sensor's mounting rotation and its lever arm from the vessel's origin.
+//! From what the sensor reports to the vessel's eta and its rate (paper eqs. 35, 53): the roll
+//! convention, the sensor's mounting rotation and its lever arm from the vessel's origin, and
+//! for positions the local flat-earth frame at a reference point.
 //!
-//! The sensor measures the attitude of its own axes {s} in {n}, R_s^n, and the heave of its own
-//! location. Mounted with R_s^b (its axes in {b}) at r_s^b from the origin of {b}:
-//! R_b^n = R_s^n (R_s^b)^T, and the origin's vertical position in {n} (z down)
-//! z_b = r_z - heave_up - (R_b^n r_s^b)_z, zero in calm water. None of these protocols carries
-//! surge or sway: x and y are left unmeasured (`None`).
+//! The sensor measures the attitude of its own axes {s} in {n}, R_s^n, and the motion of its
+//! own location. Mounted with R_s^b (its axes in {b}) at r = r_s^b from the origin of {b}:
+//! R_b^n = R_s^n (R_s^b)^T; the origin at p_s^n - R_b^n r, whose vertical part, heave being
+//! measured from the sensor's mean height, is z_b = r_z - heave_up - (R_b^n r)_z (zero in calm
+//! water); omega_b = R_s^b omega_s and v_b^n = v_s^n - R_b^n (omega_b x r). Horizontal position
+//! only from latitude and longitude (KM Binary), north and east of `reference_lat_lon` on the
+//! WGS-84 ellipsoid's local radii (flat earth: within 1e-6 over the few metres of wave motion).
 
 use crate::sample::{MotionSample, Quality, RollConvention};
 use nalgebra::{Matrix3, Vector3};
-use tac_kinematics::frames::r_b_n;
+use tac_kinematics::frames::{euler_rate_matrix, r_b_n};
+
+/// WGS-84 semi-major axis, m, and first eccentricity squared.
+const WGS84_A: f64 = 6_378_137.0;
+const WGS84_E2: f64 = 6.694_379_990_14e-3;
 
 /// The sensor's placement on the vessel.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -18,19 +25,32 @@ pub struct Mounting {
     pub lever_arm_b: [f64; 3],
     /// The sensor's axes in {b} as zyx angles (roll, pitch, yaw), rad: R_s^b = R_z R_y R_x.
     pub angles_b: [f64; 3],
-    /// The vessel's heading (rad) used while the stream carries none (TSS1 alone).
+    /// The vessel's heading (rad) taken while the stream carries none (TSS1 alone).
     pub heading_fallback: f64,
+    /// Latitude and longitude (rad) of the origin of {n}: the vessel's mean position, where
+    /// eta's x and y are zero.
+    pub reference_lat_lon: [f64; 2],
 }
 
 impl Default for Mounting {
-    /// At the vessel's origin, aligned with {b}, heading north.
+    /// At the vessel's origin, aligned with {b}, heading north, {n} at 0 deg N 0 deg E.
     fn default() -> Self {
         Self {
             lever_arm_b: [0.0; 3],
             angles_b: [0.0; 3],
             heading_fallback: 0.0,
+            reference_lat_lon: [0.0; 2],
         }
     }
+}
+
+/// The vessel's motion channel by channel; `None` where the protocol does not carry it.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct VesselMotion {
+    /// eta = [x y z phi theta psi] in {n}, m and rad.
+    pub eta: [Option<f64>; 6],
+    /// d eta / dt, m/s and rad/s.
+    pub eta_dot: [Option<f64>; 6],
 }
 
 /// Tait-Bryan roll from roll measured from the horizontal plane: sin(roll_h) = sin(phi) cos(theta).
@@ -51,11 +71,31 @@ pub fn euler_zyx(r: &Matrix3<f64>) -> [f64; 3] {
     ]
 }
 
+/// Metres per radian of latitude and of longitude at latitude `lat` (WGS-84 meridional and
+/// prime-vertical radii, the latter times cos(lat)).
+pub(crate) fn metres_per_rad(lat: f64) -> [f64; 2] {
+    let s = libm::sin(lat);
+    let w = 1.0 - WGS84_E2 * s * s;
+    let n = WGS84_A / libm::sqrt(w);
+    [n * (1.0 - WGS84_E2) / w, n * libm::cos(lat)]
+}
+
+fn wrap_pi(a: f64) -> f64 {
+    let t = core::f64::consts::TAU;
+    a - t * libm::floor((a + core::f64::consts::PI) / t)
+}
+
 impl Mounting {
-    /// The vessel's eta (m, rad; x and y unmeasured) from one sample with roll and pitch;
-    /// `None` if the sample has no attitude or says it is not valid. The heading is the
-    /// sample's if it has one, else [`Mounting::heading_fallback`]; z is `None` without heave.
-    pub fn vessel_eta(&self, s: &MotionSample) -> Option<[Option<f64>; 6]> {
+    /// R_s^b.
+    pub(crate) fn r_s_b(&self) -> Matrix3<f64> {
+        let [a, b, c] = self.angles_b;
+        r_b_n(a, b, c)
+    }
+
+    /// The vessel's motion from one sample with roll and pitch; `None` if the sample has no
+    /// attitude or says it is not valid. The vessel's heading follows from the sample's if it
+    /// has one, else it is [`Mounting::heading_fallback`].
+    pub fn vessel_motion(&self, s: &MotionSample) -> Option<VesselMotion> {
         if s.quality == Quality::Invalid {
             return None;
         }
@@ -64,13 +104,47 @@ impl Mounting {
             RollConvention::TaitBryan => roll,
             RollConvention::Horizontal => tait_bryan_roll(roll, pitch),
         };
-        let psi = s.heading.unwrap_or(self.heading_fallback);
-        let [a, b, c] = self.angles_b;
-        let r_s_n = r_b_n(phi, pitch, psi);
-        let r_b_n_ = r_s_n * r_b_n(a, b, c).transpose();
-        let [phi_b, theta_b, psi_b] = euler_zyx(&r_b_n_);
+        let r_s_b = self.r_s_b();
+        let r_n = r_b_n(phi, pitch, s.heading.unwrap_or(0.0)) * r_s_b.transpose();
+        let [phi_b, theta_b, mut psi_b] = euler_zyx(&r_n);
+        // Without a heading the vessel's (not the sensor's) is the fallback: a turn about the
+        // vertical changes neither roll nor pitch.
+        let r_n = match s.heading {
+            Some(_) => r_n,
+            None => {
+                psi_b = self.heading_fallback;
+                r_b_n(phi_b, theta_b, psi_b)
+            }
+        };
         let r = Vector3::from(self.lever_arm_b);
-        let z = s.heave_up.map(|h| r.z - h - (r_b_n_ * r).z);
-        Some([None, None, z, Some(phi_b), Some(theta_b), Some(psi_b)])
+        let arm_n = r_n * r;
+        let mut m = VesselMotion::default();
+        m.eta[2] = s.heave_up.map(|h| r.z - h - arm_n.z);
+        m.eta[3..].copy_from_slice(&[Some(phi_b), Some(theta_b), Some(psi_b)]);
+        if let Some([lat, lon]) = s.lat_lon {
+            let [lat0, lon0] = self.reference_lat_lon;
+            let [k_lat, k_lon] = metres_per_rad(lat0);
+            m.eta[0] = Some((lat - lat0) * k_lat - arm_n.x);
+            m.eta[1] = Some(wrap_pi(lon - lon0) * k_lon - arm_n.y);
+        }
+        if let Some(w_s) = s.rates {
+            let w_b = r_s_b * Vector3::from(w_s);
+            if let Ok(t) = euler_rate_matrix(phi_b, theta_b) {
+                let d = t * w_b;
+                m.eta_dot[3..].copy_from_slice(&[Some(d.x), Some(d.y), Some(d.z)]);
+            }
+            if let Some(v_s) = s.velocity_ned {
+                let v = Vector3::from(v_s) - r_n * w_b.cross(&r);
+                for k in 0..3 {
+                    m.eta_dot[k] = Some(v[k]).filter(|x| x.is_finite());
+                }
+            }
+        }
+        Some(m)
+    }
+
+    /// [`Mounting::vessel_motion`]'s eta.
+    pub fn vessel_eta(&self, s: &MotionSample) -> Option<[Option<f64>; 6]> {
+        self.vessel_motion(s).map(|m| m.eta)
     }
 }

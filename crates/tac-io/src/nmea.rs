@@ -123,6 +123,7 @@ fn parse(body: &[u8], s: &NmeaSettings) -> Sentence {
         time_of_day,
         quality: Quality::Good,
         roll_convention: s.roll_convention,
+        ..MotionSample::default()
     };
     let attitude = |roll: Option<f64>, pitch: Option<f64>| {
         roll.zip(pitch)

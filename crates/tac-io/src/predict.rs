@@ -318,13 +318,20 @@ impl<T: Real> Predictor<T> {
                     cfg.sigma_velocity * cfg.sigma_velocity,
                 )
             };
-            if let Some(y) = eta[k] {
-                ch.update(dt, y, rates[k], r, cfg, k == 5);
+            // Non-finite values are not measurements: the channel goes on from its last state.
+            let rate = rates[k].filter(|v| v.is_finite());
+            if let Some(y) = eta[k].filter(|y| y.is_finite()) {
+                ch.update(dt, y, rate, r, cfg, k == 5);
             }
         }
         self.t_sample = t;
         self.started = true;
         true
+    }
+
+    /// The filtered motion at the newest sample's time (no prediction).
+    pub fn latest(&self) -> Estimate<T> {
+        self.predict(self.t_sample)
     }
 
     /// The motion at `t_now` (s, the clock of [`Predictor::update`]): each measured channel

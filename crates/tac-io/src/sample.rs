@@ -49,8 +49,15 @@ pub struct MotionSample {
     pub heave_up: Option<f64>,
     /// Vertical acceleration, m/s^2, positive up (TSS1).
     pub accel_up: Option<f64>,
-    /// UTC time of day of the data, s (NMEA sentences that carry it).
+    /// UTC time of day of the data, s (the protocols that carry it).
     pub time_of_day: Option<f64>,
+    /// Latitude and longitude of the sensor's reference point, rad (KM Binary).
+    pub lat_lon: Option<[f64; 2]>,
+    /// Velocity of the sensor's reference point in {n} (north, east, down), m/s (KM Binary;
+    /// the vertical part absent when heave is flagged invalid).
+    pub velocity_ned: Option<[f64; 3]>,
+    /// The sensor's angular rates about its own axes (roll, pitch, yaw rate), rad/s (KM Binary).
+    pub rates: Option<[f64; 3]>,
     /// The sensor's status.
     pub quality: Quality,
     /// How [`MotionSample::roll`] is defined.

@@ -61,9 +61,9 @@ pub fn decode(frame: &[u8; FRAME_LEN]) -> Option<MotionSample> {
         heading: None,
         heave_up: Some(heave_cm * 0.01),
         accel_up: Some(f64::from(vertical) * 0.0625e-2),
-        time_of_day: None,
         quality,
         roll_convention: RollConvention::Horizontal,
+        ..MotionSample::default()
     })
 }
 

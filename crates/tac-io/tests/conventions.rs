@@ -175,3 +175,22 @@ fn stream_decoders_agree_with_frame_decoders_and_flag_quality() {
     assert!(close(s.heading.unwrap(), 235.18 * DEG, 1e-12));
     assert_eq!(n.counters().skipped_bytes, 4);
 }
+
+#[test]
+fn without_a_heading_the_fallback_is_the_vessels() {
+    // Regression: a TSS1 sensor turned 2 deg in yaw made the fallback the sensor's heading,
+    // turning the vessel 2 deg (0.7 m at a 20 m crane tip; e_c 1031 mm against 565 mm).
+    let m = Mounting {
+        angles_b: [0.0, 0.0, 2.0 * DEG],
+        heading_fallback: 30.0 * DEG,
+        ..Mounting::default()
+    };
+    let s = MotionSample {
+        roll: Some(1.0 * DEG),
+        pitch: Some(0.5 * DEG),
+        heave_up: Some(0.0),
+        ..MotionSample::default()
+    };
+    let e = eta(&m, &s);
+    assert!(close(e[5], 30.0 * DEG, 1e-12), "heading {}", e[5] / DEG);
+}

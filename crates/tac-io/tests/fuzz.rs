@@ -1,7 +1,8 @@
-//! Byte-mutation fuzzing of the three decoders (proptest, 10^5 streams each): never a panic,
+//! Byte-mutation fuzzing of the four decoders (proptest, 10^5 streams each): never a panic,
 //! a damaged frame is skipped and counted, and the decoder finds the frames after the damage.
 
 use proptest::prelude::*;
+use tac_io::kmbinary::{self, KmBinary, KmFields};
 use tac_io::{
     Decoder, Em3000, MotionSample, Nmea, NmeaSettings, RollConvention, Tss1, em3000, nmea, tss1,
 };
@@ -124,17 +125,39 @@ proptest! {
         check(Nmea::new(st), &frames, 3, &muts, |f| nmea::decode(f, &st), 3)?;
     }
 
+    #[test]
+    fn kmbinary_survives_mutations(
+        values in prop::collection::vec((prop::array::uniform3(-0.3f64..0.3), -9.0f64..9.0, prop::array::uniform3(-2.0f64..2.0)), 6),
+        muts in prop::collection::vec(mutation(3 * kmbinary::FRAME_LEN), 0..4),
+    ) {
+        let frames: Vec<Vec<u8>> = values.iter().enumerate().map(|(i, &(a, h, v))| kmbinary::encode(&KmFields {
+            utc_s: 1.7e9 + i as f64 * 0.01,
+            lat_lon: [1.07, 0.077],
+            attitude: [a[0], a[1], a[2].abs()],
+            heave_up: h,
+            rates: a,
+            velocity_ned: v,
+            status: 0,
+        }).to_vec()).collect();
+        // No checksum: a damaged length or start can take the next datagram's bytes.
+        check(KmBinary::new(RollConvention::TaitBryan), &frames, 3, &muts,
+            |f| kmbinary::decode(f.try_into().ok()?, RollConvention::TaitBryan), 2)?;
+    }
+
     /// Pure noise: never a panic, every byte accounted for.
     #[test]
     fn garbage_is_skipped(bytes in prop::collection::vec(any::<u8>(), 0..400)) {
         let mut t = Tss1::new();
         let mut n = Nmea::new(NmeaSettings::default());
         let mut e = Em3000::new(RollConvention::Horizontal);
+        let mut k = KmBinary::new(RollConvention::Horizontal);
         for &b in &bytes {
             t.push(b);
             n.push(b);
             e.push(b);
+            k.push(b);
         }
+        prop_assert!(k.counters().skipped_bytes as usize <= bytes.len());
         prop_assert!(t.counters().skipped_bytes as usize <= bytes.len());
         prop_assert!(e.counters().skipped_bytes as usize <= bytes.len());
         prop_assert!(n.counters().skipped_bytes as usize <= bytes.len());

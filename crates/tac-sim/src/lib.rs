@@ -13,6 +13,7 @@
 
 mod error;
 pub mod load;
+mod mru_link;
 mod plant;
 mod record;
 mod run;
@@ -36,8 +37,9 @@ pub use record::{
 };
 pub use run::{simulate, simulate_until};
 pub use scenario::{
-    Control, Crane, CranePoint, EtaChannel, Fault, FaultKind, Load, Motor, Noise, OchiHubble,
-    Output, Scenario, Sea, Sensors, SpectrumKind, SpectrumTableSpec, SteepnessCheck, Vessel,
+    Control, Crane, CranePoint, EtaChannel, Fault, FaultKind, Load, Motor, MruProtocol, Noise,
+    OchiHubble, Output, Scenario, Sea, Sensors, SpectrumKind, SpectrumTableSpec, SteepnessCheck,
+    Vessel,
 };
 pub use sensors::{Encoders, Mru, Reading};
 pub use series::{Quantity, SERIES, Values, quantity};

@@ -270,6 +270,53 @@ pub struct Sensors {
     pub sway_noise_deg: f64,
     /// Delay of the wire-angle sensor, s.
     pub sway_delay: f64,
+    /// What the MRU sends the controller (`tac_sim::mru_link`): `"ideal"` (eta and nu in full,
+    /// every channel) or a real protocol, `"tss1"`, `"em3000"`, `"pashr"`, `"psxn23"`, written
+    /// and read byte by byte by `tac-io` (its resolution, its channels; no surge or sway, and
+    /// TSS1 no heading: the vessel's mean heading stands in).
+    pub protocol: MruProtocol,
+    /// Predict the MRU's motion to each control tick (`tac_io::Predictor`, bridging `delay`
+    /// and the sample period); otherwise the newest sample is used as it is (ideal) or as
+    /// filtered at its own time (protocols, whose rates only the filter gives).
+    pub predictor: bool,
+    /// The MRU's position in {b} (x forward, y starboard, z down), m: the protocols report the
+    /// heave of that point.
+    pub mru_lever_arm_m: [f64; 3],
+    /// The MRU's axes in {b} (roll, pitch, yaw; zyx), degrees.
+    pub mru_mounting_deg: [f64; 3],
+}
+
+/// The MRU's output format in the simulator.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MruProtocol {
+    /// eta and nu as numbers, all six degrees of freedom.
+    #[default]
+    Ideal,
+    /// TSS1: heave (1 cm), roll from the horizontal and pitch (0.01 deg).
+    Tss1,
+    /// Kongsberg EM Attitude 3000: roll, pitch, heading (0.01 deg), heave (1 cm).
+    Em3000,
+    /// NMEA `$PASHR`: heading, roll, pitch, heave (as written here: 0.001 deg, 1 mm).
+    Pashr,
+    /// NMEA `$PSXN,23`: roll, pitch, heading, heave (0.001 deg, 1 mm).
+    Psxn23,
+    /// Kongsberg KM Binary: position, attitude, heave, rates, velocities (f32 and f64).
+    Kmbinary,
+}
+
+impl MruProtocol {
+    /// The name in a scenario file.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            MruProtocol::Ideal => "ideal",
+            MruProtocol::Tss1 => "tss1",
+            MruProtocol::Em3000 => "em3000",
+            MruProtocol::Pashr => "pashr",
+            MruProtocol::Psxn23 => "psxn23",
+            MruProtocol::Kmbinary => "kmbinary",
+        }
+    }
 }
 
 /// A load on a wire hanging from the TCP, paid out by a winch (the model in `tac_sim::load`).
@@ -510,6 +557,10 @@ impl Default for Sensors {
             noise: Noise::default(),
             sway_noise_deg: 0.0,
             sway_delay: 0.0,
+            protocol: MruProtocol::Ideal,
+            predictor: false,
+            mru_lever_arm_m: [0.0; 3],
+            mru_mounting_deg: [0.0; 3],
         }
     }
 }

@@ -11,6 +11,7 @@
 
 use crate::error::SimError;
 use crate::load::LoadRig;
+use crate::mru_link::MruLink;
 use crate::plant::{CraneServo, Motors};
 use crate::record::{MetricsRecorder, RunLabel, SeriesRecorder};
 use crate::scenario::Scenario;
@@ -104,6 +105,8 @@ pub struct Simulation {
     state: State<f64>,
     motors: Motors,
     mru: Mru,
+    /// The MRU's protocol and the predictor between it and the controller.
+    mru_link: MruLink,
     encoders: Encoders,
     /// The crane's joints when it is in the loop.
     crane_servo: Option<CraneServo>,
@@ -182,6 +185,7 @@ impl Scenario {
             state,
             motors,
             mru,
+            mru_link: MruLink::new(&self.sensors, self.vessel.heading_deg.to_radians()),
             encoders,
             crane_servo,
             load: None,
@@ -315,7 +319,7 @@ impl Simulation {
         let (e_c, e_s) = (self.p_d_n - p_c_n, self.p_d_n - p_s_n);
 
         let load_input = self.load_step(&p_c_n, &r_t_n);
-        let reading = self.mru.read(k, t, truth);
+        let reading = self.mru_link.process(t, self.mru.read(k, t, truth));
         let (alpha_read, encoder_sequence) = self.encoders.read(t, alpha);
         let command = if self.scenario.crane.path.is_empty() {
             Command::Track(self.p_d_n.into())

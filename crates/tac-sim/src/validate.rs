@@ -358,6 +358,12 @@ impl Scenario {
         range("sensors.noise.yaw_deg", n.yaw_deg, 0.0, 10.0)?;
         range("sensors.noise.velocity_m_s", n.velocity_m_s, 0.0, 10.0)?;
         range("sensors.noise.rate_deg_s", n.rate_deg_s, 0.0, 100.0)?;
+        for (i, &x) in s.mru_lever_arm_m.iter().enumerate() {
+            range(&format!("sensors.mru_lever_arm_m[{i}]"), x, -500.0, 500.0)?;
+        }
+        for (i, &x) in s.mru_mounting_deg.iter().enumerate() {
+            range(&format!("sensors.mru_mounting_deg[{i}]"), x, -180.0, 180.0)?;
+        }
         for (i, f) in self.faults.iter().enumerate() {
             range(&format!("faults[{i}].start"), f.start, 0.0, 1e6)?;
             range(&format!("faults[{i}].duration"), f.duration, 0.0, 1e6)?;

@@ -1,0 +1,235 @@
+//! Kongsberg KM Binary (`#KMB`, version 1): position, attitude, heave, rates, velocities and
+//! accelerations in one little-endian datagram (Kongsberg Maritime, EK80 and SY50 reference
+//! manuals, "KM Binary datagram format"). Of the protocols here, the only one with the
+//! horizontal motion (position of the sensor's reference point) and the rates a controller
+//! needs.
+//!
+//! | offset | field | type |
+//! |---|---|---|
+//! | 0 | start ID `#KMB` | 4 chars |
+//! | 4 | datagram length (132) | u16 |
+//! | 6 | datagram version (1) | u16 |
+//! | 8, 12 | UTC seconds since 1970, nanoseconds | u32, u32 |
+//! | 16 | status: bit 0 horizontal position and velocity invalid, 1 roll and pitch invalid, 3 heave and vertical velocity invalid, 4 acceleration invalid, 5 delayed heave invalid; bits 16-21 the same, reduced performance | u32 |
+//! | 20, 28 | latitude, longitude, deg (south and west negative) | f64 |
+//! | 36 | ellipsoid height, m | f32 |
+//! | 40, 44, 48 | roll (port up), pitch (bow up), heading (true), deg | f32 |
+//! | 52 | heave, m, positive down, at the sensor reference point | f32 |
+//! | 56, 60, 64 | roll, pitch, yaw rate, deg/s | f32 |
+//! | 68, 72, 76 | north, east, down velocity, m/s | f32 |
+//! | 80-104 | RMS errors of latitude, longitude, height (m), roll, pitch, heading (deg), heave (m) | f32 |
+//! | 108, 112, 116 | north, east, down acceleration, m/s^2 | f32 |
+//! | 120, 124, 128 | delayed heave: UTC seconds, nanoseconds, heave m | u32, u32, f32 |
+//!
+//! No checksum: a datagram is accepted when its start ID, length and version are right, every
+//! number finite and angles in range. The rates are read as body rates of the sensor's axes
+//! (the manual names them only "roll rate", "pitch rate", "yaw rate"; at a working vessel's
+//! angles the difference to Euler-angle rates is second order).
+
+use crate::sample::{Counters, DEG, Decoder, MotionSample, Quality, RollConvention};
+
+/// Length of a version-1 datagram.
+pub const FRAME_LEN: usize = 132;
+
+const START: &[u8; 4] = b"#KMB";
+
+/// The streaming KM Binary decoder.
+#[derive(Debug, Clone)]
+pub struct KmBinary {
+    buf: [u8; FRAME_LEN],
+    len: usize,
+    roll_convention: RollConvention,
+    counters: Counters,
+}
+
+impl KmBinary {
+    /// A decoder for a sensor that sends roll in `roll_convention`.
+    pub fn new(roll_convention: RollConvention) -> Self {
+        Self {
+            buf: [0; FRAME_LEN],
+            len: 0,
+            roll_convention,
+            counters: Counters::default(),
+        }
+    }
+}
+
+fn f32_at(f: &[u8; FRAME_LEN], at: usize) -> f64 {
+    let mut b = [0u8; 4];
+    if let Some(s) = f.get(at..at + 4) {
+        b.copy_from_slice(s);
+    }
+    f64::from(f32::from_le_bytes(b))
+}
+
+fn f64_at(f: &[u8; FRAME_LEN], at: usize) -> f64 {
+    let mut b = [0u8; 8];
+    if let Some(s) = f.get(at..at + 8) {
+        b.copy_from_slice(s);
+    }
+    f64::from_le_bytes(b)
+}
+
+fn u32_at(f: &[u8; FRAME_LEN], at: usize) -> u32 {
+    let mut b = [0u8; 4];
+    if let Some(s) = f.get(at..at + 4) {
+        b.copy_from_slice(s);
+    }
+    u32::from_le_bytes(b)
+}
+
+/// Decodes one datagram.
+pub fn decode(f: &[u8; FRAME_LEN], roll_convention: RollConvention) -> Option<MotionSample> {
+    if f[..4] != *START
+        || u16::from_le_bytes([f[4], f[5]]) as usize != FRAME_LEN
+        || u16::from_le_bytes([f[6], f[7]]) != 1
+    {
+        return None;
+    }
+    let status = u32_at(f, 16);
+    let (lat, lon) = (f64_at(f, 20), f64_at(f, 28));
+    let floats: [f64; 12] = core::array::from_fn(|i| f32_at(f, 40 + 4 * i));
+    let [roll, pitch, heading, heave_down, p, q, r, vn, ve, vd, _, _] = floats;
+    if !floats.iter().all(|x| x.is_finite()) || !lat.is_finite() || !lon.is_finite() {
+        return None;
+    }
+    if roll.abs() > 180.0 || pitch.abs() > 90.0 || !(0.0..=360.0).contains(&heading) {
+        return None;
+    }
+    if lat.abs() > 90.0 || lon.abs() > 180.0 || u32_at(f, 12) >= 1_000_000_000 {
+        return None;
+    }
+    let bit = |k: u32| status & (1 << k) != 0;
+    let quality = if bit(1) {
+        Quality::Invalid
+    } else if (16..22).any(bit) {
+        Quality::Reduced
+    } else {
+        Quality::Good
+    };
+    let horizontal = !bit(0);
+    let vertical = !bit(3);
+    let t = f64::from(u32_at(f, 8) % 86_400) + f64::from(u32_at(f, 12)) * 1e-9;
+    Some(MotionSample {
+        roll: Some(roll * DEG),
+        pitch: Some(pitch * DEG),
+        heading: Some((heading % 360.0) * DEG),
+        heave_up: vertical.then_some(-heave_down),
+        time_of_day: Some(t),
+        lat_lon: horizontal.then_some([lat * DEG, lon * DEG]),
+        velocity_ned: horizontal.then_some([vn, ve, if vertical { vd } else { f64::NAN }]),
+        rates: Some([p * DEG, q * DEG, r * DEG]),
+        quality,
+        roll_convention,
+        ..MotionSample::default()
+    })
+}
+
+/// What a KM Binary datagram carries, in SI units.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct KmFields {
+    /// UTC time since 1970, s.
+    pub utc_s: f64,
+    /// Latitude and longitude, rad.
+    pub lat_lon: [f64; 2],
+    /// Roll, pitch, heading, rad.
+    pub attitude: [f64; 3],
+    /// Heave, m, positive up (written positive down).
+    pub heave_up: f64,
+    /// Body rates of the sensor, rad/s.
+    pub rates: [f64; 3],
+    /// Velocity north, east, down, m/s.
+    pub velocity_ned: [f64; 3],
+    /// The status word.
+    pub status: u32,
+}
+
+/// Writes a datagram.
+pub fn encode(k: &KmFields) -> [u8; FRAME_LEN] {
+    let mut f = [0u8; FRAME_LEN];
+    f[..4].copy_from_slice(START);
+    f[4..6].copy_from_slice(&(FRAME_LEN as u16).to_le_bytes());
+    f[6..8].copy_from_slice(&1u16.to_le_bytes());
+    let secs = libm::floor(k.utc_s.max(0.0));
+    f[8..12].copy_from_slice(&(secs as u32).to_le_bytes());
+    let ns = libm::round((k.utc_s - secs) * 1e9).clamp(0.0, 999_999_999.0) as u32;
+    f[12..16].copy_from_slice(&ns.to_le_bytes());
+    f[16..20].copy_from_slice(&k.status.to_le_bytes());
+    f[20..28].copy_from_slice(&(k.lat_lon[0] / DEG).to_le_bytes());
+    f[28..36].copy_from_slice(&(k.lat_lon[1] / DEG).to_le_bytes());
+    let mut heading = (k.attitude[2] / DEG) % 360.0;
+    if heading < 0.0 {
+        heading += 360.0;
+    }
+    let floats = [
+        0.0,
+        k.attitude[0] / DEG,
+        k.attitude[1] / DEG,
+        heading,
+        -k.heave_up,
+        k.rates[0] / DEG,
+        k.rates[1] / DEG,
+        k.rates[2] / DEG,
+        k.velocity_ned[0],
+        k.velocity_ned[1],
+        k.velocity_ned[2],
+    ];
+    for (i, x) in floats.iter().enumerate() {
+        let at = 36 + 4 * i;
+        f[at..at + 4].copy_from_slice(&(*x as f32).to_le_bytes());
+    }
+    // Errors not known: -1 ("not implemented"); accelerations and delayed heave zero.
+    for at in (80..108).step_by(4) {
+        f[at..at + 4].copy_from_slice(&(-1.0f32).to_le_bytes());
+    }
+    f
+}
+
+impl Decoder for KmBinary {
+    fn push(&mut self, byte: u8) -> Option<MotionSample> {
+        if self.len < START.len() {
+            // Matching the start ID (no proper prefix of `#KMB` is also a suffix, so a
+            // mismatch restarts the match at this byte).
+            if START.get(self.len) == Some(&byte) {
+                self.buf[self.len] = byte;
+                self.len += 1;
+            } else if byte == START[0] {
+                self.counters.skipped_bytes += self.len as u32;
+                self.buf[0] = byte;
+                self.len = 1;
+            } else {
+                self.counters.skipped_bytes += self.len as u32 + 1;
+                self.len = 0;
+            }
+            return None;
+        }
+        if let Some(slot) = self.buf.get_mut(self.len) {
+            *slot = byte;
+            self.len += 1;
+        }
+        if self.len == 8
+            && (u16::from_le_bytes([self.buf[4], self.buf[5]]) as usize != FRAME_LEN
+                || u16::from_le_bytes([self.buf[6], self.buf[7]]) != 1)
+        {
+            // Not a version-1 datagram: refused now rather than after 132 bytes.
+            self.counters.bad_frames += 1;
+            self.len = 0;
+            return None;
+        }
+        if self.len < FRAME_LEN {
+            return None;
+        }
+        self.len = 0;
+        let s = decode(&self.buf, self.roll_convention);
+        if s.is_some() {
+            self.counters.frames += 1;
+        } else {
+            self.counters.bad_frames += 1;
+        }
+        s
+    }
+
+    fn counters(&self) -> Counters {
+        self.counters
+    }
+}
