@@ -14,6 +14,7 @@ macro_rules! say {
 }
 
 mod formats;
+mod live;
 mod netcdf;
 mod operability;
 mod outdir;
@@ -74,6 +75,15 @@ enum Command {
     Operability(operability::OperabilityArgs),
     /// Prints the paper's scenario as TOML: a template for your own.
     Preset,
+    /// The controller in real time (Linux): the MRU stream (UDP or a serial line, in the
+    /// scenario's `sensors.protocol`), joint and crane readings over UDP, motor commands out
+    /// over UDP, at the control rate on absolute deadlines; writes log.csv and report.json
+    /// (tick jitter, overruns, sensor staleness, faults).
+    Run(live::run::RunArgs),
+    /// The simulator's vessel, crane and motors in real time behind `tac run`'s interface: the
+    /// MRU stream in a chosen protocol, readings out, commands in, over UDP on 127.0.0.1 by
+    /// default; writes e_c and e_s in metrics.json.
+    Rig(live::rig::RigArgs),
 }
 
 /// Options shared by `simulate` and `sweep` to override a scenario.
@@ -278,6 +288,8 @@ fn main() -> ExitCode {
         Command::Simulate(args) => ("simulate", sim::simulate_cmd(args)),
         Command::Sweep(args) => ("sweep", sim::sweep_cmd(args)),
         Command::Operability(args) => ("operability", operability::operability_cmd(args)),
+        Command::Run(args) => ("run", live::run::run_cmd(args)),
+        Command::Rig(args) => ("rig", live::rig::rig_cmd(args)),
         Command::Preset => {
             say!("{}", tac_sim::Scenario::paper().to_toml());
             ("preset", Ok(()))

@@ -44,7 +44,7 @@ pub use scenario::{
 pub use sensors::{Encoders, Mru, Reading};
 pub use series::{Quantity, SERIES, Values, quantity};
 pub use setup::{motion_source, rao_table};
-pub use simulation::{Simulation, Tick};
+pub use simulation::{Sensed, Simulation, Tick};
 pub use source::{MotionSource, Pose};
 pub use stats::{Accumulator, Stat};
 pub use sweep::{Onset, SweepSpec, run_all, saturation_onset, thread_pool};

@@ -59,39 +59,48 @@ fn predictor_config(s: &Sensors, resolution: (f64, f64)) -> PredictorConfig<f64>
     }
 }
 
+/// The MRU's protocol as the runner and the simulator read it: the wire, the sensor's
+/// mounting and the predictor's set-up; `None` for `sensors.protocol = "ideal"`.
+pub(crate) fn wire_setup(
+    s: &Sensors,
+    heading: f64,
+) -> Option<(Wire, Mounting, PredictorConfig<f64>)> {
+    let nmea = NmeaSettings::default();
+    let (wire, resolution) = match s.protocol {
+        MruProtocol::Ideal => return None,
+        MruProtocol::Tss1 => (Wire::Tss1, (0.01, 0.01)),
+        MruProtocol::Em3000 => (Wire::Em3000(RollConvention::TaitBryan), (0.01, 0.01)),
+        MruProtocol::Pashr => (Wire::Pashr(nmea), (0.001, 0.001)),
+        MruProtocol::Psxn23 => (Wire::Psxn23(nmea), (0.001, 0.001)),
+        MruProtocol::Kmbinary => (Wire::KmBinary(RollConvention::TaitBryan), (1e-4, 1e-5)),
+    };
+    let mounting = Mounting {
+        lever_arm_b: s.mru_lever_arm_m,
+        angles_b: s.mru_mounting_deg.map(f64::to_radians),
+        heading_fallback: heading,
+        ..Mounting::default()
+    };
+    Some((wire, mounting, predictor_config(s, resolution)))
+}
+
 impl MruLink {
     /// The link the scenario's sensors describe, for a vessel heading `heading` rad.
     pub(crate) fn new(s: &Sensors, heading: f64) -> Self {
-        let nmea = NmeaSettings::default();
-        let (wire, resolution) = match s.protocol {
-            MruProtocol::Ideal if s.predictor => {
-                let p = Predictor::new(predictor_config(s, (1e-4, 1e-5)));
-                return MruLink::Predicted(Box::new(p), 0);
+        match wire_setup(s, heading) {
+            Some((wire, mounting, cfg)) => {
+                let input = MotionInput::new(wire.decoder(), mounting, cfg, s.predictor);
+                MruLink::Wire {
+                    wire,
+                    mounting,
+                    input: Box::new(input),
+                    last: 0,
+                }
             }
-            MruProtocol::Ideal => return MruLink::Raw,
-            MruProtocol::Tss1 => (Wire::Tss1, (0.01, 0.01)),
-            MruProtocol::Em3000 => (Wire::Em3000(RollConvention::TaitBryan), (0.01, 0.01)),
-            MruProtocol::Pashr => (Wire::Pashr(nmea), (0.001, 0.001)),
-            MruProtocol::Psxn23 => (Wire::Psxn23(nmea), (0.001, 0.001)),
-            MruProtocol::Kmbinary => (Wire::KmBinary(RollConvention::TaitBryan), (1e-4, 1e-5)),
-        };
-        let mounting = Mounting {
-            lever_arm_b: s.mru_lever_arm_m,
-            angles_b: s.mru_mounting_deg.map(f64::to_radians),
-            heading_fallback: heading,
-            ..Mounting::default()
-        };
-        let input = MotionInput::new(
-            wire.decoder(),
-            mounting,
-            predictor_config(s, resolution),
-            s.predictor,
-        );
-        MruLink::Wire {
-            wire,
-            mounting,
-            input: Box::new(input),
-            last: 0,
+            None if s.predictor => {
+                let p = Predictor::new(predictor_config(s, (1e-4, 1e-5)));
+                MruLink::Predicted(Box::new(p), 0)
+            }
+            None => MruLink::Raw,
         }
     }
 

@@ -306,6 +306,16 @@ pub enum MruProtocol {
 }
 
 impl MruProtocol {
+    /// Every protocol.
+    pub const ALL: [MruProtocol; 6] = [
+        MruProtocol::Ideal,
+        MruProtocol::Tss1,
+        MruProtocol::Em3000,
+        MruProtocol::Pashr,
+        MruProtocol::Psxn23,
+        MruProtocol::Kmbinary,
+    ];
+
     /// The name in a scenario file.
     pub fn as_str(self) -> &'static str {
         match self {
@@ -316,6 +326,20 @@ impl MruProtocol {
             MruProtocol::Psxn23 => "psxn23",
             MruProtocol::Kmbinary => "kmbinary",
         }
+    }
+}
+
+impl std::str::FromStr for MruProtocol {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, String> {
+        Self::ALL
+            .into_iter()
+            .find(|p| p.as_str() == s)
+            .ok_or_else(|| {
+                let names: Vec<&str> = Self::ALL.iter().map(|p| p.as_str()).collect();
+                format!("`{s}` is not a protocol: one of {}", names.join(", "))
+            })
     }
 }
 

@@ -73,6 +73,41 @@ pub struct Tick {
     pub reachable: bool,
 }
 
+/// The plant's half of a tick ([`Simulation::sense`]): the truth and the controller's inputs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sensed {
+    /// Tick number k.
+    pub k: u64,
+    /// Time t_k = k dt, s.
+    pub t: f64,
+    /// True vessel eta, m and rad.
+    pub eta: [f64; 6],
+    /// TCP p_c^t (FPK of the joint angles), m.
+    pub p_c_t: [f64; 3],
+    /// TCP p_c^n, m.
+    pub p_c_n: [f64; 3],
+    /// Uncompensated TCP p_s^n, m.
+    pub p_s_n: [f64; 3],
+    /// Target p_d^n, m.
+    pub p_d_n: [f64; 3],
+    /// True TAC joint angles, rad.
+    pub alpha: [f64; 3],
+    /// What the sensors give the controller this tick.
+    pub inputs: Inputs<f64>,
+}
+
+impl Sensed {
+    /// p_d^n - p_c^n, m.
+    pub fn e_c_n(&self) -> Vector3<f64> {
+        Vector3::from(self.p_d_n) - Vector3::from(self.p_c_n)
+    }
+
+    /// p_d^n - p_s^n, m.
+    pub fn e_s_n(&self) -> Vector3<f64> {
+        Vector3::from(self.p_d_n) - Vector3::from(self.p_s_n)
+    }
+}
+
 /// The load's part of a tick.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LoadTick {
@@ -206,6 +241,17 @@ impl Simulation {
         &self.scenario
     }
 
+    /// The target p_d^n now (m): the calm-water TCP of the crane's pose (fixed for a parked
+    /// crane).
+    pub fn target_n(&self) -> [f64; 3] {
+        self.p_d_n.into()
+    }
+
+    /// The control period, s.
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+
     /// Control ticks in the run, and ticks done.
     pub fn progress(&self) -> (u64, u64) {
         (self.k, self.ticks)
@@ -294,8 +340,11 @@ impl Simulation {
         })
     }
 
-    /// Advances one control tick; `None` once the scenario's duration is done.
-    pub fn step(&mut self) -> Result<Option<Tick>, SimError> {
+    /// The plant's half of a tick: the vessel, crane and TAC now, and what the sensors give
+    /// the controller; `None` once the scenario's duration is done. [`Simulation::actuate`]
+    /// with the commands completes the tick (a rig drives the plant so, with the controller
+    /// elsewhere); [`Simulation::step`] does both with the scenario's controller.
+    pub fn sense(&mut self) -> Result<Option<Sensed>, SimError> {
         if self.k >= self.ticks {
             return Ok(None);
         }
@@ -316,7 +365,6 @@ impl Simulation {
         let p_c_n = o_t_n + r_t_n * p_c_t;
         // Uncompensated: TAC at home on the parked (or path) crane.
         let p_s_n = r * self.t_t_b_nominal.apply(&self.home_t) + o_b_n;
-        let (e_c, e_s) = (self.p_d_n - p_c_n, self.p_d_n - p_s_n);
 
         let load_input = self.load_step(&p_c_n, &r_t_n);
         let reading = self.mru_link.process(t, self.mru.read(k, t, truth));
@@ -329,9 +377,15 @@ impl Simulation {
                 v_d_n: self.v_d_n.into(),
             }
         };
-        let out = self.controller.process(
-            &mut self.state,
-            &Inputs {
+        Ok(Some(Sensed {
+            k,
+            t,
+            eta: truth.eta.into(),
+            p_c_t: p_c_t.into(),
+            p_c_n: p_c_n.into(),
+            p_s_n: p_s_n.into(),
+            p_d_n: self.p_d_n.into(),
+            inputs: Inputs {
                 eta: reading.eta,
                 nu: reading.nu,
                 mru_sequence: reading.sequence,
@@ -342,25 +396,59 @@ impl Simulation {
                 command,
                 load: load_input,
             },
-        );
+            alpha,
+        }))
+    }
+
+    /// The other half of a tick: the motors and the crane's servos take the commands over
+    /// [t_k, t_k+1).
+    pub fn actuate(&mut self, u_alpha: &[f64; 3], beta_dot_cmd: &[f64; 3]) {
+        self.motors.step(u_alpha);
+        if let Some(servo) = &mut self.crane_servo {
+            servo.step(beta_dot_cmd);
+        }
+        self.k += 1;
+    }
+
+    /// Advances one control tick with the scenario's controller; `None` once the scenario's
+    /// duration is done.
+    pub fn step(&mut self) -> Result<Option<Tick>, SimError> {
+        let Some(sensed) = self.sense()? else {
+            return Ok(None);
+        };
+        let out = self.controller.process(&mut self.state, &sensed.inputs);
+        let (e_c, e_s) = (sensed.e_c_n(), sensed.e_s_n());
+        let Sensed {
+            k,
+            t,
+            eta,
+            p_c_t,
+            p_c_n,
+            p_s_n,
+            p_d_n,
+            alpha,
+            inputs,
+            ..
+        } = sensed;
+        let g = self.controller.config().geometry;
         let (a_lo, a_hi) = (g.alpha_min(), g.alpha_max());
         let tick = Tick {
             k,
             t,
-            eta: truth.eta.into(),
+            eta,
             p_ref_t: out.p_ref_t,
-            p_c_t: p_c_t.into(),
-            p_c_n: p_c_n.into(),
-            p_s_n: p_s_n.into(),
-            p_d_n: self.p_d_n.into(),
+            p_c_t,
+            p_c_n,
+            p_s_n,
+            p_d_n,
             e_c_n: e_c.into(),
             e_s_n: e_s.into(),
             e_c: e_c.norm(),
             e_s: e_s.norm(),
             alpha,
             u: out.u_alpha,
-            beta: beta.into(),
-            beta_dot: beta_dot.into(),
+            beta: inputs.beta,
+            beta_dot: inputs.beta_dot,
             beta_dot_cmd: out.beta_dot_cmd,
             beta_ddot: self
                 .crane_servo
@@ -372,7 +460,7 @@ impl Simulation {
                 LoadTick {
                     x_n: x.into(),
                     error_n: (x - hang).into(),
-                    sway: rig.pendulum.sway(&p_c_n),
+                    sway: rig.pendulum.sway(&Vector3::from(p_c_n)),
                 }
             }),
             status: out.status,
@@ -389,11 +477,7 @@ impl Simulation {
                     .signed_distance(&Vector3::from(out.p_ref_t))
                     <= 1e-9,
         };
-        self.motors.step(&out.u_alpha);
-        if let Some(servo) = &mut self.crane_servo {
-            servo.step(&out.beta_dot_cmd);
-        }
-        self.k += 1;
+        self.actuate(&out.u_alpha, &out.beta_dot_cmd);
         Ok(Some(tick))
     }
 }

@@ -206,6 +206,14 @@ impl Scenario {
             .map_or(1, |r| ((self.control.rate_hz / r).round() as u64).max(1))
     }
 
+    /// The MRU's wire (`sensors.protocol`), the sensor's mounting and the predictor's set-up,
+    /// as `tac run` reads them; `None` for the ideal MRU.
+    pub fn mru_wire(
+        &self,
+    ) -> Option<(tac_io::Wire, tac_io::Mounting, tac_io::PredictorConfig<f64>)> {
+        crate::mru_link::wire_setup(&self.sensors, self.vessel.heading_deg.to_radians())
+    }
+
     /// The controller of the scenario: Table 4 TAC, crane and committed hull with the
     /// scenario's rate, gains, limits, fault thresholds and feed-forward, validated.
     pub fn controller(&self) -> Result<Prepared<'static, f64>, ScenarioError> {

@@ -1,0 +1,280 @@
+//! `tac rig`: the simulator's vessel, crane, motors and sensors in real time behind the
+//! runner's interface, for testing `tac run` (or a firmware) end to end with no hardware.
+//!
+//! Every control tick (absolute deadlines): the plant's half of the tick
+//! (`Simulation::sense`: the vessel at t, the MRU model with its rate, delay, noise and faults,
+//! the encoders), a new MRU sample written in the scenario's `sensors.protocol`
+//! (`tac_io::Wire`, the MRU mounted as `sensors.mru_lever_arm_m` / `mru_mounting_deg` say) to
+//! `--mru-to`, the readings datagram to `--readings-to`; then the newest commands datagram
+//! from `--commands-on` drives the motors and the crane's servos over the tick
+//! (`Simulation::actuate`). The sea stands still (the t = 0 pose sent every 10 ms) until the
+//! first command arrives, so that rig and offline simulation see the same waves. At the end:
+//! e_c and e_s (eq. 61) over t >= `settle`, in `metrics.json`.
+
+use super::{Spread, Ticker};
+use crate::outdir::RunDir;
+use serde::Serialize;
+use std::net::{SocketAddr, UdpSocket};
+use std::path::PathBuf;
+use tac_io::MAX_FRAME;
+use tac_io::datagram::{Commands, Readings};
+use tac_sim::{MruProtocol, Scenario};
+
+type Res<T> = Result<T, Box<dyn core::error::Error>>;
+
+/// `tac rig` options.
+#[derive(clap::Args)]
+pub struct RigArgs {
+    /// A TOML scenario (its `sensors.protocol` is the MRU's stream); absent: the paper's with
+    /// TSS1.
+    pub file: Option<PathBuf>,
+    /// Simulated (and wall-clock) time after the first command, s.
+    #[arg(long)]
+    pub duration: Option<f64>,
+    /// The MRU stream's protocol, instead of the scenario's.
+    #[arg(long)]
+    pub protocol: Option<String>,
+    /// Where the MRU stream goes.
+    #[arg(long, default_value = "127.0.0.1:47001")]
+    pub mru_to: SocketAddr,
+    /// Where the readings datagrams go.
+    #[arg(long, default_value = "127.0.0.1:47002")]
+    pub readings_to: SocketAddr,
+    /// Where the commands datagrams come in.
+    #[arg(long, default_value = "127.0.0.1:47003")]
+    pub commands_on: SocketAddr,
+    /// Longest wait for the first command, s.
+    #[arg(long, default_value_t = 30.0)]
+    pub wait: f64,
+    /// Stop when no command has come for this long, s.
+    #[arg(long, default_value_t = 1.0)]
+    pub idle_exit: f64,
+    /// Output folder.
+    #[arg(long, default_value = "out/rig")]
+    pub out: PathBuf,
+}
+
+/// What `metrics.json` holds.
+#[derive(Debug, Serialize)]
+struct RigMetrics {
+    scenario: String,
+    protocol: &'static str,
+    duration_s: f64,
+    settle_s: f64,
+    e_c_rms_m: f64,
+    e_c_max_m: f64,
+    e_s_rms_m: f64,
+    ticks: u64,
+    mru_frames_sent: u64,
+    commands_received: u64,
+    bad_datagrams: u64,
+    /// Ticks run on the previous tick's (or an older) command.
+    ticks_without_new_command: u64,
+    /// Deadlines passed while the rig was late (their plant ticks ran at the next wake).
+    missed_deadlines: u64,
+    /// How late the rig's ticks woke, us.
+    lateness_us: Spread,
+    /// Why it stopped.
+    stopped: String,
+}
+
+pub fn rig_cmd(a: &RigArgs) -> Res<()> {
+    let mut sc = match &a.file {
+        Some(p) => Scenario::from_file(p)?,
+        None => {
+            let mut s = Scenario::paper();
+            s.sensors.protocol = MruProtocol::Tss1;
+            s
+        }
+    };
+    if let Some(d) = a.duration {
+        sc.duration = d;
+    }
+    if let Some(p) = &a.protocol {
+        sc.sensors.protocol = p.parse().map_err(|e| format!("--protocol: {e}"))?;
+    }
+    let (wire, mounting, _) = sc
+        .mru_wire()
+        .ok_or("sensors.protocol = \"ideal\": a rig sends a real protocol (--protocol)")?;
+    let name = sc.sensors.protocol.as_str();
+    // The plant's MRU model (rate, delay, noise, faults) gives the samples; the rig writes them.
+    let mut plant = sc.clone();
+    plant.sensors.protocol = MruProtocol::Ideal;
+    plant.sensors.predictor = false;
+    let mut sim = plant.resolve()?;
+    let dt = sim.dt();
+    let out_sock = UdpSocket::bind("127.0.0.1:0")?;
+    let cmd_sock = UdpSocket::bind(a.commands_on)?;
+    cmd_sock.set_nonblocking(true)?;
+    let mut m = Stats::default();
+    let Some(first) = sim.sense()? else {
+        return Err("the scenario's duration is zero".into());
+    };
+    println!(
+        "tac rig: {} ({name} to {}, readings to {}, commands on {}); waiting for the first command",
+        sc.name, a.mru_to, a.readings_to, a.commands_on
+    );
+    let send = |s: &tac_sim::Sensed, m: &mut Stats, mru: bool| -> Res<()> {
+        if mru {
+            let mut frame = [0u8; MAX_FRAME];
+            let n = wire.encode(
+                &mounting.sensor_view(&s.inputs.eta, &s.inputs.nu),
+                s.t,
+                &mut frame,
+            );
+            out_sock.send_to(&frame[..n], a.mru_to)?;
+            m.mru_frames += 1;
+        }
+        let r = Readings {
+            sequence: s.inputs.encoder_sequence,
+            t: s.t,
+            alpha: s.inputs.alpha,
+            beta: s.inputs.beta,
+            beta_dot: s.inputs.beta_dot,
+        };
+        out_sock.send_to(&r.encode(), a.readings_to)?;
+        Ok(())
+    };
+    // Waiting: the t = 0 pose every 10 ms, until a command comes.
+    let waited = std::time::Instant::now();
+    let mut cmd = loop {
+        send(&first, &mut m, true)?;
+        if let Some(c) = newest_command(&cmd_sock, &mut m, None) {
+            break c;
+        }
+        if waited.elapsed().as_secs_f64() > a.wait {
+            return Err(format!("no command on {} within {} s", a.commands_on, a.wait).into());
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    };
+    let mut ticker = Ticker::new(dt);
+    let mut lateness = Vec::new();
+    let mut sensed = first;
+    let mut last_mru = u32::MAX;
+    let mut last_command = ticker.now();
+    let stopped = 'run: loop {
+        let (late, missed) = ticker.wait();
+        lateness.push(late);
+        m.missed += missed;
+        // The plant keeps the wall clock: ticks missed by a late wake still run, on the last
+        // command; the sensors are sent once, for the newest tick.
+        for i in 0..=missed {
+            if i == missed {
+                send(&sensed, &mut m, sensed.inputs.mru_sequence != last_mru)?;
+                last_mru = sensed.inputs.mru_sequence;
+                match newest_command(&cmd_sock, &mut m, Some(cmd.sequence)) {
+                    Some(c) => {
+                        cmd = c;
+                        last_command = ticker.now();
+                    }
+                    None => m.stale += 1,
+                }
+                if ticker.now() - last_command > a.idle_exit {
+                    break 'run format!("no command for {} s", a.idle_exit);
+                }
+            }
+            if sensed.t >= sc.settle {
+                m.add(&sensed);
+            }
+            sim.actuate(&cmd.u_alpha, &cmd.beta_dot_cmd);
+            match sim.sense()? {
+                Some(s) => sensed = s,
+                None => break 'run "the scenario's duration reached".to_string(),
+            }
+        }
+    };
+    let metrics = m.finish(&sc, name, Spread::of(&mut lateness, 1e6), stopped);
+    println!(
+        "tac rig: e_c RMS {:.2} mm (max {:.2} mm), e_s RMS {:.1} mm over {:.1} s ({}); {} MRU frames, {} commands ({} ticks without a new one, {} bad datagrams, {} deadlines missed); late p50 {:.0} us, p99 {:.0} us, max {:.0} us",
+        metrics.e_c_rms_m * 1e3,
+        metrics.e_c_max_m * 1e3,
+        metrics.e_s_rms_m * 1e3,
+        metrics.ticks as f64 * dt,
+        metrics.stopped,
+        metrics.mru_frames_sent,
+        metrics.commands_received,
+        metrics.ticks_without_new_command,
+        metrics.bad_datagrams,
+        metrics.missed_deadlines,
+        metrics.lateness_us.p50,
+        metrics.lateness_us.p99,
+        metrics.lateness_us.max
+    );
+    let dir = RunDir::begin(&a.out)?;
+    dir.write("metrics.json", serde_json::to_string_pretty(&metrics)?)?;
+    let toml = sc.to_toml();
+    dir.write("scenario.toml", &toml)?;
+    dir.commit("rig", Some((&toml, sc.seed)))?;
+    println!(
+        "wrote {}/{{metrics.json, scenario.toml, manifest.json}}",
+        a.out.display()
+    );
+    Ok(())
+}
+
+/// The newest valid commands datagram waiting, newer than `after`.
+fn newest_command(sock: &UdpSocket, m: &mut Stats, after: Option<u32>) -> Option<Commands> {
+    let mut buf = [0u8; 256];
+    let mut newest: Option<Commands> = None;
+    while let Ok(n) = sock.recv(&mut buf) {
+        match Commands::decode(&buf[..n]) {
+            Ok(c) if after.is_none_or(|a| c.sequence != a) => {
+                m.commands += 1;
+                newest = Some(c);
+            }
+            Ok(_) => {}
+            Err(_) => m.bad += 1,
+        }
+    }
+    newest
+}
+
+#[derive(Default)]
+struct Stats {
+    e_c2: f64,
+    e_c_max: f64,
+    e_s2: f64,
+    n: u64,
+    mru_frames: u64,
+    commands: u64,
+    bad: u64,
+    stale: u64,
+    missed: u64,
+}
+
+impl Stats {
+    fn add(&mut self, s: &tac_sim::Sensed) {
+        let (e_c, e_s) = (s.e_c_n().norm(), s.e_s_n().norm());
+        self.e_c2 += e_c * e_c;
+        self.e_c_max = self.e_c_max.max(e_c);
+        self.e_s2 += e_s * e_s;
+        self.n += 1;
+    }
+
+    fn finish(
+        &self,
+        sc: &Scenario,
+        protocol: &'static str,
+        lateness_us: Spread,
+        stopped: String,
+    ) -> RigMetrics {
+        let n = self.n.max(1) as f64;
+        RigMetrics {
+            scenario: sc.name.clone(),
+            protocol,
+            duration_s: sc.duration,
+            settle_s: sc.settle,
+            e_c_rms_m: (self.e_c2 / n).sqrt(),
+            e_c_max_m: self.e_c_max,
+            e_s_rms_m: (self.e_s2 / n).sqrt(),
+            ticks: self.n,
+            mru_frames_sent: self.mru_frames,
+            commands_received: self.commands,
+            bad_datagrams: self.bad,
+            ticks_without_new_command: self.stale,
+            missed_deadlines: self.missed,
+            lateness_us,
+            stopped,
+        }
+    }
+}
