@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Every test of the project: formatting, lints, docs, the Rust test suites, the firmware link
-# check (host no_std binary + thumbv7em-none-eabihf build) and the Python module (built and
+# check (host no_std binary + thumbv7em-none-eabihf build), the Cortex-M4F firmware under QEMU
+# and the Python module (built and
 # installed into a fresh venv, then its pytest suite with the stub check). Run from anywhere;
 # exits non-zero on the first failure.
 set -euo pipefail
@@ -32,12 +33,17 @@ if ! rustup target list --installed 2>/dev/null | grep -qx "$target"; then
     rustup target add "$target" || true
 fi
 if rustup target list --installed 2>/dev/null | grep -qx "$target"; then
-    cargo build --locked -p tac-kinematics -p tac-control --target "$target"
-    cargo build --locked --release -p tac-kinematics -p tac-control --target "$target"
+    cargo build --locked -p tac-kinematics -p tac-control -p tac-io --target "$target"
+    cargo build --locked --release -p tac-kinematics -p tac-control -p tac-io --target "$target"
 else
     echo "NOTE: the $target target could not be installed on this machine;"
     echo "      the cross build was NOT run (the host no_std link check above did run)."
 fi
+
+step "Cortex-M4F under QEMU: the f32 and f64 controller on a recorded input, against the host"
+cargo fmt --manifest-path examples/cortex-m4f/Cargo.toml --all -- --check
+cargo clippy --locked --manifest-path examples/cortex-m4f/Cargo.toml -p tac-firmware-loop -p tac-firmware-recorder --all-targets -- -D warnings
+bash scripts/cortex-m4f.sh
 
 step "Python module: fmt, clippy, build and install into a fresh venv, pytest (+ stubtest)"
 cargo fmt --manifest-path bindings/python/Cargo.toml -- --check

@@ -88,10 +88,7 @@ pub fn encode(roll: f64, pitch: f64, heave_up: f64, heading: f64) -> [u8; FRAME_
     let r = angle(roll);
     let p = angle(pitch);
     let h = (libm::round(heave_up * 100.0).clamp(-999.0, 999.0) as i16).to_le_bytes();
-    let mut hd = libm::round(heading / DEG * 100.0) % 36000.0;
-    if hd < 0.0 {
-        hd += 36000.0;
-    }
+    let hd = crate::number::wrap(libm::round(heading / DEG * 100.0), 36000.0);
     let hd = (hd.clamp(0.0, 35999.0) as u16).to_le_bytes();
     [0x90, 0x90, r[0], r[1], p[0], p[1], h[0], h[1], hd[0], hd[1]]
 }

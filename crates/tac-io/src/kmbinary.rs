@@ -113,7 +113,7 @@ pub fn decode(f: &[u8; FRAME_LEN], roll_convention: RollConvention) -> Option<Mo
     Some(MotionSample {
         roll: Some(roll * DEG),
         pitch: Some(pitch * DEG),
-        heading: Some((heading % 360.0) * DEG),
+        heading: Some(crate::number::wrap(heading, 360.0) * DEG),
         heave_up: vertical.then_some(-heave_down),
         time_of_day: Some(t),
         lat_lon: horizontal.then_some([lat * DEG, lon * DEG]),
@@ -157,10 +157,7 @@ pub fn encode(k: &KmFields) -> [u8; FRAME_LEN] {
     f[16..20].copy_from_slice(&k.status.to_le_bytes());
     f[20..28].copy_from_slice(&(k.lat_lon[0] / DEG).to_le_bytes());
     f[28..36].copy_from_slice(&(k.lat_lon[1] / DEG).to_le_bytes());
-    let mut heading = (k.attitude[2] / DEG) % 360.0;
-    if heading < 0.0 {
-        heading += 360.0;
-    }
+    let heading = crate::number::wrap(k.attitude[2] / DEG, 360.0);
     let floats = [
         0.0,
         k.attitude[0] / DEG,

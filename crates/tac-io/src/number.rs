@@ -39,6 +39,13 @@ pub(crate) fn decimal(field: &[u8]) -> Option<f64> {
     Some(if negative { -value } else { value })
 }
 
+/// `x` modulo `period`, in [0, period) (libm's `fmod` keeps panic paths, and `%` on floats
+/// calls compiler-builtins' `fmod`, which needs unwinding tables).
+pub(crate) fn wrap(x: f64, period: f64) -> f64 {
+    let r = x - period * libm::floor(x / period);
+    if r >= period || r < 0.0 { 0.0 } else { r }
+}
+
 /// Unsigned decimal digits only (no sign, no point), e.g. TSS1's fixed-width fields.
 pub(crate) fn digits(field: &[u8]) -> Option<u32> {
     if field.is_empty() || field.len() > 9 {

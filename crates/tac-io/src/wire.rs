@@ -83,8 +83,7 @@ fn degrees(x: f64) -> f64 {
 }
 
 fn heading_deg(psi: f64) -> f64 {
-    let d = degrees(psi) % 360.0;
-    if d < 0.0 { d + 360.0 } else { d }
+    crate::number::wrap(degrees(psi), 360.0)
 }
 
 impl Wire {
@@ -136,10 +135,12 @@ impl Wire {
                 kmbinary::FRAME_LEN
             }
             Wire::Pashr(s) => {
-                let t = time_of_day % 86_400.0;
-                let t = if t < 0.0 { t + 86_400.0 } else { t };
-                let (h, m) = ((t / 3600.0) as u32, ((t % 3600.0) / 60.0) as u32);
-                let sec = t % 60.0;
+                let t = crate::number::wrap(time_of_day, 86_400.0);
+                let (h, m) = (
+                    (t / 3600.0) as u32,
+                    (crate::number::wrap(t, 3600.0) / 60.0) as u32,
+                );
+                let sec = crate::number::wrap(t, 60.0);
                 nmea_frame(
                     format_args!(
                         "PASHR,{h:02}{m:02}{sec:06.3},{:.3},T,{:+.3},{:+.3},{:+.3},0.010,0.010,0.020,1,1",

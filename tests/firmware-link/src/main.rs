@@ -1,6 +1,7 @@
 //! Firmware link check: IPK, FPK and both Jacobians in f64 and f32, the crane's FK, Jacobian and
 //! inverse kinematics, the vessel-to-TAC motion and the runtime workspace hull (membership and
-//! projection, f64 and f32) and the controller's step, on the host, with no std, no allocator and our own panic handler.
+//! projection, f64 and f32), the controller's step and tac-io (the four MRU decoders, the
+//! mounting, the predictor, f64 and f32), on the host, with no std, no allocator and our own panic handler.
 //! Exits 0 when the round trips are right.
 #![no_std]
 #![no_main]
@@ -11,6 +12,10 @@ use tac_kinematics::crane::{Elbow, ElbowCrane};
 use tac_kinematics::vessel::tac_base_motion;
 use tac_control::{
     Command, Controller, ControllerConfig, CraneLoop, Inputs, LoadInput, SwayDamping,
+};
+use tac_io::{
+    Em3000, KmBinary, MotionInput, Mounting, Nmea, NmeaSettings, PredictorConfig, Protocol,
+    RollConvention, Tss1,
 };
 use tac_kinematics::workspace::table4;
 use tac_kinematics::{Real, TacGeometry};
@@ -133,6 +138,53 @@ fn control_pass(roll: f64, crane_in_loop: bool) -> bool {
     ok
 }
 
+/// The MRU's bytes through tac-io (each protocol's decoder, the mounting, the predictor) into
+/// eta and nu, in f64 and f32: 50 ticks of frames, one byte of every fifth frame damaged.
+#[inline(never)]
+fn io_pass<T: Real>(which: u32) -> bool {
+    let decoder = match which % 4 {
+        0 => Protocol::Tss1(Tss1::new()),
+        1 => Protocol::Em3000(Em3000::new(RollConvention::TaitBryan)),
+        2 => Protocol::KmBinary(KmBinary::new(RollConvention::Horizontal)),
+        _ => Protocol::Nmea(Nmea::new(NmeaSettings::default())),
+    };
+    let mounting = Mounting { lever_arm_b: [opaque(5.0), 1.0, -8.0], ..Mounting::default() };
+    let cfg = PredictorConfig::new(nalgebra::convert::<f64, T>(opaque(0.01)));
+    let mut input = MotionInput::new(decoder, mounting, cfg, true);
+    let km = tac_io::kmbinary::encode(&tac_io::kmbinary::KmFields {
+        utc_s: opaque(1.7e9),
+        lat_lon: [1.07, 0.08],
+        attitude: [0.01, -0.02, 1.0],
+        heave_up: 0.3,
+        rates: [0.001; 3],
+        velocity_ned: [0.1; 3],
+        status: 0,
+    });
+    let em = tac_io::em3000::encode(opaque(0.01), -0.02, 0.3, 1.0);
+    let frames: [&[u8]; 4] = [
+        b":00FFCA -0003F-0325  0319\r\n",
+        &em,
+        &km,
+        b"$PSXN,23,0.05,0.05,89.40,0.00*0D\r\n",
+    ];
+    let frame = frames[(which % 4) as usize];
+    let mut buf = [0u8; 160];
+    let n = frame.len().min(buf.len());
+    buf[..n].copy_from_slice(&frame[..n]);
+    let mut ok = true;
+    for k in 0..50u32 {
+        if k % 5 == 4 {
+            buf[(opaque(f64::from(k)) as usize) % n.max(1)] ^= 0x20;
+        }
+        let t = nalgebra::convert::<f64, T>(f64::from(k) * 0.01);
+        input.receive(t, &buf[..n]);
+        let m = input.tick(t + nalgebra::convert::<f64, T>(0.005));
+        ok &= m.eta.iter().chain(&m.nu).all(|x| x.is_finite());
+        buf[..n].copy_from_slice(&frame[..n]);
+    }
+    ok && input.counters().frames > 0
+}
+
 /// Reads the inputs through a volatile load so the optimiser cannot fold the whole check.
 fn opaque(x: f64) -> f64 {
     let cell = x;
@@ -150,6 +202,7 @@ pub extern "C" fn main(_argc: i32, _argv: *const *const u8) -> i32 {
     let ok_hull = hull_pass(Vector3::new(opaque(30.0), 0.0, 0.0), Vector3::new(opaque(table4::X_D), 0.0, 0.0));
     let ok_control = control_pass(opaque(0.01), opaque(0.0) == 0.0)
         && control_pass(opaque(0.01), opaque(1.0) == 0.0);
-    let code = if ok64 && ok32 && ok_crane && ok_hull && ok_control { 0 } else { 1 };
+    let ok_io = (0..4).all(|w| io_pass::<f64>(opaque(f64::from(w)) as u32) && io_pass::<f32>(opaque(f64::from(w)) as u32));
+    let code = if ok64 && ok32 && ok_crane && ok_hull && ok_control && ok_io { 0 } else { 1 };
     unsafe { exit(code) }
 }
