@@ -16,6 +16,20 @@ fn tac() -> Command {
     Command::new(env!("CARGO_BIN_EXE_tac"))
 }
 
+/// Starts a command with its output captured.
+trait Spawned {
+    fn spawned(&mut self) -> Child;
+}
+
+impl Spawned for Command {
+    fn spawned(&mut self) -> Child {
+        self.stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap()
+    }
+}
+
 fn scratch(name: &str) -> PathBuf {
     let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
     let _ = std::fs::remove_dir_all(&d);
@@ -76,10 +90,7 @@ fn live(
         ])
         .arg("--out")
         .arg(dir.join("rig"))
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
+        .spawned();
     std::thread::sleep(Duration::from_millis(300));
     let run = tac()
         .arg("run")
@@ -95,10 +106,7 @@ fn live(
         .args(runner_args)
         .arg("--out")
         .arg(dir.join("run"))
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
+        .spawned();
     let limit = Duration::from_secs(150);
     let run_out = finish(run, limit, "tac run");
     finish(rig, limit, "tac rig");
@@ -212,10 +220,7 @@ fn mru_bytes_from_a_serial_line() {
         .args(["--readings-on", &readings, "--commands-to", &commands])
         .arg("--out")
         .arg(dir.join("run"))
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
+        .spawned();
     let writer = {
         let fifo = fifo.clone();
         std::thread::spawn(move || {

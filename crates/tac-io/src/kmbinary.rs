@@ -218,12 +218,7 @@ impl Decoder for KmBinary {
         }
         self.len = 0;
         let s = decode(&self.buf, self.roll_convention);
-        if s.is_some() {
-            self.counters.frames += 1;
-        } else {
-            self.counters.bad_frames += 1;
-        }
-        s
+        self.counters.outcome(s)
     }
 
     fn counters(&self) -> Counters {

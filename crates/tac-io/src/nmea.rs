@@ -18,7 +18,9 @@
 //! as ignored, not bad.
 
 use crate::number::{decimal, digits, hex_digit};
-use crate::sample::{Counters, DEG, Decoder, HeaveSign, MotionSample, Quality, RollConvention};
+use crate::sample::{
+    Counters, DEG, Decoder, Framed, HeaveSign, MotionSample, Quality, RollConvention,
+};
 
 /// Longest sentence, `$` to LF (NMEA 0183).
 pub const MAX_LEN: usize = 82;
@@ -50,8 +52,7 @@ impl Default for NmeaSettings {
 /// The streaming NMEA decoder.
 #[derive(Debug, Clone)]
 pub struct Nmea {
-    buf: [u8; MAX_LEN],
-    len: usize,
+    frame: Framed<MAX_LEN>,
     settings: NmeaSettings,
     counters: Counters,
 }
@@ -60,8 +61,7 @@ impl Nmea {
     /// A decoder with these settings, waiting for a `$`.
     pub fn new(settings: NmeaSettings) -> Self {
         Self {
-            buf: [0; MAX_LEN],
-            len: 0,
+            frame: Framed::new(),
             settings,
             counters: Counters::default(),
         }
@@ -241,34 +241,11 @@ pub fn decode(sentence: &[u8], settings: &NmeaSettings) -> Option<MotionSample> 
 
 impl Decoder for Nmea {
     fn push(&mut self, byte: u8) -> Option<MotionSample> {
-        if byte == b'$' {
-            if self.len > 0 {
-                self.counters.bad_frames += 1;
-            }
-            self.buf[0] = byte;
-            self.len = 1;
+        if !self.frame.take(byte, b'$', &mut self.counters) || byte != b'\n' {
             return None;
         }
-        if self.len == 0 {
-            self.counters.skipped_bytes += 1;
-            return None;
-        }
-        if byte != b'\n' {
-            match self.buf.get_mut(self.len) {
-                Some(slot) => {
-                    *slot = byte;
-                    self.len += 1;
-                }
-                None => {
-                    // Longer than a sentence can be: refused; wait for the next `$`.
-                    self.counters.bad_frames += 1;
-                    self.len = 0;
-                }
-            }
-            return None;
-        }
-        let end = core::mem::replace(&mut self.len, 0);
-        let line = self.buf.get(..end).unwrap_or(&[]);
+        let line = self.frame.finish();
+        let line = line.strip_suffix(b"\n").unwrap_or(line);
         let line = line.strip_suffix(b"\r").unwrap_or(line);
         let parsed = body(line).map(|b| parse(b, &self.settings));
         match parsed {

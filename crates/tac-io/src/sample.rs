@@ -77,6 +77,70 @@ pub struct Counters {
     pub skipped_bytes: u32,
 }
 
+impl Counters {
+    /// Counts a whole frame's outcome: decoded, or refused.
+    pub(crate) fn outcome(&mut self, s: Option<MotionSample>) -> Option<MotionSample> {
+        if s.is_some() {
+            self.frames += 1;
+        } else {
+            self.bad_frames += 1;
+        }
+        s
+    }
+}
+
+/// The buffer of a frame that a start byte opens (TSS1's `:`, NMEA's `$`).
+#[derive(Debug, Clone)]
+pub(crate) struct Framed<const N: usize> {
+    pub(crate) buf: [u8; N],
+    pub(crate) len: usize,
+}
+
+impl<const N: usize> Framed<N> {
+    pub(crate) const fn new() -> Self {
+        Self {
+            buf: [0; N],
+            len: 0,
+        }
+    }
+
+    /// Takes a byte: the start byte opens a new frame (a frame left unfinished is counted
+    /// bad), a byte outside any frame is skipped, a frame longer than N is refused; true when
+    /// the byte was added to an open frame.
+    pub(crate) fn take(&mut self, byte: u8, start: u8, c: &mut Counters) -> bool {
+        if byte == start {
+            if self.len > 0 {
+                c.bad_frames += 1;
+            }
+            self.buf[0] = byte;
+            self.len = 1;
+            return false;
+        }
+        if self.len == 0 {
+            c.skipped_bytes += 1;
+            return false;
+        }
+        match self.buf.get_mut(self.len) {
+            Some(slot) => {
+                *slot = byte;
+                self.len += 1;
+                true
+            }
+            None => {
+                c.bad_frames += 1;
+                self.len = 0;
+                false
+            }
+        }
+    }
+
+    /// The frame so far, and the buffer emptied for the next.
+    pub(crate) fn finish(&mut self) -> &[u8] {
+        let end = core::mem::replace(&mut self.len, 0);
+        self.buf.get(..end).unwrap_or(&[])
+    }
+}
+
 /// A byte-by-byte streaming decoder of one protocol. Each byte costs bounded work; a bad
 /// frame is counted and skipped and the decoder resynchronises on the next frame start.
 pub trait Decoder {

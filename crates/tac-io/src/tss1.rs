@@ -11,23 +11,31 @@
 //! only if every one of its 27 bytes is of its field's form.
 
 use crate::number::{digits, hex};
-use crate::sample::{Counters, DEG, Decoder, MotionSample, Quality, RollConvention};
+use crate::sample::{Counters, DEG, Decoder, Framed, MotionSample, Quality, RollConvention};
 
 /// Length of a frame, CR LF included.
 pub const FRAME_LEN: usize = 27;
 
 /// The streaming TSS1 decoder.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct Tss1 {
-    buf: [u8; FRAME_LEN],
-    len: usize,
+    frame: Framed<FRAME_LEN>,
     counters: Counters,
+}
+
+impl Default for Tss1 {
+    fn default() -> Self {
+        Self::new()
+    }
 }
 
 impl Tss1 {
     /// A decoder waiting for a `:`.
     pub fn new() -> Self {
-        Self::default()
+        Self {
+            frame: Framed::new(),
+            counters: Counters::default(),
+        }
     }
 }
 
@@ -103,36 +111,12 @@ fn put_signed(out: &mut [u8], x: f64) {
 
 impl Decoder for Tss1 {
     fn push(&mut self, byte: u8) -> Option<MotionSample> {
-        if byte == b':' {
-            if self.len > 0 {
-                self.counters.bad_frames += 1;
-            }
-            self.buf[0] = byte;
-            self.len = 1;
+        if !self.frame.take(byte, b':', &mut self.counters) || self.frame.len < FRAME_LEN {
             return None;
         }
-        if self.len == 0 {
-            self.counters.skipped_bytes += 1;
-            return None;
-        }
-        if let Some(slot) = self.buf.get_mut(self.len) {
-            *slot = byte;
-            self.len += 1;
-        }
-        if self.len < FRAME_LEN {
-            return None;
-        }
-        self.len = 0;
-        match decode(&self.buf) {
-            Some(s) => {
-                self.counters.frames += 1;
-                Some(s)
-            }
-            None => {
-                self.counters.bad_frames += 1;
-                None
-            }
-        }
+        self.frame.len = 0;
+        let s = decode(&self.frame.buf);
+        self.counters.outcome(s)
     }
 
     fn counters(&self) -> Counters {
