@@ -59,7 +59,7 @@ fn decode(c: &mut Criterion) {
 }
 
 /// A MotionInput fed 100 Hz KM Binary frames; `tick` timed at 1 kHz in between.
-fn input<T: Real>() -> (MotionInput<T>, Vec<T>) {
+fn input<T: Real>() -> (MotionInput<T>, Vec<f64>) {
     let wire = Wire::KmBinary(RollConvention::TaitBryan);
     let m = Mounting {
         lever_arm_b: [8.0, 3.0, -10.0],
@@ -68,9 +68,9 @@ fn input<T: Real>() -> (MotionInput<T>, Vec<T>) {
     let c = |x: f64| nalgebra::convert::<f64, T>(x);
     let mut input = MotionInput::new(wire.decoder(), m, PredictorConfig::new(c(0.01)), true);
     for (k, f) in frames(wire).iter().enumerate() {
-        input.receive(c(k as f64 * 0.01), f);
+        input.receive(k as f64 * 0.01, f);
     }
-    let times = (0..1024).map(|k| c(0.63 + k as f64 * 1e-5)).collect();
+    let times = (0..1024).map(|k| 0.63 + k as f64 * 1e-5).collect();
     (input, times)
 }
 

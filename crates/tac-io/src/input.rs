@@ -50,8 +50,9 @@ impl<T: Real> MotionInput<T> {
         }
     }
 
-    /// Feeds bytes received at `t_arrival` (s, the clock of [`MotionInput::tick`]).
-    pub fn receive(&mut self, t_arrival: T, bytes: &[u8]) {
+    /// Feeds bytes received at `t_arrival` (s, the clock of [`MotionInput::tick`]; f64 for
+    /// every T, see [`Predictor::update`]).
+    pub fn receive(&mut self, t_arrival: f64, bytes: &[u8]) {
         for &b in bytes {
             let Some(sample) = self.decoder.push(b) else {
                 continue;
@@ -76,7 +77,7 @@ impl<T: Real> MotionInput<T> {
     }
 
     /// The motion at `t_now` (s).
-    pub fn tick(&self, t_now: T) -> Motion<T> {
+    pub fn tick(&self, t_now: f64) -> Motion<T> {
         let e: Estimate<T> = if self.predict {
             self.predictor.predict(t_now)
         } else {

@@ -37,9 +37,10 @@ pub struct NmeaSettings {
 }
 
 impl Default for NmeaSettings {
-    /// Tait-Bryan roll, heave positive up in `$PASHR` (as the TSS family it imitates), positive
-    /// down in `$PSXN,23` (Seapath's sign for heave in its NMEA output). Check both against the
-    /// unit's configuration.
+    /// Tait-Bryan roll; heave positive up in `$PASHR` (as TSS1, which POS MV's "PASHR-TSS"
+    /// variant follows) and positive down in `$PSXN,23` (as Seapath's own KM Binary). Neither
+    /// sign is stated in the public descriptions of these sentences found here: check both
+    /// against the unit's configuration.
     fn default() -> Self {
         Self {
             roll_convention: RollConvention::TaitBryan,

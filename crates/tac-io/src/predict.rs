@@ -270,8 +270,9 @@ pub fn eta_dot<T: Real>(eta: &[T; 6], nu: &[T; 6]) -> Option<[T; 6]> {
 pub struct Predictor<T> {
     cfg: PredictorConfig<T>,
     ch: [Channel<T>; 6],
-    /// Sample time of the newest sample, s (on the caller's clock).
-    t_sample: T,
+    /// Sample time of the newest sample, s (on the caller's clock; f64 whatever T is, so that
+    /// an f32 firmware keeps millisecond horizons after hours of running).
+    t_sample: f64,
     started: bool,
 }
 
@@ -281,7 +282,7 @@ impl<T: Real> Predictor<T> {
         Self {
             cfg,
             ch: [Channel::new(); 6],
-            t_sample: T::zero(),
+            t_sample: 0.0,
             started: false,
         }
     }
@@ -294,13 +295,15 @@ impl<T: Real> Predictor<T> {
     /// A sample received at `t_arrival` (s): eta measured channel by channel (`None`:
     /// not measured) and, where the sensor sends them, the rates d eta / dt. The sample
     /// time is `t_arrival - latency`; a sample not newer than the last one is ignored (false).
-    pub fn update(&mut self, t_arrival: T, eta: &[Option<T>; 6], rates: &[Option<T>; 6]) -> bool {
-        let t = t_arrival - self.cfg.latency;
+    /// Times are f64 seconds for every T: only their differences, milliseconds, become T.
+    pub fn update(&mut self, t_arrival: f64, eta: &[Option<T>; 6], rates: &[Option<T>; 6]) -> bool {
+        let latency: f64 = self.cfg.latency.to_subset().unwrap_or(0.0);
+        let t = t_arrival - latency;
         if self.started && !(t > self.t_sample) {
             return false;
         }
-        let dt = if self.started {
-            t - self.t_sample
+        let dt: T = if self.started {
+            nalgebra::convert(t - self.t_sample)
         } else {
             T::zero()
         };
@@ -337,8 +340,9 @@ impl<T: Real> Predictor<T> {
     /// The motion at `t_now` (s, the clock of [`Predictor::update`]): each measured channel
     /// moved by its oscillator from the newest sample, at most `max_horizon` ahead; channels
     /// never measured are 0.
-    pub fn predict(&self, t_now: T) -> Estimate<T> {
-        let horizon = (t_now - self.t_sample).clamp(T::zero(), self.cfg.max_horizon);
+    pub fn predict(&self, t_now: f64) -> Estimate<T> {
+        let ahead: T = nalgebra::convert(t_now - self.t_sample);
+        let horizon = ahead.clamp(T::zero(), self.cfg.max_horizon);
         let mut eta = [T::zero(); 6];
         let mut eta_dot = [T::zero(); 6];
         for k in 0..6 {

@@ -143,3 +143,40 @@ fn stops_predicting_beyond_its_horizon() {
         "old samples ignored"
     );
 }
+
+#[test]
+fn an_f32_predictor_keeps_its_horizon_after_hours() {
+    // Regression: with times in f32, at t = 5 h the clock's resolution is 2 ms and a 5 ms
+    // horizon came out as 4 or 6 ms. Times are f64 for every scalar type now.
+    let mut p = Predictor::<f32>::new(PredictorConfig::new(0.0));
+    let t0 = 5.0 * 3600.0;
+    let w = 0.7f64;
+    for k in 0..6000 {
+        let t = t0 + k as f64 * 0.01;
+        p.update(
+            t,
+            &[
+                None,
+                None,
+                Some((0.8 * (w * t).sin()) as f32),
+                None,
+                None,
+                None,
+            ],
+            &[None; 6],
+        );
+    }
+    let t = t0 + 5999.0 * 0.01;
+    let est = p.predict(t + 0.005);
+    assert!(
+        (est.horizon - 0.005).abs() < 1e-6,
+        "horizon {}",
+        est.horizon
+    );
+    let truth = 0.8 * (w * (t + 0.005)).sin();
+    assert!(
+        (f64::from(est.eta[2]) - truth).abs() < 5e-4,
+        "{} against {truth}",
+        est.eta[2]
+    );
+}

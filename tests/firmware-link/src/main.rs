@@ -176,9 +176,9 @@ fn io_pass<T: Real>(which: u32) -> bool {
         if k % 5 == 4 {
             buf[(opaque(f64::from(k)) as usize) % n.max(1)] ^= 0x20;
         }
-        let t = nalgebra::convert::<f64, T>(f64::from(k) * 0.01);
+        let t = f64::from(k) * 0.01;
         input.receive(t, &buf[..n]);
-        let m = input.tick(t + nalgebra::convert::<f64, T>(0.005));
+        let m = input.tick(t + 0.005);
         ok &= m.eta.iter().chain(&m.nu).all(|x| x.is_finite());
         buf[..n].copy_from_slice(&frame[..n]);
     }

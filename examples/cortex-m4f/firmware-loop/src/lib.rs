@@ -222,7 +222,7 @@ pub struct Loop<T: Scalar> {
     input: MotionInput<T>,
     target: [T; 3],
     beta: [T; 3],
-    dt: T,
+    dt: f64,
     k: u32,
 }
 
@@ -256,14 +256,16 @@ impl<T: Scalar> Loop<T> {
             ),
             target: h.target_n.map(c),
             beta: h.beta.map(c),
-            dt: c(h.dt),
+            dt: h.dt,
             k: 0,
         })
     }
 
     /// One control tick on a recorded tick's data: the motor commands, rad.
     pub fn tick(&mut self, r: &TickRecord<'_>) -> [T; 3] {
-        let t = self.dt * c::<T>(f64::from(self.k));
+        // The clock in f64 (tac-io's times are): f32 seconds would lose the millisecond after
+        // a few hours.
+        let t = self.dt * f64::from(self.k);
         self.input.receive(t, r.mru);
         let m = self.input.tick(t);
         let out = self.prepared.process(
