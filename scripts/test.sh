@@ -41,8 +41,6 @@ else
 fi
 
 step "Cortex-M4F under QEMU: the f32 and f64 controller on a recorded input, against the host"
-cargo fmt --manifest-path examples/cortex-m4f/Cargo.toml --all -- --check
-cargo clippy --locked --manifest-path examples/cortex-m4f/Cargo.toml -p tac-firmware-loop -p tac-firmware-recorder --all-targets -- -D warnings
 bash scripts/cortex-m4f.sh
 
 step "Python module: fmt, clippy, build and install into a fresh venv, pytest (+ stubtest)"

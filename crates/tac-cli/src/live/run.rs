@@ -185,7 +185,6 @@ pub fn run_cmd(a: &RunArgs) -> Res<()> {
         let (late, missed) = ticker.wait();
         missed_ticks += missed;
         let t = ticker.now();
-        let woke = t;
         for (ta, bytes) in mru.drain() {
             input.receive(ta, &bytes);
             mru_at = ta;
@@ -237,7 +236,7 @@ pub fn run_cmd(a: &RunArgs) -> Res<()> {
             overruns += 1;
         }
         lateness.push(late);
-        compute.push(done - woke);
+        compute.push(done - t);
         mru_age.push(t - mru_at);
         readings_age.push(t - readings_at);
         horizon.push(motion.horizon);
@@ -278,7 +277,7 @@ pub fn run_cmd(a: &RunArgs) -> Res<()> {
                 line,
                 "{t:.6},{:.1},{:.1},{},{},{:.3},{:.3}",
                 late * 1e6,
-                (done - woke) * 1e6,
+                (done - t) * 1e6,
                 mode.as_str(),
                 faults.bits(),
                 (t - mru_at) * 1e3,
