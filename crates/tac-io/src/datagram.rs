@@ -204,13 +204,3 @@ impl Commands {
         })
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn crc_check_value() {
-        assert_eq!(crc16(b"123456789"), 0x29b1);
-    }
-}

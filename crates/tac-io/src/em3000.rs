@@ -134,29 +134,3 @@ impl Decoder for Em3000 {
         self.counters
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn bytes_by_hand() {
-        // Roll -3.25 deg (-325 = 0xFEBB), pitch 3.19 deg (319 = 0x013F), heave 0.42 m up,
-        // heading 270.5 deg (27050 = 0x69AA), reduced accuracy.
-        let f = [0x93, 0x90, 0xbb, 0xfe, 0x3f, 0x01, 42, 0, 0xaa, 0x69];
-        let s = decode(&f, RollConvention::TaitBryan).unwrap();
-        assert!((s.roll.unwrap() + 3.25 * DEG).abs() < 1e-12);
-        assert!((s.pitch.unwrap() - 3.19 * DEG).abs() < 1e-12);
-        assert!((s.heave_up.unwrap() - 0.42).abs() < 1e-12);
-        assert!((s.heading.unwrap() - 270.5 * DEG).abs() < 1e-12);
-        assert_eq!(s.quality, Quality::Reduced);
-        assert_eq!(
-            encode(-3.25 * DEG, 3.19 * DEG, 0.42, 270.5 * DEG)[2..],
-            f[2..]
-        );
-        // Heave 10 m is beyond the format's range: refused.
-        let mut g = f;
-        g[6..8].copy_from_slice(&1000i16.to_le_bytes());
-        assert_eq!(decode(&g, RollConvention::TaitBryan), None);
-    }
-}

@@ -175,7 +175,8 @@ pub fn encode(k: &KmFields) -> [u8; FRAME_LEN] {
         let at = 36 + 4 * i;
         f[at..at + 4].copy_from_slice(&(*x as f32).to_le_bytes());
     }
-    // Errors not known: -1 ("not implemented"); accelerations and delayed heave zero.
+    // RMS error fields -1, the format's value for errors a sensor does not report;
+    // accelerations and delayed heave zero.
     for at in (80..108).step_by(4) {
         f[at..at + 4].copy_from_slice(&(-1.0f32).to_le_bytes());
     }

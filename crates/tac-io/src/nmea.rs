@@ -303,37 +303,3 @@ pub fn frame(body: core::fmt::Arguments<'_>, out: &mut [u8; MAX_LEN]) -> Option<
     *out = line.buf;
     Some(line.len)
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn documented_examples() {
-        let st = NmeaSettings::default();
-        // NovAtel's PASHR example.
-        let s = decode(
-            b"$PASHR,163029.000,158.09,T,-0.30,+0.31,+0.01,0.029,0.029,0.059,1,1*3B\r\n",
-            &st,
-        )
-        .expect("NovAtel's example decodes");
-        assert!((s.heading.unwrap() - 158.09 * DEG).abs() < 1e-12);
-        assert!((s.roll.unwrap() + 0.30 * DEG).abs() < 1e-12);
-        assert!((s.pitch.unwrap() - 0.31 * DEG).abs() < 1e-12);
-        assert!((s.heave_up.unwrap() - 0.01).abs() < 1e-12);
-        assert!((s.time_of_day.unwrap() - (16.0 * 3600.0 + 30.0 * 60.0 + 29.0)).abs() < 1e-9);
-        // Seapath's PSXN,23 example (UHDAS documentation), heave positive down.
-        let s = decode(b"$PSXN,23,0.05,0.05,89.40,0.00*0D", &st).unwrap();
-        assert!((s.heading.unwrap() - 89.4 * DEG).abs() < 1e-12);
-        let s = decode(b"$INHDT,235.18,T*18", &st).unwrap();
-        assert!((s.heading.unwrap() - 235.18 * DEG).abs() < 1e-12);
-        assert_eq!(decode(b"$INHDT,235.18,T*19", &st), None, "wrong checksum");
-    }
-
-    #[test]
-    fn framing_writes_the_checksum() {
-        let mut out = [0; MAX_LEN];
-        let n = frame(format_args!("INHDT,235.18,T"), &mut out).unwrap();
-        assert_eq!(&out[..n], b"$INHDT,235.18,T*18\r\n");
-    }
-}

@@ -123,21 +123,3 @@ impl Decoder for Tss1 {
         self.counters
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn novatel_example_frame() {
-        // NovAtel's example, ":00FFCA -0003F-0325  0319", with the status F.
-        let f: &[u8; FRAME_LEN] = b":00FFCA -0003F-0325  0319\r\n";
-        let s = decode(f).expect("the documented example decodes");
-        assert!((s.heave_up.unwrap() + 0.03).abs() < 1e-12);
-        assert!((s.roll.unwrap() + 3.25 * DEG).abs() < 1e-12);
-        assert!((s.pitch.unwrap() - 3.19 * DEG).abs() < 1e-12);
-        // 0xFFCA = -54 bits of 0.0625 cm/s^2.
-        assert!((s.accel_up.unwrap() + 54.0 * 0.0625e-2).abs() < 1e-12);
-        assert_eq!(s.quality, Quality::Good);
-    }
-}

@@ -18,6 +18,7 @@ mod plant;
 mod record;
 mod run;
 mod scenario;
+mod scenario_sensors;
 mod sea_state;
 mod sensors;
 mod series;
