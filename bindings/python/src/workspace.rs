@@ -70,9 +70,9 @@ impl Workspace {
         })
     }
 
-    /// Builds the conservative hull for `geometry` (the Table 4 parameters of the growth, about
-    /// 10-60 s for a Table 4-sized TAC; the GIL is released meanwhile, and Ctrl-C stops it
-    /// with KeyboardInterrupt).
+    /// Builds the conservative hull for `geometry` (the Table 4 parameters of the growth, a few
+    /// seconds for a Table 4-sized TAC; the GIL is released meanwhile, and Ctrl-C stops it
+    /// with KeyboardInterrupt within a stage of the build, a few tenths of a second).
     #[staticmethod]
     fn build(py: Python<'_>, geometry: &Geometry) -> PyResult<Self> {
         let g = geometry.g;

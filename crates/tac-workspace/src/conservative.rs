@@ -256,35 +256,29 @@ pub fn conservative_hull_until(
     let lipschitz = max_j * params.lipschitz_safety;
     let margin = lipschitz * check.spacing * std::f64::consts::FRAC_1_SQRT_2;
     let dirs = ring_directions(params.rings);
-    let support: Vec<f64> = dirs
-        .iter()
-        .map(|n| {
-            check
-                .points
-                .iter()
-                .map(|q| n.dot(q))
-                .fold(f64::NEG_INFINITY, f64::max)
-        })
-        .collect();
+    // Support values along each direction, of all samples and of those above the bottom cut
+    // (`upper`, for the start below): one pass over the samples, which do not fit in cache.
+    let bottom = params.bottom_x.unwrap_or(f64::NEG_INFINITY);
+    let mut support = vec![f64::NEG_INFINITY; dirs.len()];
+    let mut upper = support.clone();
+    for q in &check.points {
+        for ((n, s), u) in dirs.iter().zip(&mut support).zip(&mut upper) {
+            let v = n.dot(q);
+            *s = s.max(v);
+            if q.x >= bottom {
+                *u = u.max(v);
+            }
+        }
+    }
+    stopped()?;
     let (x_lo, x_hi) =
         axis_reach(g, 10_000).map_err(|_| WorkspaceError::Hull("x_t axis unreachable"))?;
     let home = home_on_axis(&check, x_lo, x_hi);
+    stopped()?;
     let home_p = Vector3::new(home.x_d, 0.0, 0.0);
     // Start: the support polytope of the samples above the bottom cut, scaled about the home by
     // the largest factor (bisection) that keeps every fit sample excluded by the margin.
-    let bottom = params.bottom_x.unwrap_or(f64::NEG_INFINITY);
     let frozen = params.bottom_x.map(|_| 1); // ring_directions puts -x_t second.
-    let upper: Vec<f64> = dirs
-        .iter()
-        .map(|n| {
-            check
-                .points
-                .iter()
-                .filter(|q| q.x >= bottom)
-                .map(|q| n.dot(q))
-                .fold(f64::NEG_INFINITY, f64::max)
-        })
-        .collect();
     let scaled = |s: f64| -> Vec<f64> {
         let mut d: Vec<f64> = dirs
             .iter()
