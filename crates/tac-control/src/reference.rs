@@ -27,8 +27,13 @@ pub fn reference_moving<T: Real>(
     v_d_n: &Vector3<T>,
     base: &TacBaseMotion<T>,
 ) -> (Vector3<T>, Vector3<T>) {
-    let (p_ref_t, v_ref_t) = reference(p_d_n, base);
-    (p_ref_t, v_ref_t + base.r_t_n.transpose() * v_d_n)
+    // One rotation of the relative velocity instead of `reference`'s and one more for v_d^n.
+    let rel_n = p_d_n - base.o_t_n;
+    let p_ref_t = base.r_t_n.tr_mul(&rel_n);
+    let v_ref_t = base
+        .r_t_n
+        .tr_mul(&(v_d_n - base.v_t_n - base.w_t_n.cross(&rel_n)));
+    (p_ref_t, v_ref_t)
 }
 
 /// The TCP in {n} from its position in {t}: p_c^n = o_t^n + R_t^n p_c^t.

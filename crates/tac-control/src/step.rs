@@ -353,9 +353,11 @@ impl<'a, T: Real> Prepared<'a, T> {
         faults: &mut Faults,
     ) -> (Vector3<T>, Vector3<T>, Vector3<T>) {
         let g = &self.cfg.geometry;
-        match g.ipk(&sat.p_t) {
-            Ok(a) => {
-                let factors = g.velocity_factors(&sat.p_t, &a);
+        match g.ipk_solution(&sat.p_t) {
+            Ok(sol) => {
+                // J^-1 from IPK's own half-angles: no trigonometric call.
+                let factors = g.velocity_factors_of(&sat.p_t, &sol);
+                let a = sol.alpha;
                 match factors.inverse_jacobian(self.cfg.singularity_threshold) {
                     Ok(j_inv) => (a, j_inv * sat.v_t, sat.p_t),
                     Err(_) => {

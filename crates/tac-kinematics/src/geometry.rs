@@ -201,8 +201,14 @@ impl<T: Real> TacGeometry<T> {
     /// c_i^t (eq. 4, m) and d_i^t = d c_i^t / d alpha_i (eq. 28, m/rad), from one sin_cos.
     #[inline]
     pub(crate) fn c_d_i_t(&self, i: usize, alpha_i: T) -> (Vector3<T>, Vector3<T>) {
-        let (co, si) = self.arm_cs(i);
         let (s, cs) = alpha_i.sin_cos();
+        self.c_d_i_t_sc(i, s, cs)
+    }
+
+    /// [`Self::c_d_i_t`] from sin alpha_i and cos alpha_i.
+    #[inline]
+    pub(crate) fn c_d_i_t_sc(&self, i: usize, s: T, cs: T) -> (Vector3<T>, Vector3<T>) {
+        let (co, si) = self.arm_cs(i);
         let rho = self.a() - self.l_a * cs;
         let ls = self.l_a * s;
         (

@@ -42,6 +42,13 @@ impl<T: Real> TacGeometry<T> {
         self.ipk_with(p_c_t, [Branch::KneeOut; 3])
     }
 
+    /// [`Self::ipk`] with each angle's sine and cosine, which the half-angle tangents give
+    /// without a trigonometric call (see [`IpkSolution`]): what the velocity kinematics of the
+    /// same pose need ([`Self::velocity_factors_of`]).
+    pub fn ipk_solution(&self, p_c_t: &Vector3<T>) -> Result<IpkSolution<T>, KinematicsError> {
+        self.ipk_solution_with(p_c_t, [Branch::KneeOut; 3])
+    }
+
     /// IPK with a chosen branch per arm (any of the 8 configurations), inside the joint limits,
     /// in the TAC's assembly mode.
     ///
@@ -51,7 +58,66 @@ impl<T: Real> TacGeometry<T> {
         p_c_t: &Vector3<T>,
         branches: [Branch; 3],
     ) -> Result<Vector3<T>, KinematicsError> {
-        let ([q1, q2, q3], alpha) = self.solve_limited(p_c_t, branches)?;
+        self.ipk_solution_with(p_c_t, branches).map(|s| s.alpha)
+    }
+
+    /// [`Self::ipk_with`] with the sines and cosines of the angles.
+    #[inline]
+    pub fn ipk_solution_with(
+        &self,
+        p_c_t: &Vector3<T>,
+        branches: [Branch; 3],
+    ) -> Result<IpkSolution<T>, KinematicsError> {
+        // The fast path: the three arms and every check of the careful path below, folded into
+        // one flag without a branch; a point that fails any check takes the careful path,
+        // which finds the first failure and names it. The arithmetic is the careful path's,
+        // so an accepted point gets the same angles from both.
+        let (x, y, z) = (p_c_t.x, p_c_t.y, p_c_t.z);
+        let mut ok = x.is_finite() & y.is_finite() & z.is_finite();
+        let mut q = [(T::zero(), T::zero()); 3];
+        for (i, (qi, b)) in q.iter_mut().zip(branches).enumerate() {
+            let (num, den, arm_ok) = self.quotient_unchecked(i, x, y, z, b);
+            *qi = (num, den);
+            ok &= arm_ok;
+        }
+        let alpha = Vector3::new(
+            half_angle_to_alpha(q[0]),
+            half_angle_to_alpha(q[1]),
+            half_angle_to_alpha(q[2]),
+        );
+        let tol = T::default_epsilon() * c(16.0) * T::pi();
+        let (lo, hi) = (self.alpha_min() - tol, self.alpha_max() + tol);
+        for a in [alpha.x, alpha.y, alpha.z] {
+            ok &= !(a < lo) & !(a > hi);
+        }
+        match self.assembled(p_c_t, q, alpha) {
+            Some(sol) if ok => Ok(sol),
+            _ => self.ipk_careful(p_c_t, branches),
+        }
+    }
+
+    /// The IPK with each check in turn, returning the first that fails.
+    #[cold]
+    #[inline(never)]
+    fn ipk_careful(
+        &self,
+        p_c_t: &Vector3<T>,
+        branches: [Branch; 3],
+    ) -> Result<IpkSolution<T>, KinematicsError> {
+        let (q, alpha) = self.solve_limited(p_c_t, branches)?;
+        self.assembled(p_c_t, q, alpha)
+            .ok_or(KinematicsError::LowerAssembly)
+    }
+
+    /// The solution, with its sines and cosines, when the quotients `q` put the TCP `p_c_t` in
+    /// the TAC's assembly mode; `None` in the mirror one.
+    #[inline(always)]
+    fn assembled(
+        &self,
+        p_c_t: &Vector3<T>,
+        q: [(T, T); 3],
+        alpha: Vector3<T>,
+    ) -> Option<IpkSolution<T>> {
         // Assembly mode. Three spheres meet in two points: the TAC's (above the plane of c_i,
         // x_c > x_i, paper section 4) and its mirror image, which eq. (16) alone does not
         // exclude (regression test `mirror_assembly_is_rejected_for_other_geometries`). The
@@ -69,7 +135,7 @@ impl<T: Real> TacGeometry<T> {
                 w,
             )
         };
-        let ((x1, w1), (x2, w2), (x3, w3)) = (hom(0, q1), hom(1, q2), hom(2, q3));
+        let ((x1, w1), (x2, w2), (x3, w3)) = (hom(0, q[0]), hom(1, q[1]), hom(2, q[2]));
         let det = |a: Vector3<T>, b: Vector3<T>, c: Vector3<T>| a.dot(&b.cross(&c));
         let d = det(x1 - p_c_t * w1, x2 - p_c_t * w2, x3 - p_c_t * w3);
         let e = det(
@@ -78,9 +144,19 @@ impl<T: Real> TacGeometry<T> {
             Vector3::new(x3.y, x3.z, w3),
         );
         if d * e > T::zero() {
-            return Err(KinematicsError::LowerAssembly);
+            return None;
         }
-        Ok(alpha)
+        // tan(a/2) = n/d: sin a = 2 n d / W, cos a = (d^2 - n^2) / W (eq. 13's substitution).
+        let sin_cos = |(num, den): (T, T), w: T| {
+            let inv = T::one() / w;
+            (c::<T>(2.0) * num * den * inv, (den * den - num * num) * inv)
+        };
+        let ((s1, c1), (s2, c2), (s3, c3)) = (sin_cos(q[0], w1), sin_cos(q[1], w2), sin_cos(q[2], w3));
+        Some(IpkSolution {
+            alpha,
+            sin: Vector3::new(s1, s2, s3),
+            cos: Vector3::new(c1, c2, c3),
+        })
     }
 
     /// The paper's criterion (section 6) alone: a real knee-out IPK inside the joint limits,
@@ -158,7 +234,31 @@ impl<T: Real> TacGeometry<T> {
         if !(x.is_finite() && y.is_finite() && z.is_finite()) {
             return Err(KinematicsError::NonFinite { field: "p_c_t" });
         }
-        let (co, si) = self.arm_cs(arm.index());
+        let (num, den, ok) = self.quotient_unchecked(arm.index(), x, y, z, branch);
+        if ok {
+            return Ok((num, den));
+        }
+        let (r2, disc) = self.discriminant(arm.index(), x, y, z);
+        let scale = self.l_a() * self.l_r();
+        if r2 <= T::default_epsilon() * scale * scale {
+            return Err(KinematicsError::DegenerateArm { arm });
+        }
+        let d = if disc.is_finite() {
+            to_f64(disc)
+        } else {
+            f64::NEG_INFINITY
+        };
+        Err(KinematicsError::NoRealSolution {
+            arm,
+            discriminant: d,
+        })
+    }
+
+    /// e^2 + f^2 and the discriminant of eq. (14)/(15), with e, f, g of eq. (12) as corrected in
+    /// ERRATA item 2, and g itself.
+    #[inline(always)]
+    fn coefficients(&self, i: usize, x: T, y: T, z: T) -> (T, T, T, T) {
+        let (co, si) = self.arm_cs(i);
         // p^{t_i} = (R_{t_i}^t)^T p^t (eq. 2).
         let y_i = co * y + si * z;
         let z_i = -si * y + co * z;
@@ -168,26 +268,26 @@ impl<T: Real> TacGeometry<T> {
         let e = two_la * dy;
         let f = -two_la * x;
         let g = x * x + dy * dy + z_i * z_i + self.l_a() * self.l_a() - self.l_r() * self.l_r();
-        let r2 = e * e + f * f;
+        (e, f, g, e * e + f * f)
+    }
+
+    /// e^2 + f^2 and the discriminant (e^2 + f^2 - g^2) of one arm.
+    fn discriminant(&self, i: usize, x: T, y: T, z: T) -> (T, T) {
+        let (_, _, g, r2) = self.coefficients(i, x, y, z);
+        (r2, r2 - g * g)
+    }
+
+    /// The quotient (num, den) of one arm at a finite point and whether it exists: the arm is
+    /// not degenerate (e, f not both zero) and the discriminant is real.
+    #[inline(always)]
+    fn quotient_unchecked(&self, i: usize, x: T, y: T, z: T, branch: Branch) -> (T, T, bool) {
+        let (e, f, g, r2) = self.coefficients(i, x, y, z);
         let scale = self.l_a() * self.l_r();
-        if r2 <= T::default_epsilon() * scale * scale {
-            return Err(KinematicsError::DegenerateArm { arm });
-        }
-        // Discriminant of eq. (14)/(15).
+        // Discriminant of eq. (14)/(15). The test is false for NaN too: a point so far away
+        // that g^2 overflows gives inf - inf (regression test `non_finite_inputs_are_typed_errors`).
         let disc = r2 - g * g;
-        // Written to be false for NaN too: a point so far away that g^2 overflows gives
-        // inf - inf (regression test `non_finite_inputs_are_typed_errors`).
-        if !(disc >= T::zero()) {
-            let d = if disc.is_finite() {
-                to_f64(disc)
-            } else {
-                f64::NEG_INFINITY
-            };
-            return Err(KinematicsError::NoRealSolution {
-                arm,
-                discriminant: d,
-            });
-        }
+        let ok = (r2 > T::default_epsilon() * scale * scale) & (disc >= T::zero());
+        // NaN when the discriminant is negative: such a quotient is flagged and not used.
         let root = disc.sqrt();
         let sigma = match branch {
             Branch::KneeOut => -root,
@@ -208,11 +308,12 @@ impl<T: Real> TacGeometry<T> {
             (n2, d2, n1, d1)
         };
         let tiny = T::default_epsilon() * scale;
-        Ok(if na.abs() + da.abs() > tiny {
+        let (num, den) = if na.abs() + da.abs() > tiny {
             (na, da)
         } else {
             (nb, db)
-        })
+        };
+        (num, den, ok)
     }
 
     fn limit_error(&self, arm: Arm, alpha: T, limit: Limit) -> KinematicsError {
@@ -227,6 +328,22 @@ impl<T: Real> TacGeometry<T> {
             bound: to_f64(bound),
         }
     }
+}
+
+/// Joint angles from IPK with their sines and cosines.
+///
+/// The sines and cosines come from the half-angle tangents t = tan(alpha_i / 2) that eq. (15)
+/// solves for (sin = 2t / (1 + t^2), cos = (1 - t^2) / (1 + t^2), in the quotient form), not
+/// from sin_cos(alpha): within a few ulps of it, and three trigonometric calls fewer for the
+/// Jacobian of the same pose.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct IpkSolution<T: Real = f64> {
+    /// alpha_i, rad.
+    pub alpha: Vector3<T>,
+    /// sin alpha_i.
+    pub sin: Vector3<T>,
+    /// cos alpha_i.
+    pub cos: Vector3<T>,
 }
 
 /// The half-angle quotients (num, den) of the three arms and the angles they give.
@@ -253,5 +370,45 @@ fn wrap_pi<T: Real>(a: T) -> T {
         a + T::two_pi()
     } else {
         a
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(20_000))]
+
+        /// The branch-free fast path gives exactly what the careful path gives, errors
+        /// included, over the search cube (eq. 33) and beyond it, for every branch choice.
+        #[test]
+        fn fast_path_equals_the_careful_path(
+            x in -1.0..11.0f64, y in -7.0..7.0f64, z in -7.0..7.0f64, k in 0usize..8,
+        ) {
+            let g = TacGeometry::<f64>::table4();
+            let b = |bit: usize| if k >> bit & 1 == 0 { Branch::KneeOut } else { Branch::KneeIn };
+            let branches = [b(0), b(1), b(2)];
+            let p = Vector3::new(x, y, z);
+            prop_assert_eq!(g.ipk_solution_with(&p, branches), g.ipk_careful(&p, branches));
+        }
+    }
+
+    #[test]
+    fn fast_path_equals_the_careful_path_on_special_inputs() {
+        let g = TacGeometry::<f64>::table4();
+        let x_axis = |x: f64| Vector3::new(x, 0.0, 0.0);
+        for p in [
+            x_axis(f64::NAN),
+            x_axis(f64::INFINITY),
+            x_axis(1e300),
+            x_axis(0.0),
+            Vector3::new(0.0, g.a(), 0.0),
+            x_axis(33f64.sqrt()),
+        ] {
+            let b = [Branch::KneeOut; 3];
+            assert_eq!(g.ipk_solution_with(&p, b), g.ipk_careful(&p, b), "{p:?}");
+        }
     }
 }

@@ -114,9 +114,37 @@ impl<T: Real> TacGeometry<T> {
     /// should belong together (p = FPK(alpha) or alpha = IPK(p)).
     pub fn velocity_factors(&self, p_c_t: &Vector3<T>, alpha: &Vector3<T>) -> VelocityFactors<T> {
         // eq. (5) and eq. (28).
-        let (c1, d1) = self.c_d_i_t(0, alpha.x);
-        let (c2, d2) = self.c_d_i_t(1, alpha.y);
-        let (c3, d3) = self.c_d_i_t(2, alpha.z);
+        let knees = [
+            self.c_d_i_t(0, alpha.x),
+            self.c_d_i_t(1, alpha.y),
+            self.c_d_i_t(2, alpha.z),
+        ];
+        self.factors_from(p_c_t, knees)
+    }
+
+    /// [`Self::velocity_factors`] at an IPK solution, from its sines and cosines (no
+    /// trigonometric call): the controller's path from p_ref^t to alpha_dot_ref (eq. 56).
+    pub fn velocity_factors_of(
+        &self,
+        p_c_t: &Vector3<T>,
+        ipk: &crate::IpkSolution<T>,
+    ) -> VelocityFactors<T> {
+        let (s, cs) = (&ipk.sin, &ipk.cos);
+        let knees = [
+            self.c_d_i_t_sc(0, s.x, cs.x),
+            self.c_d_i_t_sc(1, s.y, cs.y),
+            self.c_d_i_t_sc(2, s.z, cs.z),
+        ];
+        self.factors_from(p_c_t, knees)
+    }
+
+    /// A and B (eq. 30) from c_i^t and d_i^t of the three arms.
+    #[inline(always)]
+    fn factors_from(
+        &self,
+        p_c_t: &Vector3<T>,
+        [(c1, d1), (c2, d2), (c3, d3)]: [(Vector3<T>, Vector3<T>); 3],
+    ) -> VelocityFactors<T> {
         let (s1, s2, s3) = (p_c_t - c1, p_c_t - c2, p_c_t - c3);
         VelocityFactors {
             s: [s1, s2, s3],

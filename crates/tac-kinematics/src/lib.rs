@@ -49,7 +49,7 @@ pub mod workspace;
 
 pub use error::{Arm, GeometryError, KinematicsError, Limit, Singularity};
 pub use geometry::TacGeometry;
-pub use ipk::Branch;
+pub use ipk::{Branch, IpkSolution};
 pub use jacobian::{DEFAULT_SINGULARITY_THRESHOLD, SingularityMeasures, VelocityFactors};
 pub use scalar::Real;
 pub use transform::Transform;

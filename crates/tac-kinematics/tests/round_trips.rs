@@ -63,6 +63,39 @@ proptest! {
         check_ipk_decision(&table4(), &Vector3::new(x, y, z))?;
     }
 
+    /// IPK's sines and cosines from the half-angle tangents equal sin_cos of its angles, and
+    /// the velocity factors built from them equal those built from the angles (the path they
+    /// replace on the controller's step), to 1e-12; `ipk_solution` accepts exactly what `ipk`
+    /// accepts, with the same angles.
+    #[test]
+    fn ipk_solution_matches_sin_cos_of_its_angles(
+        alpha in alpha_in_box(table4()),
+        dp in (-0.3..0.3f64, -0.3..0.3f64, -0.3..0.3f64),
+    ) {
+        let g = table4();
+        let p = g.fpk(&alpha).unwrap() + Vector3::new(dp.0, dp.1, dp.2);
+        match (g.ipk(&p), g.ipk_solution(&p)) {
+            (Ok(a), Ok(sol)) => {
+                prop_assert_eq!(a, sol.alpha);
+                for i in 0..3 {
+                    let (s, c) = a[i].sin_cos();
+                    prop_assert!((sol.sin[i] - s).abs() < 1e-12 && (sol.cos[i] - c).abs() < 1e-12);
+                }
+                let (want, got) = (g.velocity_factors(&p, &a), g.velocity_factors_of(&p, &sol));
+                for i in 0..3 {
+                    prop_assert!((want.s[i] - got.s[i]).amax() < 1e-12);
+                }
+                prop_assert!((want.sd - got.sd).amax() < 1e-12);
+                prop_assert!((want.det_a - got.det_a).abs() < 1e-12);
+                if let (Ok(j1), Ok(j2)) = (want.inverse_jacobian(1e-6), got.inverse_jacobian(1e-6)) {
+                    prop_assert!((j1 - j2).amax() < 1e-9 * j1.amax().max(1.0));
+                }
+            }
+            (Err(e1), Err(e2)) => prop_assert_eq!(e1, e2),
+            (a, b) => prop_assert!(false, "ipk {a:?} against ipk_solution {b:?}"),
+        }
+    }
+
     /// J (eq. 32) equals central finite differences of FPK; J^-1 (eq. 56) is its inverse.
     #[test]
     fn jacobian_matches_finite_differences(alpha in alpha_in_box(table4())) {

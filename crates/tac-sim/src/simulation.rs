@@ -148,6 +148,9 @@ pub struct Simulation {
     /// The hanging load and its wire-angle sensor, once the run has started.
     load: Option<(LoadRig, SwaySensor)>,
     home_t: Vector3<f64>,
+    /// The radius of the largest ball about the home inside the controller's hull (m): a
+    /// reference within it needs no plane-by-plane check.
+    home_ball: f64,
     r_calm: Matrix3<f64>,
     /// The crane's actual pose (moving with the crane in the loop).
     t_t_b: Transform<f64>,
@@ -211,6 +214,8 @@ impl Scenario {
             )
         });
         let r_calm = r_b_n(0.0, 0.0, self.vessel.heading_deg.to_radians());
+        // Inside, the plane distance is minus the distance to the nearest plane.
+        let home_ball = (-controller.config().hull.plane_distance(&home_t)).max(0.0);
         Ok(Simulation {
             p_d_n: r_calm * t_t_b.apply(&home_t),
             v_d_n: Vector3::zeros(),
@@ -225,6 +230,7 @@ impl Scenario {
             crane_servo,
             load: None,
             home_t,
+            home_ball,
             r_calm,
             t_t_b,
             t_t_b_nominal: t_t_b,
@@ -338,6 +344,13 @@ impl Simulation {
             angles: sensor.read(&(rig.pendulum.x - p_c_n), r_t_n),
             length: rig.winch.length,
         })
+    }
+
+    /// Whether p^t is in the controller's hull (to 1e-9 m): at once within the home's ball,
+    /// else plane by plane. The same answer as the hull's signed distance alone.
+    fn inside_hull(&self, p_t: &Vector3<f64>) -> bool {
+        (p_t - self.home_t).norm_squared() < self.home_ball * self.home_ball
+            || self.controller.config().hull.signed_distance(p_t) <= 1e-9
     }
 
     /// The plant's half of a tick: the vessel, crane and TAC now, and what the sensors give
@@ -470,12 +483,7 @@ impl Simulation {
                 .chain(&out.p_ref_t)
                 .all(|x| x.is_finite()),
             reachable: out.u_alpha.iter().all(|&u| (a_lo..=a_hi).contains(&u))
-                && self
-                    .controller
-                    .config()
-                    .hull
-                    .signed_distance(&Vector3::from(out.p_ref_t))
-                    <= 1e-9,
+                && self.inside_hull(&Vector3::from(out.p_ref_t)),
         };
         self.actuate(&out.u_alpha, &out.beta_dot_cmd);
         Ok(Some(tick))
