@@ -151,7 +151,8 @@ impl<T: Real> TacGeometry<T> {
             let inv = T::one() / w;
             (c::<T>(2.0) * num * den * inv, (den * den - num * num) * inv)
         };
-        let ((s1, c1), (s2, c2), (s3, c3)) = (sin_cos(q[0], w1), sin_cos(q[1], w2), sin_cos(q[2], w3));
+        let ((s1, c1), (s2, c2), (s3, c3)) =
+            (sin_cos(q[0], w1), sin_cos(q[1], w2), sin_cos(q[2], w3));
         Some(IpkSolution {
             alpha,
             sin: Vector3::new(s1, s2, s3),

@@ -283,19 +283,24 @@ impl<'a, T: Real> ConvexHull<'a, T> {
                 distance: inf,
             };
         }
-        if self.contains(p) {
+        let g_max = self.plane_distance(p);
+        if g_max <= T::zero() {
             return Projection {
                 point: *p,
                 distance: T::zero(),
             };
         }
-        // The interior case first: the cheap exit.
+        // The interior case first: the cheap exit. Every point of the polytope is at least
+        // g_k from p for every k, so a foot inside face k (at distance g_k) is the answer only
+        // where g_k is the largest violation: only the planes within rounding of g_max are
+        // tried, not every violated one.
+        let tol = T::default_epsilon() * c(64.0) * (g_max + p.norm() + T::one());
         for k in 0..self.planes.len() {
             let Some((n, d)) = self.planes.get(k) else {
                 continue;
             };
             let g = n.dot(p) - d;
-            if g > T::zero() {
+            if g >= g_max - tol {
                 let q = p - n * g;
                 if self.inside_face(k, &n, &q) {
                     return Projection {
