@@ -5,9 +5,10 @@ per-point pure Python, timed in the same run; prints medians and ratios.
 
 The module runs on one thread by default (RAYON_NUM_THREADS=1, set before import), so the
 ratio against numpy compares one core with one core; --threads 2 shows the parallel batch.
-The numpy version computes the same function as the module: eqs. (7)-(16) with the
-half-angle solution (ERRATA items 2 and 4), the joint limits and the assembly-mode test, and
-the circumcentre FPK. The per-point Python version skips the assembly test (a little less
+Two numpy IPKs: the leanest a user would write (eqs. 12-15, one sqrt and one arctan per arm,
+no checks; the baseline of the ratio), and one computing the same function as the module:
+eqs. (7)-(16) with the half-angle solution (ERRATA items 2 and 4), the joint limits and the
+assembly-mode test. FPK: the circumcentre method. The per-point Python version skips the assembly test (a little less
 work). All results are checked against the module's first.
 """
 
@@ -66,6 +67,21 @@ def ipk_numpy(p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     ok &= d * e3 <= 0  # the TAC's assembly (TCP above the knees), not the mirror one
     out[~ok] = np.nan
     return out, ok
+
+
+def ipk_numpy_lean(p: np.ndarray) -> np.ndarray:
+    """The leanest IPK a user would write in numpy from eqs. (12)-(15): per arm one sqrt and one
+    arctan of the knee-out half-angle tangent, no reachability, limit or assembly checks (the
+    Rust bench's `baseline_lean_ipk`)."""
+    x, y, z = p[:, 0], p[:, 1], p[:, 2]
+    out = np.empty_like(p)
+    for i, (co, si) in enumerate(ARMS):
+        dy = co * y + si * z - A
+        zi = -si * y + co * z
+        e, f = 2 * LA * dy, -2 * LA * x
+        g = x * x + dy * dy + zi * zi + (LA * LA - LR * LR)
+        out[:, i] = 2 * np.arctan((-f - np.sqrt(e * e + f * f - g * g)) / (g - e))
+    return out
 
 
 def knees_numpy(alpha: np.ndarray) -> list[np.ndarray]:
@@ -148,6 +164,7 @@ def main() -> None:
     a_tac, ok_tac = G.ipk_batch(points)
     a_np, ok_np = ipk_numpy(points)
     assert np.array_equal(ok_tac, ok_np) and np.nanmax(np.abs(a_tac - a_np)) < 1e-9
+    assert np.abs(ipk_numpy_lean(points[ok_tac]) - a_tac[ok_tac]).max() < 1e-9
     assert np.abs(fpk_numpy(alpha) - points).max() < 1e-9
     few = 20_000
     for k in range(0, few, 997):
@@ -156,22 +173,35 @@ def main() -> None:
 
     n, r = args.points, args.repeats
     rows = []
-    for name, tac_f, np_f, py_f, data in (
-        ("ipk", lambda: G.ipk_batch(points), lambda: ipk_numpy(points), ipk_python, points),
-        ("fpk", lambda: G.fpk_batch(alpha), lambda: fpk_numpy(alpha), fpk_python, alpha),
+    for name, tac_f, lean_f, np_f, py_f, data in (
+        (
+            "ipk",
+            lambda: G.ipk_batch(points),
+            lambda: ipk_numpy_lean(points),
+            lambda: ipk_numpy(points),
+            ipk_python,
+            points,
+        ),
+        ("fpk", lambda: G.fpk_batch(alpha), None, lambda: fpk_numpy(alpha), fpk_python, alpha),
     ):
         t_tac = median_time(tac_f, r) / n
+        t_lean = median_time(lean_f, r) / n if lean_f else float("nan")
         t_np = median_time(np_f, r) / n
         sub = [tuple(row) for row in data[:few]]
         t_py = median_time(lambda: [py_f(p) for p in sub], max(3, r // 2)) / few
-        rows.append((name, t_tac, t_np, t_py))
+        rows.append((name, t_tac, t_lean, t_np, t_py))
     print(f"batch kinematics, {n} points, module on {args.threads} thread(s), median of {r} runs")
-    print("| call | tac (ns/pt) | numpy (ns/pt) | pure Python (ns/pt) | numpy / tac | Python / tac |")
-    print("|---|---:|---:|---:|---:|---:|")
-    for name, t_tac, t_np, t_py in rows:
+    print(
+        "| call | tac (ns/pt) | numpy lean (ns/pt) | numpy, same checks (ns/pt) |"
+        " pure Python (ns/pt) | lean / tac | numpy / tac | Python / tac |"
+    )
+    print("|---|---:|---:|---:|---:|---:|---:|---:|")
+    for name, t_tac, t_lean, t_np, t_py in rows:
+        lean = "-" if t_lean != t_lean else f"{t_lean * 1e9:.1f}"
+        lean_ratio = "-" if t_lean != t_lean else f"{t_lean / t_tac:.1f}x"
         print(
-            f"| {name}_batch | {t_tac * 1e9:.1f} | {t_np * 1e9:.1f} | {t_py * 1e9:.0f} |"
-            f" {t_np / t_tac:.1f}x | {t_py / t_tac:.0f}x |"
+            f"| {name}_batch | {t_tac * 1e9:.1f} | {lean} | {t_np * 1e9:.1f} | {t_py * 1e9:.0f} |"
+            f" {lean_ratio} | {t_np / t_tac:.1f}x | {t_py / t_tac:.0f}x |"
         )
 
 

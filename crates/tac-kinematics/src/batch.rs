@@ -37,14 +37,11 @@ fn store(out: &mut [[f64; 3]], ok: &mut [bool], v: [V; 3], keep: V) {
 }
 
 /// Lanewise atan2(y, x) in [-pi, pi]: the octant's atan of min(|x|, |y|) / max(|x|, |y|)
-/// in [0, 1], then reflected. Branch-free, so every lane takes the same instructions; where
-/// x > 0 and |y| <= x it is atan(y / x) of [`atan_unit`] exactly.
+/// in [0, 1], then reflected. Branch-free, so every lane takes the same instructions.
 fn atan2(y: V, x: V) -> V {
     let zero = splat(0.0);
     let (ay, ax) = (y.abs(), x.abs());
-    let (hi, lo) = (ay.max(ax), ay.min(ax));
-    let r = hi.cmp_gt(zero).blend(lo / hi, zero);
-    let a = atan_unit(r);
+    let a = atan_ratio(ay.min(ax), ay.max(ax));
     let a = ay
         .cmp_gt(ax)
         .blend(splat(core::f64::consts::FRAC_PI_2) - a, a);
@@ -52,11 +49,13 @@ fn atan2(y: V, x: V) -> V {
     y.cmp_lt(zero).blend(-a, a)
 }
 
-/// Lanewise atan(r) for r in [0, 1]: Cephes' `atan` (S. L. Moshier, Cephes Math Library,
-/// atan.c: rational P/Q of degree 4/5 in r^2, with r > 0.66 reduced through
-/// atan(r) = pi/4 + atan((r - 1) / (r + 1))), both cases computed and one kept per lane.
-/// Relative error below 2.5e-16 over [0, 1] (test `lane_atan2_matches_libm`).
-fn atan_unit(r: V) -> V {
+/// Lanewise atan(lo / hi) for 0 <= lo <= hi (0 where both are 0): Cephes' `atan` (S. L.
+/// Moshier, Cephes Math Library, atan.c: rational P/Q of degree 4/5 in x^2), with ratios
+/// above 0.66 reduced through atan(r) = pi/4 + atan((r - 1) / (r + 1)), here
+/// (lo - hi) / (lo + hi), one division for both cases (and lo - hi exact there, by
+/// Sterbenz's lemma). Both cases are computed and one kept per lane. Within 2 ulp of pi of
+/// libm's atan2 (test `lane_atan2_matches_libm`).
+fn atan_ratio(lo: V, hi: V) -> V {
     const P: [f64; 5] = [
         -8.750_608_600_031_904e-1,
         -1.615_753_718_733_365e1,
@@ -67,14 +66,15 @@ fn atan_unit(r: V) -> V {
     const Q: [f64; 5] = [
         2.485_846_490_142_306_4e1,
         1.650_270_098_316_988_6e2,
-        4.328_810_604_912_902_4e2,
+        4.328_810_604_912_902e2,
         4.853_903_996_359_137e2,
         1.945_506_571_482_614e2,
     ];
     // pi/4's part beyond the double nearest it, for the reduced case.
     const MOREBITS: f64 = 6.123_233_995_736_766e-17;
-    let big = r.cmp_gt(splat(0.66));
-    let x = big.blend((r - splat(1.0)) / (r + splat(1.0)), r);
+    let big = lo.cmp_gt(splat(0.66) * hi);
+    let den = big.blend(lo + hi, hi);
+    let x = big.blend(lo - hi, lo) / den.cmp_gt(splat(0.0)).blend(den, splat(1.0));
     let z = x * x;
     let p = P[1..]
         .iter()
