@@ -1,6 +1,8 @@
 //! Batch IPK and FPK in `f64` (feature `batch`): the same equations as [`TacGeometry::ipk`]
-//! and [`TacGeometry::fpk`], four points per step in portable SIMD lanes (`wide::f64x4`,
-//! branch-free: every decision of the scalar code becomes a lane mask).
+//! and [`TacGeometry::fpk`], four points per step in SIMD lanes (branch-free: every decision of
+//! the scalar code becomes a lane mask). The IPK kernel is written once over [`Lanes`] and runs
+//! in one AVX register on CPUs with AVX2 and FMA (found at run time, with the `std` feature),
+//! else in `wide::f64x4`'s two SSE2 registers, with the same results (`lanes.rs`).
 //!
 //! For analysis over many points (workspace scans, Python batches); the controller uses the
 //! scalar functions. Rows that the scalar function would reject come out as NaN with `false`
@@ -9,7 +11,8 @@
 //! `batch_matches_scalar`).
 
 use crate::geometry::TacGeometry;
-use wide::{CmpGe, CmpGt, CmpLe, CmpLt, f64x4};
+use crate::lanes::Lanes;
+use wide::f64x4;
 
 type V = f64x4;
 
@@ -18,17 +21,27 @@ fn splat(x: f64) -> V {
 }
 
 /// Loads four rows (padding with the last) as three coordinate lanes.
-fn load(rows: &[[f64; 3]]) -> [V; 3] {
-    let pick = |k: usize| -> [f64; 4] {
-        core::array::from_fn(|i| rows.get(i).or(rows.last()).map_or(0.0, |r| r[k]))
-    };
-    [V::new(pick(0)), V::new(pick(1)), V::new(pick(2))]
+#[inline(always)]
+fn load<L: Lanes>(ctx: L::Ctx, rows: &[[f64; 3]]) -> [L; 3] {
+    let row = |i: usize| rows.get(i).or(rows.last()).copied().unwrap_or([0.0; 3]);
+    let (a, b, c, d) = (row(0), row(1), row(2), row(3));
+    [
+        L::from_array(ctx, [a[0], b[0], c[0], d[0]]),
+        L::from_array(ctx, [a[1], b[1], c[1], d[1]]),
+        L::from_array(ctx, [a[2], b[2], c[2], d[2]]),
+    ]
 }
 
 /// Stores lanes into up to four rows, NaN where `keep` is false.
-fn store(out: &mut [[f64; 3]], ok: &mut [bool], v: [V; 3], keep: V) {
-    let nan = splat(f64::NAN);
-    let cols = v.map(|c| keep.blend(c, nan).to_array());
+#[inline(always)]
+fn store<L: Lanes>(ctx: L::Ctx, out: &mut [[f64; 3]], ok: &mut [bool], v: [L; 3], keep: L) {
+    let nan = L::splat(ctx, f64::NAN);
+    let [c0, c1, c2] = v;
+    let cols = [
+        keep.blend(c0, nan).to_array(),
+        keep.blend(c1, nan).to_array(),
+        keep.blend(c2, nan).to_array(),
+    ];
     let keep = keep.move_mask();
     for (i, (row, flag)) in out.iter_mut().zip(ok.iter_mut()).enumerate() {
         *row = [cols[0][i], cols[1][i], cols[2][i]];
@@ -38,10 +51,12 @@ fn store(out: &mut [[f64; 3]], ok: &mut [bool], v: [V; 3], keep: V) {
 
 /// Lanewise atan2(y, x) in [-pi, pi]: the octant's atan of min(|x|, |y|) / max(|x|, |y|)
 /// in [0, 1], then reflected. Branch-free, so every lane takes the same instructions.
-fn atan2(y: V, x: V) -> V {
+#[inline(always)]
+fn atan2<L: Lanes>(ctx: L::Ctx, y: L, x: L) -> L {
+    let splat = |c: f64| L::splat(ctx, c);
     let zero = splat(0.0);
     let (ay, ax) = (y.abs(), x.abs());
-    let a = atan_ratio(ay.min(ax), ay.max(ax));
+    let a = atan_ratio(ctx, ay.min(ax), ay.max(ax));
     let a = ay
         .cmp_gt(ax)
         .blend(splat(core::f64::consts::FRAC_PI_2) - a, a);
@@ -55,7 +70,9 @@ fn atan2(y: V, x: V) -> V {
 /// (lo - hi) / (lo + hi), one division for both cases (and lo - hi exact there, by
 /// Sterbenz's lemma). Both cases are computed and one kept per lane. Within 2 ulp of pi of
 /// libm's atan2 (test `lane_atan2_matches_libm`).
-fn atan_ratio(lo: V, hi: V) -> V {
+#[inline(always)]
+fn atan_ratio<L: Lanes>(ctx: L::Ctx, lo: L, hi: L) -> L {
+    let splat = |c: f64| L::splat(ctx, c);
     const P: [f64; 5] = [
         -8.750_608_600_031_904e-1,
         -1.615_753_718_733_365e1,
@@ -87,24 +104,97 @@ fn atan_ratio(lo: V, hi: V) -> V {
     base + (t + big.blend(splat(0.5 * MOREBITS), splat(0.0)))
 }
 
+/// X_i - W_i p, lanewise.
+#[inline(always)]
+fn relative<L: Lanes>(c: [L; 3], w: L, [x, y, z]: [L; 3]) -> [L; 3] {
+    [c[0] - x * w, c[1] - y * w, c[2] - z * w]
+}
+
 /// Lanewise a.b.c triple product det[a b c].
-fn det(a: [V; 3], b: [V; 3], c: [V; 3]) -> V {
+#[inline(always)]
+fn det<L: Lanes>(a: [L; 3], b: [L; 3], c: [L; 3]) -> L {
     a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
         + a[2] * (b[0] * c[1] - b[1] * c[0])
+}
+
+/// `ipk_many`'s work for pulp's AVX2 region: a job whose `call` is inlined into the function
+/// compiled with AVX2 (a closure's body would not be, and each lane operation would become a
+/// call).
+#[cfg(target_arch = "x86_64")]
+struct AvxIpk<'a> {
+    g: &'a TacGeometry<f64>,
+    simd: pulp::x86::V3,
+    points: &'a [[f64; 3]],
+    alpha: &'a mut [[f64; 3]],
+    ok: &'a mut [bool],
+}
+
+#[cfg(target_arch = "x86_64")]
+impl pulp::NullaryFnOnce for AvxIpk<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn call(self) {
+        let AvxIpk {
+            g,
+            simd,
+            points,
+            alpha,
+            ok,
+        } = self;
+        g.ipk_lanes::<crate::lanes::Avx>(simd, points, alpha, ok);
+    }
 }
 
 impl TacGeometry<f64> {
     /// IPK (knees out, joint limits, assembly mode) of every row of `points` (m, {t}) into
     /// `alpha` (rad); `ok[i]` says whether row i is reachable (else its angles are NaN). The
     /// three slices must have the same length; extra rows of a longer output are left alone.
+    ///
+    /// On x86-64 CPUs with AVX2 and FMA (detected once, at the first call) four lanes go in
+    /// one AVX register, else two in each of two SSE2 registers; the results are the same.
     pub fn ipk_many(&self, points: &[[f64; 3]], alpha: &mut [[f64; 3]], ok: &mut [bool]) {
+        #[cfg(target_arch = "x86_64")]
+        if let Some(simd) = pulp::x86::V3::try_new() {
+            return simd.vectorize(AvxIpk {
+                g: self,
+                simd,
+                points,
+                alpha,
+                ok,
+            });
+        }
+        self.ipk_lanes::<V>((), points, alpha, ok);
+    }
+
+    /// [`Self::ipk_many`] on the SSE2 lanes whatever the CPU (to test the paths' agreement).
+    #[doc(hidden)]
+    pub fn ipk_many_sse2(&self, points: &[[f64; 3]], alpha: &mut [[f64; 3]], ok: &mut [bool]) {
+        self.ipk_lanes::<V>((), points, alpha, ok);
+    }
+
+    #[inline(always)]
+    fn ipk_lanes<L: Lanes>(
+        &self,
+        ctx: L::Ctx,
+        points: &[[f64; 3]],
+        alpha: &mut [[f64; 3]],
+        ok: &mut [bool],
+    ) {
+        // Two blocks of four per step: their long dependency chains (the arctangent's
+        // polynomial, the divisions) interleave.
         for ((p, a), k) in points
-            .chunks(4)
-            .zip(alpha.chunks_mut(4))
-            .zip(ok.chunks_mut(4))
+            .chunks(8)
+            .zip(alpha.chunks_mut(8))
+            .zip(ok.chunks_mut(8))
         {
-            let (v, keep) = self.ipk4(load(p));
-            store(a, k, v, keep);
+            let (p1, p2) = p.split_at(p.len().min(4));
+            let (a1, a2) = a.split_at_mut(a.len().min(4));
+            let (k1, k2) = k.split_at_mut(k.len().min(4));
+            let (v1, keep1) = self.ipk4(ctx, load::<L>(ctx, p1));
+            let (v2, keep2) = self.ipk4(ctx, load::<L>(ctx, p2));
+            store(ctx, a1, k1, v1, keep1);
+            store(ctx, a2, k2, v2, keep2);
         }
     }
 
@@ -115,14 +205,16 @@ impl TacGeometry<f64> {
             .zip(points.chunks_mut(4))
             .zip(ok.chunks_mut(4))
         {
-            let (v, keep) = self.fpk4(load(a));
-            store(p, k, v, keep);
+            let (v, keep) = self.fpk4(load((), a));
+            store((), p, k, v, keep);
         }
     }
 
     /// Four IPKs: eqs. (11)-(16) per arm as in `half_angle_quotient`, then the limits and the
     /// assembly-mode determinants as in `ipk_with`.
-    fn ipk4(&self, [x, y, z]: [V; 3]) -> ([V; 3], V) {
+    #[inline(always)]
+    fn ipk4<L: Lanes>(&self, ctx: L::Ctx, [x, y, z]: [L; 3]) -> ([L; 3], L) {
+        let splat = |c: f64| L::splat(ctx, c);
         let zero = splat(0.0);
         let (la, lr, a) = (self.l_a(), self.l_r(), self.a());
         let scale = la * lr;
@@ -157,7 +249,7 @@ impl TacGeometry<f64> {
             // alpha = 2 atan2(num, den) in (-pi, pi], as `half_angle_to_alpha` (where
             // den > 0 and |num| <= den, all of a Table 4 workspace, it is 2 atan(num / den)).
             let pi = splat(core::f64::consts::PI);
-            let w = splat(2.0) * atan2(num, den);
+            let w = splat(2.0) * atan2(ctx, num, den);
             let t = w.cmp_gt(pi).blend(w - splat(2.0) * pi, w);
             keep = keep
                 & t.cmp_ge(splat(self.alpha_min() - tol))
@@ -165,27 +257,36 @@ impl TacGeometry<f64> {
             *ai = t;
         }
         // Assembly mode in homogeneous coordinates (see `ipk_with`).
-        let hom = |i: usize, (num, den): (V, V)| {
-            let w = num * num + den * den;
-            let (co, si) = self.arm_cs(i);
-            let rho = splat(a) * w - splat(la) * (den * den - num * num);
-            (
-                [
-                    splat(2.0 * la) * num * den,
-                    splat(co) * rho,
-                    splat(si) * rho,
-                ],
-                w,
-            )
-        };
-        let (x1, w1) = hom(0, q[0]);
-        let (x2, w2) = hom(1, q[1]);
-        let (x3, w3) = hom(2, q[2]);
-        let rel = |c: [V; 3], w: V| [c[0] - x * w, c[1] - y * w, c[2] - z * w];
-        let d = det(rel(x1, w1), rel(x2, w2), rel(x3, w3));
+        let (x1, w1) = self.homogeneous_knee(ctx, 0, q[0]);
+        let (x2, w2) = self.homogeneous_knee(ctx, 1, q[1]);
+        let (x3, w3) = self.homogeneous_knee(ctx, 2, q[2]);
+        let d = det(
+            relative(x1, w1, [x, y, z]),
+            relative(x2, w2, [x, y, z]),
+            relative(x3, w3, [x, y, z]),
+        );
         let e = det([x1[1], x1[2], w1], [x2[1], x2[2], w2], [x3[1], x3[2], w3]);
         keep &= (d * e).cmp_le(zero);
         (alpha, keep)
+    }
+
+    /// Arm i's knee in homogeneous coordinates, W c_i and W = num^2 + den^2 (see `ipk_with`).
+    /// A function, not a closure: the AVX region inlines functions marked so, not closures.
+    #[inline(always)]
+    fn homogeneous_knee<L: Lanes>(&self, ctx: L::Ctx, i: usize, (num, den): (L, L)) -> ([L; 3], L) {
+        let splat = |c: f64| L::splat(ctx, c);
+        let (la, a) = (self.l_a(), self.a());
+        let w = num * num + den * den;
+        let (co, si) = self.arm_cs(i);
+        let rho = splat(a) * w - splat(la) * (den * den - num * num);
+        (
+            [
+                splat(2.0 * la) * num * den,
+                splat(co) * rho,
+                splat(si) * rho,
+            ],
+            w,
+        )
     }
 
     /// Four FPKs: the circumcentre method of `fpk`.
@@ -245,7 +346,7 @@ mod tests {
             let th = -core::f64::consts::PI + 2.0 * core::f64::consts::PI * i as f64 / n as f64;
             for r in [1e-3, 1.0, 7.5] {
                 let (y, x) = (r * ComplexField::sin(th), r * ComplexField::cos(th));
-                let got = atan2(splat(y), splat(x)).to_array()[0];
+                let got = atan2::<V>((), splat(y), splat(x)).to_array()[0];
                 worst = worst.max((got - RealField::atan2(y, x)).abs());
             }
         }
@@ -257,7 +358,7 @@ mod tests {
             (-1.0, -1.0),
             (0.66, 1.0),
         ] {
-            let got = atan2(splat(y), splat(x)).to_array()[0];
+            let got = atan2::<V>((), splat(y), splat(x)).to_array()[0];
             worst = worst.max((got - RealField::atan2(y, x)).abs());
         }
         assert!(

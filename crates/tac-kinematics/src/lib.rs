@@ -42,6 +42,8 @@ pub mod frames;
 mod geometry;
 mod ipk;
 mod jacobian;
+#[cfg(feature = "batch")]
+mod lanes;
 mod scalar;
 mod transform;
 pub mod vessel;

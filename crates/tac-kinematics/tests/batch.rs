@@ -23,6 +23,41 @@ fn check(g: &TacGeometry<f64>, points: &[[f64; 3]]) {
     }
 }
 
+/// The AVX path (taken on CPUs with AVX2 and FMA) and the SSE2 path give the same bits, NaN
+/// rows and flags included, on points in, around and far beyond the workspace.
+#[test]
+fn batch_paths_agree_bit_for_bit() {
+    let g = TacGeometry::<f64>::table4();
+    let mut points = Vec::new();
+    for i in 0..60 {
+        for j in 0..60 {
+            let (u, v) = (i as f64 / 59.0, j as f64 / 59.0);
+            points.push([1.0 + 10.0 * u, -7.0 + 14.0 * v, 7.0 - 14.0 * (u * v).sqrt()]);
+        }
+    }
+    points.extend([
+        [f64::NAN, 0.0, 0.0],
+        [f64::INFINITY, 1.0, 2.0],
+        [7.0, 0.0, 0.0],
+    ]);
+    type Kernel<'a> = &'a dyn Fn(&[[f64; 3]], &mut [[f64; 3]], &mut [bool]);
+    let run = |f: Kernel| {
+        let (mut a, mut ok) = (vec![[0.0; 3]; points.len()], vec![false; points.len()]);
+        f(&points, &mut a, &mut ok);
+        (
+            a.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>(),
+            ok,
+        )
+    };
+    let fast = run(&|p, a, k| g.ipk_many(p, a, k));
+    let sse2 = run(&|p, a, k| g.ipk_many_sse2(p, a, k));
+    assert!(
+        fast.1.iter().filter(|&&k| k).count() > 500,
+        "some points are reachable"
+    );
+    assert_eq!(fast, sse2);
+}
+
 /// Joint-box angles (and some outside it), their FPK, points around and beyond the workspace,
 /// non-finite rows and ragged lengths: the batch decides and computes as the scalar code.
 #[test]

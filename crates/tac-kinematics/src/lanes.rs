@@ -1,0 +1,234 @@
+//! Four f64 lanes for the batch kinematics, on two instruction sets chosen at run time.
+//!
+//! [`Lanes`] is the part of a SIMD vector's interface the batch kernels use. `wide::f64x4`
+//! implements it with the instructions `wide` was compiled for: SSE2's two doubles at a time
+//! at the baseline x86-64 target. [`Avx`] implements it with AVX's four, through `pulp`'s
+//! `V3` token, which exists only once the CPU was found to have AVX2 and FMA (pulp keeps the
+//! `unsafe` of the target-feature call). Both do the same IEEE operations (no fused
+//! multiply-add), so both give the same bits; test `batch_paths_agree_bit_for_bit`.
+
+use core::ops::{Add, BitAnd, BitAndAssign, BitXor, Div, Mul, Neg, Not, Sub};
+use wide::{CmpGe, CmpGt, CmpLe, CmpLt, f64x4};
+
+/// Lanewise arithmetic, comparisons (masks: every bit of a lane set or clear) and selection.
+pub(crate) trait Lanes:
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + BitAnd<Output = Self>
+    + BitAndAssign
+    + BitXor<Output = Self>
+    + Not<Output = Self>
+{
+    /// What building a vector needs (pulp's token; nothing for `wide`).
+    type Ctx: Copy;
+    fn splat(ctx: Self::Ctx, x: f64) -> Self;
+    fn from_array(ctx: Self::Ctx, v: [f64; 4]) -> Self;
+    fn to_array(self) -> [f64; 4];
+    fn abs(self) -> Self;
+    fn max(self, o: Self) -> Self;
+    fn min(self, o: Self) -> Self;
+    fn sqrt(self) -> Self;
+    fn is_finite(self) -> Self;
+    fn cmp_gt(self, o: Self) -> Self;
+    fn cmp_ge(self, o: Self) -> Self;
+    fn cmp_lt(self, o: Self) -> Self;
+    fn cmp_le(self, o: Self) -> Self;
+    /// Per lane, `t` where this mask is set, else `f`.
+    fn blend(self, t: Self, f: Self) -> Self;
+    /// Bit i set where lane i of the mask is.
+    fn move_mask(self) -> u32;
+}
+
+impl Lanes for f64x4 {
+    type Ctx = ();
+    #[inline(always)]
+    fn splat(_: (), x: f64) -> Self {
+        f64x4::splat(x)
+    }
+    #[inline(always)]
+    fn from_array(_: (), v: [f64; 4]) -> Self {
+        f64x4::new(v)
+    }
+    #[inline(always)]
+    fn to_array(self) -> [f64; 4] {
+        f64x4::to_array(self)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f64x4::abs(self)
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        f64x4::max(self, o)
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        f64x4::min(self, o)
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f64x4::sqrt(self)
+    }
+    #[inline(always)]
+    fn is_finite(self) -> Self {
+        f64x4::is_finite(self)
+    }
+    #[inline(always)]
+    fn cmp_gt(self, o: Self) -> Self {
+        CmpGt::cmp_gt(self, o)
+    }
+    #[inline(always)]
+    fn cmp_ge(self, o: Self) -> Self {
+        CmpGe::cmp_ge(self, o)
+    }
+    #[inline(always)]
+    fn cmp_lt(self, o: Self) -> Self {
+        CmpLt::cmp_lt(self, o)
+    }
+    #[inline(always)]
+    fn cmp_le(self, o: Self) -> Self {
+        CmpLe::cmp_le(self, o)
+    }
+    #[inline(always)]
+    fn blend(self, t: Self, f: Self) -> Self {
+        f64x4::blend(self, t, f)
+    }
+    #[inline(always)]
+    fn move_mask(self) -> u32 {
+        f64x4::move_mask(self) as u32
+    }
+}
+
+/// Four lanes in an AVX register, with the token that proves the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[derive(Clone, Copy)]
+pub(crate) struct Avx(pulp::x86::V3, pulp::f64x4);
+
+#[cfg(target_arch = "x86_64")]
+mod avx {
+    use super::*;
+    use pulp::x86::V3;
+    use pulp::{f64x4 as P, m64x4};
+
+    impl Avx {
+        #[inline(always)]
+        fn of(&self, v: P) -> Self {
+            Avx(self.0, v)
+        }
+        #[inline(always)]
+        fn mask(&self, m: m64x4) -> Self {
+            Avx(self.0, pulp::cast(m))
+        }
+    }
+
+    macro_rules! binary {
+        ($trait:ident, $fn:ident, $op:ident) => {
+            impl $trait for Avx {
+                type Output = Avx;
+                #[inline(always)]
+                fn $fn(self, o: Avx) -> Avx {
+                    self.of(self.0.$op(self.1, o.1))
+                }
+            }
+        };
+    }
+    binary!(Add, add, add_f64x4);
+    binary!(Sub, sub, sub_f64x4);
+    binary!(Mul, mul, mul_f64x4);
+    binary!(Div, div, div_f64x4);
+    binary!(BitAnd, bitand, and_f64x4);
+    binary!(BitXor, bitxor, xor_f64x4);
+
+    impl Neg for Avx {
+        type Output = Avx;
+        #[inline(always)]
+        fn neg(self) -> Avx {
+            self.of(self.0.xor_f64x4(self.1, self.0.splat_f64x4(-0.0)))
+        }
+    }
+
+    impl Not for Avx {
+        type Output = Avx;
+        #[inline(always)]
+        fn not(self) -> Avx {
+            let ones: P = pulp::cast([u64::MAX; 4]);
+            self.of(self.0.xor_f64x4(self.1, ones))
+        }
+    }
+
+    impl BitAndAssign for Avx {
+        #[inline(always)]
+        fn bitand_assign(&mut self, o: Avx) {
+            *self = *self & o;
+        }
+    }
+
+    impl Lanes for Avx {
+        type Ctx = V3;
+        #[inline(always)]
+        fn splat(s: V3, x: f64) -> Self {
+            Avx(s, s.splat_f64x4(x))
+        }
+        #[inline(always)]
+        fn from_array(s: V3, [a, b, c, d]: [f64; 4]) -> Self {
+            Avx(s, P(a, b, c, d))
+        }
+        #[inline(always)]
+        fn to_array(self) -> [f64; 4] {
+            let P(a, b, c, d) = self.1;
+            [a, b, c, d]
+        }
+        #[inline(always)]
+        fn abs(self) -> Self {
+            self.of(self.0.abs_f64x4(self.1))
+        }
+        #[inline(always)]
+        fn max(self, o: Self) -> Self {
+            self.of(self.0.max_f64x4(self.1, o.1))
+        }
+        #[inline(always)]
+        fn min(self, o: Self) -> Self {
+            self.of(self.0.min_f64x4(self.1, o.1))
+        }
+        #[inline(always)]
+        fn sqrt(self) -> Self {
+            self.of(self.0.sqrt_f64x4(self.1))
+        }
+        #[inline(always)]
+        fn is_finite(self) -> Self {
+            let inf = self.0.splat_f64x4(f64::INFINITY);
+            self.mask(self.0.cmp_lt_f64x4(self.0.abs_f64x4(self.1), inf))
+        }
+        #[inline(always)]
+        fn cmp_gt(self, o: Self) -> Self {
+            self.mask(self.0.cmp_gt_f64x4(self.1, o.1))
+        }
+        #[inline(always)]
+        fn cmp_ge(self, o: Self) -> Self {
+            self.mask(self.0.cmp_ge_f64x4(self.1, o.1))
+        }
+        #[inline(always)]
+        fn cmp_lt(self, o: Self) -> Self {
+            self.mask(self.0.cmp_lt_f64x4(self.1, o.1))
+        }
+        #[inline(always)]
+        fn cmp_le(self, o: Self) -> Self {
+            self.mask(self.0.cmp_le_f64x4(self.1, o.1))
+        }
+        #[inline(always)]
+        fn blend(self, t: Self, f: Self) -> Self {
+            self.of(self.0.select_f64x4(pulp::cast(self.1), t.1, f.1))
+        }
+        #[inline(always)]
+        fn move_mask(self) -> u32 {
+            let bits: [u64; 4] = pulp::cast(self.1);
+            bits.iter()
+                .enumerate()
+                .fold(0, |acc, (i, b)| acc | (((b >> 63) as u32) << i))
+        }
+    }
+}
