@@ -271,7 +271,8 @@ impl TacGeometry<f64> {
     }
 
     /// Arm i's knee in homogeneous coordinates, W c_i and W = num^2 + den^2 (see `ipk_with`).
-    /// A function, not a closure: the AVX region inlines functions marked so, not closures.
+    /// A function marked `inline(always)`: as a closure it was not inlined into the AVX region,
+    /// and each of its lane operations became a call.
     #[inline(always)]
     fn homogeneous_knee<L: Lanes>(&self, ctx: L::Ctx, i: usize, (num, den): (L, L)) -> ([L; 3], L) {
         let splat = |c: f64| L::splat(ctx, c);
