@@ -1,6 +1,6 @@
 //! Reference generation (paper eqs. 49-55): the TCP set point seen from the moving TAC base.
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 use tac_kinematics::Real;
 use tac_kinematics::vessel::TacBaseMotion;
 
@@ -12,22 +12,17 @@ use tac_kinematics::vessel::TacBaseMotion;
 /// mix frames (ERRATA item 8); the test `velocity_reference_is_the_derivative` checks it
 /// against finite differences of p_ref^t along a moving trajectory.
 pub fn reference<T: Real>(p_d_n: &Vector3<T>, base: &TacBaseMotion<T>) -> (Vector3<T>, Vector3<T>) {
-    let r_n_t: Matrix3<T> = base.r_t_n.transpose();
-    let rel_n = p_d_n - base.o_t_n;
-    let p_ref_t = r_n_t * rel_n;
-    let v_ref_t = -(r_n_t * (base.w_t_n.cross(&rel_n) + base.v_t_n));
-    (p_ref_t, v_ref_t)
+    reference_moving(p_d_n, &Vector3::zeros(), base)
 }
 
 /// p_ref^t and v_ref^t for a moving target p_d^n with velocity v_d^n (m/s, {n}), e.g. the
-/// calm-water TCP of a moving crane: eq. (50) as in [`reference()`], and its derivative with
+/// calm-water TCP of a moving crane: eq. (50), and its derivative with
 /// p_d^n_dot = v_d^n, v_ref^t = (R_t^n)^T (v_d^n - v_t^n - w_t^n x (p_d^n - o_t^n)).
 pub fn reference_moving<T: Real>(
     p_d_n: &Vector3<T>,
     v_d_n: &Vector3<T>,
     base: &TacBaseMotion<T>,
 ) -> (Vector3<T>, Vector3<T>) {
-    // One rotation of the relative velocity instead of `reference`'s and one more for v_d^n.
     let rel_n = p_d_n - base.o_t_n;
     let p_ref_t = base.r_t_n.tr_mul(&rel_n);
     let v_ref_t = base

@@ -164,7 +164,7 @@ impl TacGeometry<f64> {
                 ok,
             });
         }
-        self.ipk_lanes::<V>((), points, alpha, ok);
+        self.ipk_many_sse2(points, alpha, ok);
     }
 
     /// [`Self::ipk_many`] on the SSE2 lanes whatever the CPU (to test the paths' agreement).
@@ -337,8 +337,8 @@ mod tests {
     use super::*;
     use nalgebra::{ComplexField, RealField};
 
-    /// The lane atan2 against libm's (nalgebra's, `libm-force`) in every quadrant, on the axes and at the octant
-    /// boundaries, to 2 ulp of pi.
+    /// The lane atan2 against libm's (nalgebra's, `libm-force`) in every quadrant, on the axes
+    /// and at the octant boundaries, to 2 ulp of pi.
     #[test]
     fn lane_atan2_matches_libm() {
         let mut worst: f64 = 0.0;

@@ -85,8 +85,7 @@ impl<T: Real> TacGeometry<T> {
             half_angle_to_alpha(q[1]),
             half_angle_to_alpha(q[2]),
         );
-        let tol = T::default_epsilon() * c(16.0) * T::pi();
-        let (lo, hi) = (self.alpha_min() - tol, self.alpha_max() + tol);
+        let (lo, hi) = self.accepted_angles();
         for a in [alpha.x, alpha.y, alpha.z] {
             ok &= !(a < lo) & !(a > hi);
         }
@@ -187,20 +186,27 @@ impl<T: Real> TacGeometry<T> {
             half_angle_to_alpha(q2),
             half_angle_to_alpha(q3),
         );
-        let tol = T::default_epsilon() * c(16.0) * T::pi();
+        let (lo, hi) = self.accepted_angles();
         for (arm, a) in [
             (Arm::One, alpha.x),
             (Arm::Two, alpha.y),
             (Arm::Three, alpha.z),
         ] {
-            if a < self.alpha_min() - tol {
+            if a < lo {
                 return Err(self.limit_error(arm, a, Limit::Min));
             }
-            if a > self.alpha_max() + tol {
+            if a > hi {
                 return Err(self.limit_error(arm, a, Limit::Max));
             }
         }
         Ok(([q1, q2, q3], alpha))
+    }
+
+    /// The joint limits widened by `16 eps pi` (round-off at the limit itself is accepted).
+    #[inline(always)]
+    fn accepted_angles(&self) -> (T, T) {
+        let tol = T::default_epsilon() * c(16.0) * T::pi();
+        (self.alpha_min() - tol, self.alpha_max() + tol)
     }
 
     /// The angle of one arm that closes its loop (eq. 6) with the TCP at `p_c_t`, in (-pi, pi],
@@ -239,7 +245,8 @@ impl<T: Real> TacGeometry<T> {
         if ok {
             return Ok((num, den));
         }
-        let (r2, disc) = self.discriminant(arm.index(), x, y, z);
+        let (_, _, g, r2) = self.coefficients(arm.index(), x, y, z);
+        let disc = r2 - g * g;
         let scale = self.l_a() * self.l_r();
         if r2 <= T::default_epsilon() * scale * scale {
             return Err(KinematicsError::DegenerateArm { arm });
@@ -255,8 +262,7 @@ impl<T: Real> TacGeometry<T> {
         })
     }
 
-    /// e^2 + f^2 and the discriminant of eq. (14)/(15), with e, f, g of eq. (12) as corrected in
-    /// ERRATA item 2, and g itself.
+    /// e, f, g of eq. (12) as corrected in ERRATA item 2, and e^2 + f^2.
     #[inline(always)]
     fn coefficients(&self, i: usize, x: T, y: T, z: T) -> (T, T, T, T) {
         let (co, si) = self.arm_cs(i);
@@ -270,12 +276,6 @@ impl<T: Real> TacGeometry<T> {
         let f = -two_la * x;
         let g = x * x + dy * dy + z_i * z_i + self.l_a() * self.l_a() - self.l_r() * self.l_r();
         (e, f, g, e * e + f * f)
-    }
-
-    /// e^2 + f^2 and the discriminant (e^2 + f^2 - g^2) of one arm.
-    fn discriminant(&self, i: usize, x: T, y: T, z: T) -> (T, T) {
-        let (_, _, g, r2) = self.coefficients(i, x, y, z);
-        (r2, r2 - g * g)
     }
 
     /// The quotient (num, den) of one arm at a finite point and whether it exists: the arm is

@@ -43,6 +43,18 @@ pub(crate) trait Lanes:
     fn move_mask(self) -> u32;
 }
 
+/// Trait methods that call the `wide` function of the same shape: `name(args) => path`.
+macro_rules! forward {
+    ($($name:ident($($arg:ident: $ty:ty),*) -> $ret:ty => $path:path;)*) => {
+        $(
+            #[inline(always)]
+            fn $name(self, $($arg: $ty),*) -> $ret {
+                $path(self, $($arg),*)
+            }
+        )*
+    };
+}
+
 impl Lanes for f64x4 {
     type Ctx = ();
     #[inline(always)]
@@ -54,52 +66,21 @@ impl Lanes for f64x4 {
         f64x4::new(v)
     }
     #[inline(always)]
-    fn to_array(self) -> [f64; 4] {
-        f64x4::to_array(self)
-    }
-    #[inline(always)]
-    fn abs(self) -> Self {
-        f64x4::abs(self)
-    }
-    #[inline(always)]
-    fn max(self, o: Self) -> Self {
-        f64x4::max(self, o)
-    }
-    #[inline(always)]
-    fn min(self, o: Self) -> Self {
-        f64x4::min(self, o)
-    }
-    #[inline(always)]
-    fn sqrt(self) -> Self {
-        f64x4::sqrt(self)
-    }
-    #[inline(always)]
-    fn is_finite(self) -> Self {
-        f64x4::is_finite(self)
-    }
-    #[inline(always)]
-    fn cmp_gt(self, o: Self) -> Self {
-        CmpGt::cmp_gt(self, o)
-    }
-    #[inline(always)]
-    fn cmp_ge(self, o: Self) -> Self {
-        CmpGe::cmp_ge(self, o)
-    }
-    #[inline(always)]
-    fn cmp_lt(self, o: Self) -> Self {
-        CmpLt::cmp_lt(self, o)
-    }
-    #[inline(always)]
-    fn cmp_le(self, o: Self) -> Self {
-        CmpLe::cmp_le(self, o)
-    }
-    #[inline(always)]
-    fn blend(self, t: Self, f: Self) -> Self {
-        f64x4::blend(self, t, f)
-    }
-    #[inline(always)]
     fn move_mask(self) -> u32 {
         f64x4::move_mask(self) as u32
+    }
+    forward! {
+        to_array() -> [f64; 4] => f64x4::to_array;
+        abs() -> Self => f64x4::abs;
+        sqrt() -> Self => f64x4::sqrt;
+        is_finite() -> Self => f64x4::is_finite;
+        max(o: Self) -> Self => f64x4::max;
+        min(o: Self) -> Self => f64x4::min;
+        cmp_gt(o: Self) -> Self => CmpGt::cmp_gt;
+        cmp_ge(o: Self) -> Self => CmpGe::cmp_ge;
+        cmp_lt(o: Self) -> Self => CmpLt::cmp_lt;
+        cmp_le(o: Self) -> Self => CmpLe::cmp_le;
+        blend(t: Self, f: Self) -> Self => f64x4::blend;
     }
 }
 
@@ -167,6 +148,19 @@ mod avx {
         }
     }
 
+    /// Trait methods on pulp's V3 method of the same shape: `of` wraps a vector result, `mask`
+    /// a comparison's mask.
+    macro_rules! avx {
+        ($($wrap:ident $name:ident($($arg:ident),*) => $op:ident;)*) => {
+            $(
+                #[inline(always)]
+                fn $name(self, $($arg: Self),*) -> Self {
+                    self.$wrap(self.0.$op(self.1, $($arg.1),*))
+                }
+            )*
+        };
+    }
+
     impl Lanes for Avx {
         type Ctx = V3;
         #[inline(always)]
@@ -183,41 +177,19 @@ mod avx {
             [a, b, c, d]
         }
         #[inline(always)]
-        fn abs(self) -> Self {
-            self.of(self.0.abs_f64x4(self.1))
-        }
-        #[inline(always)]
-        fn max(self, o: Self) -> Self {
-            self.of(self.0.max_f64x4(self.1, o.1))
-        }
-        #[inline(always)]
-        fn min(self, o: Self) -> Self {
-            self.of(self.0.min_f64x4(self.1, o.1))
-        }
-        #[inline(always)]
-        fn sqrt(self) -> Self {
-            self.of(self.0.sqrt_f64x4(self.1))
-        }
-        #[inline(always)]
         fn is_finite(self) -> Self {
             let inf = self.0.splat_f64x4(f64::INFINITY);
             self.mask(self.0.cmp_lt_f64x4(self.0.abs_f64x4(self.1), inf))
         }
-        #[inline(always)]
-        fn cmp_gt(self, o: Self) -> Self {
-            self.mask(self.0.cmp_gt_f64x4(self.1, o.1))
-        }
-        #[inline(always)]
-        fn cmp_ge(self, o: Self) -> Self {
-            self.mask(self.0.cmp_ge_f64x4(self.1, o.1))
-        }
-        #[inline(always)]
-        fn cmp_lt(self, o: Self) -> Self {
-            self.mask(self.0.cmp_lt_f64x4(self.1, o.1))
-        }
-        #[inline(always)]
-        fn cmp_le(self, o: Self) -> Self {
-            self.mask(self.0.cmp_le_f64x4(self.1, o.1))
+        avx! {
+            of abs() => abs_f64x4;
+            of sqrt() => sqrt_f64x4;
+            of max(o) => max_f64x4;
+            of min(o) => min_f64x4;
+            mask cmp_gt(o) => cmp_gt_f64x4;
+            mask cmp_ge(o) => cmp_ge_f64x4;
+            mask cmp_lt(o) => cmp_lt_f64x4;
+            mask cmp_le(o) => cmp_le_f64x4;
         }
         #[inline(always)]
         fn blend(self, t: Self, f: Self) -> Self {

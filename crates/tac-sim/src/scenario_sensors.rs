@@ -36,9 +36,10 @@ pub struct Sensors {
     /// Delay of the wire-angle sensor, s.
     pub sway_delay: f64,
     /// What the MRU sends the controller (`tac_sim::mru_link`): `"ideal"` (eta and nu in full,
-    /// every channel) or a real protocol, `"tss1"`, `"em3000"`, `"pashr"`, `"psxn23"`, written
-    /// and read byte by byte by `tac-io` (its resolution, its channels; no surge or sway, and
-    /// TSS1 no heading: the vessel's mean heading stands in).
+    /// every channel) or a real protocol, `"tss1"`, `"em3000"`, `"pashr"`, `"psxn23"`,
+    /// `"kmbinary"`, written and read byte by byte by `tac-io` (its resolution, its channels:
+    /// only KM Binary has surge and sway, and TSS1 no heading: the vessel's mean heading stands
+    /// in).
     pub protocol: MruProtocol,
     /// Predict the MRU's motion to each control tick (`tac_io::Predictor`, bridging `delay`
     /// and the sample period); otherwise the newest sample is used as it is (ideal) or as
