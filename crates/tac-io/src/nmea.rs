@@ -14,6 +14,7 @@
 //!   pitch bow up, heading true, heave m; other `$PSXN` numbers are counted as ignored.
 //! - `$--HDT,x.x,T*hh`: true heading, deg.
 //!
+//! A heading of exactly 360 deg (a rounded 359.9996) is read as 0; above 360 is bad.
 //! Every angle arrives in degrees and leaves in rad; any other well-formed sentence is counted
 //! as ignored, not bad.
 
@@ -108,8 +109,12 @@ fn time_of_day(f: &[u8]) -> Option<f64> {
     (h < 24.0 && m < 60.0 && s < 61.0).then_some(h * 3600.0 + m * 60.0 + s)
 }
 
+/// A true heading in [0, 360] deg, 360 read as north: a unit that rounds 359.9996 deg to
+/// the sentence's resolution prints `360.000`.
 fn heading_in_range(h: f64) -> Option<f64> {
-    (0.0..360.0 * DEG).contains(&h).then_some(h)
+    (0.0..=360.0 * DEG)
+        .contains(&h)
+        .then_some(if h == 360.0 * DEG { 0.0 } else { h })
 }
 
 fn parse(body: &[u8], s: &NmeaSettings) -> Sentence {

@@ -82,8 +82,10 @@ fn degrees(x: f64) -> f64 {
     x.to_degrees()
 }
 
+/// The heading in [0, 360) deg at the NMEA sentences' resolution of 0.001 deg, rounded before
+/// it is wrapped so that 359.9996 deg goes out as `0.000`, not `360.000`.
 fn heading_deg(psi: f64) -> f64 {
-    crate::number::wrap(degrees(psi), 360.0)
+    crate::number::wrap(libm::round(degrees(psi) * 1000.0) / 1000.0, 360.0)
 }
 
 impl Wire {

@@ -76,3 +76,41 @@ fn framing_writes_the_checksum() {
 fn crc_check_value() {
     assert_eq!(datagram::crc16(b"123456789"), 0x29b1);
 }
+
+/// Regression (CI of stop 24): a heading of 359.9996 deg went out as `360.000` and the
+/// decoder refused it. A unit that rounds prints the same: 360 reads as north, above it is bad,
+/// and the writer rounds before it wraps.
+#[test]
+fn heading_of_360_deg_is_north() {
+    let st = nmea::NmeaSettings::default();
+    let sentence = |body: &str| {
+        let mut out = [0; nmea::MAX_LEN];
+        let n = nmea::frame(format_args!("{body}"), &mut out).unwrap();
+        nmea::decode(&out[..n], &st)
+    };
+    assert_eq!(sentence("INHDT,360.000,T").unwrap().heading, Some(0.0));
+    assert_eq!(
+        sentence("PSXN,23,1.0,2.0,360.00,0.10").unwrap().heading,
+        Some(0.0)
+    );
+    assert_eq!(sentence("INHDT,360.001,T"), None);
+
+    let view = tac_io::SensorView {
+        attitude: [0.0, 0.0, -0.0004 * DEG],
+        heave_up: 0.0,
+        lat_lon: [0.0; 2],
+        velocity_ned: [0.0; 3],
+        rates: [0.0; 3],
+    };
+    let mut out = [0u8; tac_io::MAX_FRAME];
+    for wire in [tac_io::Wire::Psxn23(st), tac_io::Wire::Pashr(st)] {
+        let n = wire.encode(&view, 0.0, &mut out);
+        let text = core::str::from_utf8(&out[..n]).unwrap();
+        let field = if matches!(wire, tac_io::Wire::Psxn23(_)) {
+            4
+        } else {
+            2
+        };
+        assert_eq!(text.split(',').nth(field), Some("0.000"), "{text}");
+    }
+}
