@@ -22,6 +22,8 @@ struct Loop {
     alpha: [f64; 3],
     target: Vector3<f64>,
     tick: u32,
+    /// What the encoders read at the last tick.
+    last_reading: [f64; 3],
 }
 
 impl Loop {
@@ -37,6 +39,7 @@ impl Loop {
             alpha,
             target,
             tick: 0,
+            last_reading: alpha,
         };
         l.run(4.0, |_, _| {});
         assert_eq!(l.ctl.mode(), Mode::Compensating);
@@ -51,6 +54,7 @@ impl Loop {
     fn step(&mut self, corrupt: impl FnOnce(u32, &mut [f64; 3])) -> Outputs<f64> {
         let mut reading = self.alpha;
         corrupt(self.tick, &mut reading);
+        self.last_reading = reading;
         let inp = inputs(
             self.t(),
             AMP,
@@ -155,9 +159,14 @@ proptest! {
     ) {
         let mut l = Loop::compensating();
         let glitch = if use_bits { f64::from_bits(bits) } else { small };
+        // The reading's step from the last one: the glitch and the joint's own motion in a
+        // tick (regression: the bound left the latter out, and 0.01518 rad against a joint
+        // moving back 0.0002 rad was, rightly, not a jump).
+        let step = l.alpha[joint] + glitch - l.last_reading[joint];
         let out = l.step(|_, a| a[joint] = if use_bits { glitch } else { a[joint] + glitch });
         let bad = out.status.faults.intersects(Faults::ENCODER);
-        prop_assert!(bad || small.abs() <= l.cfg.faults.alpha_tolerance + 5.0 * DT || use_bits);
+        let reach = l.cfg.faults.alpha_tolerance + l.cfg.faults.max_joint_rate * DT;
+        prop_assert!(bad || use_bits || step.abs() <= reach * (1.0 + 1e-12), "step {step} rad");
         l.ticks_to_compensating(way_back_s(&l.cfg));
         l.converges_to_the_unfaulted_loop(5.0);
     }
