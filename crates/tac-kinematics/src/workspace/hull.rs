@@ -90,6 +90,12 @@ impl<T: Real> Planes<'_, T> {
         self.len() == 0
     }
 
+    /// Every plane as (normal, offset), in order (zipped columns: no index checks).
+    pub fn iter(&self) -> impl Iterator<Item = (Vector3<T>, T)> + '_ {
+        let columns = self.n_x.iter().zip(self.n_y).zip(self.n_z).zip(self.d);
+        columns.map(|(((&x, &y), &z), &d)| (Vector3::new(x, y, z), d))
+    }
+
     /// Plane k as (normal, offset).
     pub fn get(&self, k: usize) -> Option<(Vector3<T>, T)> {
         Some((
@@ -295,10 +301,7 @@ impl<'a, T: Real> ConvexHull<'a, T> {
         // where g_k is the largest violation: only the planes within rounding of g_max are
         // tried, not every violated one.
         let tol = T::default_epsilon() * c(64.0) * (g_max + p.norm() + T::one());
-        for k in 0..self.planes.len() {
-            let Some((n, d)) = self.planes.get(k) else {
-                continue;
-            };
+        for (k, (n, d)) in self.planes.iter().enumerate() {
             let g = n.dot(p) - d;
             if g >= g_max - tol {
                 let q = p - n * g;
@@ -312,10 +315,7 @@ impl<'a, T: Real> ConvexHull<'a, T> {
         }
         let mut best = *p;
         let mut best_d2 = inf;
-        for k in 0..self.planes.len() {
-            let Some((n, d)) = self.planes.get(k) else {
-                continue;
-            };
+        for (k, (n, d)) in self.planes.iter().enumerate() {
             if n.dot(p) - d <= T::zero() {
                 continue;
             }
@@ -349,13 +349,14 @@ impl<'a, T: Real> ConvexHull<'a, T> {
             .map_or(Vector3::zeros(), |&[x, y, z]| Vector3::new(x, y, z))
     }
 
-    /// The edges (a, b) of face k, counter-clockwise about its outward normal.
+    /// The edges (a, b) of face k, counter-clockwise about its outward normal: the last
+    /// corner to the first, then each corner to the next (no modulo per edge).
     fn face_edges(&self, k: usize) -> impl Iterator<Item = (Vector3<T>, Vector3<T>)> + '_ {
         let face = self.face(k);
-        let count = face.len().max(1);
-        face.iter().enumerate().map(move |(j, &ia)| {
-            let ib = face.get((j + 1) % count).copied().unwrap_or(ia);
-            (self.corner(ia), self.corner(ib))
+        let mut a = face.last().map_or(Vector3::zeros(), |&i| self.corner(i));
+        face.iter().map(move |&ib| {
+            let b = self.corner(ib);
+            (core::mem::replace(&mut a, b), b)
         })
     }
 
