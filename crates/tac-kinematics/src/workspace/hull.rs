@@ -223,19 +223,6 @@ impl<'a, T: Real> ConvexHull<'a, T> {
             .unwrap_or(&[])
     }
 
-    /// The plane columns in chunks of four and the rest: the membership loops run four
-    /// lanes, since one chain through every plane would be bound by each comparison's latency.
-    fn columns(&self) -> [(&'a [[T; 4]], &'a [T]); 4] {
-        let n = self.planes.len();
-        let column = |c: &'a [T]| c.get(..n).unwrap_or(&[]).as_chunks::<4>();
-        [
-            column(self.planes.n_x),
-            column(self.planes.n_y),
-            column(self.planes.n_z),
-            column(self.planes.d),
-        ]
-    }
-
     /// max_k (n_k . p - d_k), m: <= 0 inside. Outside it is a lower bound of the distance to
     /// the polytope; inside, minus the exact distance to the boundary. 1-Lipschitz in p.
     /// A non-finite p is infinitely far outside (+inf).
@@ -245,7 +232,16 @@ impl<'a, T: Real> ConvexHull<'a, T> {
         if !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()) {
             return inf;
         }
-        let [(x4, xr), (y4, yr), (z4, zr), (d4, dr)] = self.columns();
+        let n = self.planes.len();
+        let column = |c: &'a [T]| c.get(..n).unwrap_or(&[]).as_chunks::<4>();
+        let ((x4, xr), (y4, yr), (z4, zr), (d4, dr)) = (
+            column(self.planes.n_x),
+            column(self.planes.n_y),
+            column(self.planes.n_z),
+            column(self.planes.d),
+        );
+        // Four running maxima over fixed-size chunks of the columns: one chain through every
+        // plane would be bound by the latency of each comparison, and four lanes vectorise.
         let max = |a: T, b: T| if b > a { b } else { a };
         let mut acc = [-inf; 4];
         for (((x, y), z), d) in x4.iter().zip(y4).zip(z4).zip(d4) {
@@ -256,37 +252,6 @@ impl<'a, T: Real> ConvexHull<'a, T> {
         let mut worst = max(max(acc[0], acc[1]), max(acc[2], acc[3]));
         for (((x, y), z), d) in xr.iter().zip(yr).zip(zr).zip(dr) {
             worst = max(worst, *x * p.x + *y * p.y + *z * p.z - *d);
-        }
-        worst
-    }
-
-    /// [`Self::plane_distance`] of a finite `p` and the plane that attains it (for equal
-    /// values, the first within a lane).
-    fn worst_plane(&self, p: &Vector3<T>) -> (T, usize) {
-        let [(x4, xr), (y4, yr), (z4, zr), (d4, dr)] = self.columns();
-        let mut acc = [-T::one() / T::zero(); 4];
-        let mut at = [0usize; 4];
-        for (k, (((x, y), z), d)) in x4.iter().zip(y4).zip(z4).zip(d4).enumerate() {
-            for l in 0..4 {
-                let g = x[l] * p.x + y[l] * p.y + z[l] * p.z - d[l];
-                if g > acc[l] {
-                    acc[l] = g;
-                    at[l] = 4 * k + l;
-                }
-            }
-        }
-        let mut worst = (acc[0], at[0]);
-        for (g, k) in acc.into_iter().zip(at).skip(1) {
-            if g > worst.0 {
-                worst = (g, k);
-            }
-        }
-        let rest = xr.iter().zip(yr).zip(zr).zip(dr);
-        for (k, (((x, y), z), d)) in rest.enumerate() {
-            let g = *x * p.x + *y * p.y + *z * p.z - *d;
-            if g > worst.0 {
-                worst = (g, 4 * x4.len() + k);
-            }
         }
         worst
     }
@@ -324,45 +289,35 @@ impl<'a, T: Real> ConvexHull<'a, T> {
                 distance: inf,
             };
         }
-        let (g_max, k_max) = self.worst_plane(p);
+        let g_max = self.plane_distance(p);
         if g_max <= T::zero() {
             return Projection {
                 point: *p,
                 distance: T::zero(),
             };
         }
-        // The foot of the perpendicular on the most violated plane first: the cheap exit.
-        // Every point of the polytope is at least g_k from p for every k, so a foot inside
-        // face k (at distance g_k) is the answer only where g_k is the largest violation:
-        // after k_max, only the planes within rounding of g_max are tried.
-        let foot = |k: usize, n: &Vector3<T>, g: T| {
-            let q = p - n * g;
-            self.inside_face(k, n, &q).then_some(Projection {
-                point: q,
-                distance: g,
-            })
-        };
-        if let Some(hit) = self
-            .planes
-            .get(k_max)
-            .and_then(|(n, _)| foot(k_max, &n, g_max))
-        {
-            return hit;
-        }
-        // Else the other ties' feet and, for every violated face, its edges, in one pass.
+        // The interior case first: the cheap exit. Every point of the polytope is at least
+        // g_k from p for every k, so a foot inside face k (at distance g_k) is the answer only
+        // where g_k is the largest violation: only the planes within rounding of g_max are
+        // tried, not every violated one.
         let tol = T::default_epsilon() * c(64.0) * (g_max + p.norm() + T::one());
+        for (k, (n, d)) in self.planes.iter().enumerate() {
+            let g = n.dot(p) - d;
+            if g >= g_max - tol {
+                let q = p - n * g;
+                if self.inside_face(k, &n, &q) {
+                    return Projection {
+                        point: q,
+                        distance: g,
+                    };
+                }
+            }
+        }
         let mut best = *p;
         let mut best_d2 = inf;
         for (k, (n, d)) in self.planes.iter().enumerate() {
-            let g = n.dot(p) - d;
-            if g <= T::zero() {
+            if n.dot(p) - d <= T::zero() {
                 continue;
-            }
-            if g >= g_max - tol
-                && k != k_max
-                && let Some(hit) = foot(k, &n, g)
-            {
-                return hit;
             }
             for (a, b) in self.face_edges(k) {
                 let ab = b - a;
