@@ -15,6 +15,7 @@
 //! - `$--HDT,x.x,T*hh`: true heading, deg.
 //!
 //! A heading of exactly 360 deg (a rounded 359.9996) is read as 0; above 360 is bad.
+//!
 //! Every angle arrives in degrees and leaves in rad; any other well-formed sentence is counted
 //! as ignored, not bad.
 
