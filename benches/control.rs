@@ -75,6 +75,15 @@ impl Motion {
     }
 }
 
+/// The joints following the commands through a 0.2 s first-order lag for one tick (the
+/// factor is a constant: 1 - exp(-DT / 0.2)).
+fn follow(alpha: &mut [f64; 3], u: [f64; 3]) {
+    const LAG: f64 = 0.004_987_520_807_317_68;
+    for (a, u) in alpha.iter_mut().zip(u) {
+        *a += LAG * (u - *a);
+    }
+}
+
 fn setup() -> (Controller<'static, f64>, [f64; 3]) {
     setup_with(None)
 }
@@ -96,15 +105,12 @@ fn setup_with(crane: Option<CraneLoop<f64>>) -> (Controller<'static, f64>, [f64;
 fn step(c: &mut Criterion) {
     let m = Motion::new();
     let (mut ctl, mut alpha) = setup();
-    let lag = 1.0 - (-DT / 0.2f64).exp();
     let mut i = 0u32;
     c.bench_function("control_step_f64", |b| {
         b.iter(|| {
             i = i.wrapping_add(1);
             let out = ctl.step(black_box(&m.inputs(i, alpha)));
-            for (a, u) in alpha.iter_mut().zip(out.u_alpha) {
-                *a += lag * (u - *a);
-            }
+            follow(&mut alpha, out.u_alpha);
             out.u_alpha
         })
     });
@@ -115,7 +121,6 @@ fn step(c: &mut Criterion) {
 fn step_crane(c: &mut Criterion) {
     let m = Motion::new();
     let (mut ctl, mut alpha) = setup_with(Some(CraneLoop::defaults(table4::X_D)));
-    let lag = 1.0 - (-DT / 0.2f64).exp();
     let mut beta: [f64; 3] = ElbowCrane::<f64>::eq60_pose().into();
     let mut i = 0u32;
     c.bench_function("control_step_crane_f64", |b| {
@@ -124,9 +129,7 @@ fn step_crane(c: &mut Criterion) {
             let mut inp = m.inputs(i, alpha);
             inp.beta = beta;
             let out = ctl.step(black_box(&inp));
-            for (a, u) in alpha.iter_mut().zip(out.u_alpha) {
-                *a += lag * (u - *a);
-            }
+            follow(&mut alpha, out.u_alpha);
             for (b, v) in beta.iter_mut().zip(out.beta_dot_cmd) {
                 *b += v * DT;
             }
@@ -138,7 +141,6 @@ fn step_crane(c: &mut Criterion) {
 fn tail(_: &mut Criterion) {
     let m = Motion::new();
     let (mut ctl, mut alpha) = setup();
-    let lag = 1.0 - (-DT / 0.2f64).exp();
     let n = 1_000_000u32;
     let mut ns = Vec::with_capacity(n as usize);
     let mut baseline = Vec::with_capacity(n as usize);
@@ -151,9 +153,7 @@ fn tail(_: &mut Criterion) {
         let t2 = Instant::now();
         ns.push((t1 - t0).as_nanos() as u64);
         baseline.push((t2 - t1).as_nanos() as u64);
-        for (a, u) in alpha.iter_mut().zip(out.u_alpha) {
-            *a += lag * (u - *a);
-        }
+        follow(&mut alpha, out.u_alpha);
     }
     let pct = |v: &mut Vec<u64>, q: f64| {
         v.sort_unstable();
@@ -210,14 +210,11 @@ fn parts(_: &mut Criterion) {
         .collect();
     let sols: Vec<_> = refs.iter().map(|p| g.ipk_solution(p)).collect();
 
-    let lag = 1.0 - (-DT / 0.2f64).exp();
     let mut i = 0u32;
     let step = per_call(|_| {
         i = i.wrapping_add(1);
         let out = ctl.step(&m.inputs(i, alpha));
-        for (a, u) in alpha.iter_mut().zip(out.u_alpha) {
-            *a += lag * (u - *a);
-        }
+        follow(&mut alpha, out.u_alpha);
     });
     let timed: [(&str, f64); 7] = [
         (

@@ -19,7 +19,7 @@
 //! Every angle arrives in degrees and leaves in rad; any other well-formed sentence is counted
 //! as ignored, not bad.
 
-use crate::number::{decimal, digits, hex_digit};
+use crate::number::{decimal, digits, hex_digit, wrap};
 use crate::sample::{
     Counters, DEG, Decoder, Framed, HeaveSign, MotionSample, Quality, RollConvention,
 };
@@ -110,12 +110,12 @@ fn time_of_day(f: &[u8]) -> Option<f64> {
     (h < 24.0 && m < 60.0 && s < 61.0).then_some(h * 3600.0 + m * 60.0 + s)
 }
 
-/// A true heading in [0, 360] deg, 360 read as north: a unit that rounds 359.9996 deg to
-/// the sentence's resolution prints `360.000`.
+/// A true heading in [0, 360] deg, wrapped into [0, 360) as KM Binary's: a unit that rounds
+/// 359.9996 deg to the sentence's resolution prints `360.000`, north.
 fn heading_in_range(h: f64) -> Option<f64> {
     (0.0..=360.0 * DEG)
         .contains(&h)
-        .then_some(if h == 360.0 * DEG { 0.0 } else { h })
+        .then(|| wrap(h, 360.0 * DEG))
 }
 
 fn parse(body: &[u8], s: &NmeaSettings) -> Sentence {
