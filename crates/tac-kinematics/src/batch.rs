@@ -93,12 +93,12 @@ fn atan_ratio<L: Lanes>(ctx: L::Ctx, lo: L, hi: L) -> L {
     let den = big.blend(lo + hi, hi);
     let x = big.blend(lo - hi, lo) / den.cmp_gt(splat(0.0)).blend(den, splat(1.0));
     let z = x * x;
-    let p = P[1..]
-        .iter()
-        .fold(splat(P[0]), |acc, &c| acc * z + splat(c));
-    let q = Q[1..]
-        .iter()
-        .fold(z + splat(Q[0]), |acc, &c| acc * z + splat(c));
+    // Horner's scheme written out: as a fold over the coefficients its closure was not
+    // inlined into the AVX region.
+    let p =
+        (((splat(P[0]) * z + splat(P[1])) * z + splat(P[2])) * z + splat(P[3])) * z + splat(P[4]);
+    let q = (((z + splat(Q[0])) * z + splat(Q[1])) * z + splat(Q[2])) * z + splat(Q[3]);
+    let q = q * z + splat(Q[4]);
     let t = x * (z * p / q) + x;
     let base = big.blend(splat(core::f64::consts::FRAC_PI_4), splat(0.0));
     base + (t + big.blend(splat(0.5 * MOREBITS), splat(0.0)))
@@ -211,63 +211,68 @@ impl TacGeometry<f64> {
     }
 
     /// Four IPKs: eqs. (11)-(16) per arm as in `half_angle_quotient`, then the limits and the
-    /// assembly-mode determinants as in `ipk_with`.
+    /// assembly-mode determinants as in `ipk_with`. The arms are three calls, not a loop: as
+    /// a loop the compiler kept it rolled, and each arm's long chain (square root, two
+    /// divisions, the arctangent's polynomial) waited for the one before.
     #[inline(always)]
     fn ipk4<L: Lanes>(&self, ctx: L::Ctx, [x, y, z]: [L; 3]) -> ([L; 3], L) {
-        let splat = |c: f64| L::splat(ctx, c);
-        let zero = splat(0.0);
-        let (la, lr, a) = (self.l_a(), self.l_r(), self.a());
-        let scale = la * lr;
+        let zero = L::splat(ctx, 0.0);
         let finite = x.is_finite() & y.is_finite() & z.is_finite();
-        let mut keep = finite;
-        let mut q = [(zero, zero); 3];
-        let mut alpha = [zero; 3];
-        let tol = f64::EPSILON * 16.0 * core::f64::consts::PI;
-        for (i, (qi, ai)) in q.iter_mut().zip(alpha.iter_mut()).enumerate() {
-            let (co, si) = self.arm_cs(i);
-            let (co, si) = (splat(co), splat(si));
-            let y_i = co * y + si * z;
-            let z_i = -si * y + co * z;
-            let dy = y_i - splat(a);
-            let e = splat(2.0 * la) * dy;
-            let f = -splat(2.0 * la) * x;
-            let g = x * x + dy * dy + z_i * z_i + splat(la * la - lr * lr);
-            let r2 = e * e + f * f;
-            let disc = r2 - g * g;
-            keep = keep & r2.cmp_gt(splat(f64::EPSILON * scale * scale)) & disc.cmp_ge(zero);
-            // Knee out: sigma = -sqrt(D); the two equal quotients, the one without
-            // cancellation first, the other where it is (0, 0).
-            let sigma = -disc.max(zero).sqrt();
-            let (n1, d1) = (-f + sigma, g - e);
-            let (n2, d2) = (g + e, -f - sigma);
-            let first = !((-f).cmp_ge(zero) ^ sigma.cmp_ge(zero));
-            let (na, da) = (first.blend(n1, n2), first.blend(d1, d2));
-            let (nb, db) = (first.blend(n2, n1), first.blend(d2, d1));
-            let long = (na.abs() + da.abs()).cmp_gt(splat(f64::EPSILON * scale));
-            let (num, den) = (long.blend(na, nb), long.blend(da, db));
-            *qi = (num, den);
-            // alpha = 2 atan2(num, den) in (-pi, pi], as `half_angle_to_alpha` (where
-            // den > 0 and |num| <= den, all of a Table 4 workspace, it is 2 atan(num / den)).
-            let pi = splat(core::f64::consts::PI);
-            let w = splat(2.0) * atan2(ctx, num, den);
-            let t = w.cmp_gt(pi).blend(w - splat(2.0) * pi, w);
-            keep = keep
-                & t.cmp_ge(splat(self.alpha_min() - tol))
-                & t.cmp_le(splat(self.alpha_max() + tol));
-            *ai = t;
-        }
+        let (q1, a1, k1) = self.arm4(ctx, 0, [x, y, z]);
+        let (q2, a2, k2) = self.arm4(ctx, 1, [x, y, z]);
+        let (q3, a3, k3) = self.arm4(ctx, 2, [x, y, z]);
         // Assembly mode in homogeneous coordinates (see `ipk_with`).
-        let (x1, w1) = self.homogeneous_knee(ctx, 0, q[0]);
-        let (x2, w2) = self.homogeneous_knee(ctx, 1, q[1]);
-        let (x3, w3) = self.homogeneous_knee(ctx, 2, q[2]);
+        let (x1, w1) = self.homogeneous_knee(ctx, 0, q1);
+        let (x2, w2) = self.homogeneous_knee(ctx, 1, q2);
+        let (x3, w3) = self.homogeneous_knee(ctx, 2, q3);
         let d = det(
             relative(x1, w1, [x, y, z]),
             relative(x2, w2, [x, y, z]),
             relative(x3, w3, [x, y, z]),
         );
         let e = det([x1[1], x1[2], w1], [x2[1], x2[2], w2], [x3[1], x3[2], w3]);
-        keep &= (d * e).cmp_le(zero);
-        (alpha, keep)
+        let keep = finite & k1 & k2 & k3 & (d * e).cmp_le(zero);
+        ([a1, a2, a3], keep)
+    }
+
+    /// Arm i of [`Self::ipk4`]: the half-angle quotient (num, den), the angle and whether it
+    /// is real and within the joint limits.
+    #[inline(always)]
+    fn arm4<L: Lanes>(&self, ctx: L::Ctx, i: usize, [x, y, z]: [L; 3]) -> ((L, L), L, L) {
+        let splat = |c: f64| L::splat(ctx, c);
+        let zero = splat(0.0);
+        let (la, lr, a) = (self.l_a(), self.l_r(), self.a());
+        let scale = la * lr;
+        let tol = f64::EPSILON * 16.0 * core::f64::consts::PI;
+        let (co, si) = self.arm_cs(i);
+        let (co, si) = (splat(co), splat(si));
+        let y_i = co * y + si * z;
+        let z_i = -si * y + co * z;
+        let dy = y_i - splat(a);
+        let e = splat(2.0 * la) * dy;
+        let f = -splat(2.0 * la) * x;
+        let g = x * x + dy * dy + z_i * z_i + splat(la * la - lr * lr);
+        let r2 = e * e + f * f;
+        let disc = r2 - g * g;
+        let real = r2.cmp_gt(splat(f64::EPSILON * scale * scale)) & disc.cmp_ge(zero);
+        // Knee out: sigma = -sqrt(D); the two equal quotients, the one without cancellation
+        // first, the other where it is (0, 0).
+        let sigma = -disc.max(zero).sqrt();
+        let (n1, d1) = (-f + sigma, g - e);
+        let (n2, d2) = (g + e, -f - sigma);
+        let first = !((-f).cmp_ge(zero) ^ sigma.cmp_ge(zero));
+        let (na, da) = (first.blend(n1, n2), first.blend(d1, d2));
+        let (nb, db) = (first.blend(n2, n1), first.blend(d2, d1));
+        let long = (na.abs() + da.abs()).cmp_gt(splat(f64::EPSILON * scale));
+        let (num, den) = (long.blend(na, nb), long.blend(da, db));
+        // alpha = 2 atan2(num, den) in (-pi, pi], as `half_angle_to_alpha` (where den > 0 and
+        // |num| <= den, all of a Table 4 workspace, it is 2 atan(num / den)).
+        let pi = splat(core::f64::consts::PI);
+        let w = splat(2.0) * atan2(ctx, num, den);
+        let t = w.cmp_gt(pi).blend(w - splat(2.0) * pi, w);
+        let within =
+            t.cmp_ge(splat(self.alpha_min() - tol)) & t.cmp_le(splat(self.alpha_max() + tol));
+        ((num, den), t, real & within)
     }
 
     /// Arm i's knee in homogeneous coordinates, W c_i and W = num^2 + den^2 (see `ipk_with`).
