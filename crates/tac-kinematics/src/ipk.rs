@@ -58,7 +58,10 @@ impl<T: Real> TacGeometry<T> {
         p_c_t: &Vector3<T>,
         branches: [Branch; 3],
     ) -> Result<Vector3<T>, KinematicsError> {
-        self.ipk_solution_with(p_c_t, branches).map(|s| s.alpha)
+        match self.fast_path(p_c_t, branches) {
+            Some((_, alpha)) => Ok(alpha),
+            None => self.ipk_careful(p_c_t, branches).map(|s| s.alpha),
+        }
     }
 
     /// [`Self::ipk_with`] with the sines and cosines of the angles.
@@ -68,10 +71,18 @@ impl<T: Real> TacGeometry<T> {
         p_c_t: &Vector3<T>,
         branches: [Branch; 3],
     ) -> Result<IpkSolution<T>, KinematicsError> {
-        // The fast path: the three arms and every check of the careful path below, folded into
-        // one flag without a branch; a point that fails any check takes the careful path,
-        // which finds the first failure and names it. The arithmetic is the careful path's,
-        // so an accepted point gets the same angles from both.
+        match self.fast_path(p_c_t, branches) {
+            Some((q, alpha)) => Ok(solution(q, alpha)),
+            None => self.ipk_careful(p_c_t, branches),
+        }
+    }
+
+    /// The three arms and every check of the careful path below, folded into one flag without
+    /// a branch: the quotients and angles when the point passes them all, else `None` (the
+    /// careful path then finds the first failure and names it). The arithmetic is the careful
+    /// path's, so an accepted point gets the same angles from both.
+    #[inline(always)]
+    fn fast_path(&self, p_c_t: &Vector3<T>, branches: [Branch; 3]) -> Option<Solved<T>> {
         let (x, y, z) = (p_c_t.x, p_c_t.y, p_c_t.z);
         let mut ok = x.is_finite() & y.is_finite() & z.is_finite();
         let mut q = [(T::zero(), T::zero()); 3];
@@ -89,10 +100,7 @@ impl<T: Real> TacGeometry<T> {
         for a in [alpha.x, alpha.y, alpha.z] {
             ok &= !(a < lo) & !(a > hi);
         }
-        match self.assembled(p_c_t, q, alpha) {
-            Some(sol) if ok => Ok(sol),
-            _ => self.ipk_careful(p_c_t, branches),
-        }
+        (ok & self.assembled(p_c_t, q)).then_some((q, alpha))
     }
 
     /// The IPK with each check in turn, returning the first that fails.
@@ -104,19 +112,17 @@ impl<T: Real> TacGeometry<T> {
         branches: [Branch; 3],
     ) -> Result<IpkSolution<T>, KinematicsError> {
         let (q, alpha) = self.solve_limited(p_c_t, branches)?;
-        self.assembled(p_c_t, q, alpha)
-            .ok_or(KinematicsError::LowerAssembly)
+        if self.assembled(p_c_t, q) {
+            Ok(solution(q, alpha))
+        } else {
+            Err(KinematicsError::LowerAssembly)
+        }
     }
 
-    /// The solution, with its sines and cosines, when the quotients `q` put the TCP `p_c_t` in
-    /// the TAC's assembly mode; `None` in the mirror one.
+    /// Whether the quotients `q` put the TCP `p_c_t` in the TAC's assembly mode (not the
+    /// mirror one).
     #[inline(always)]
-    fn assembled(
-        &self,
-        p_c_t: &Vector3<T>,
-        q: [(T, T); 3],
-        alpha: Vector3<T>,
-    ) -> Option<IpkSolution<T>> {
+    fn assembled(&self, p_c_t: &Vector3<T>, q: [(T, T); 3]) -> bool {
         // Assembly mode. Three spheres meet in two points: the TAC's (above the plane of c_i,
         // x_c > x_i, paper section 4) and its mirror image, which eq. (16) alone does not
         // exclude (regression test `mirror_assembly_is_rejected_for_other_geometries`). The
@@ -142,21 +148,8 @@ impl<T: Real> TacGeometry<T> {
             Vector3::new(x2.y, x2.z, w2),
             Vector3::new(x3.y, x3.z, w3),
         );
-        if d * e > T::zero() {
-            return None;
-        }
-        // tan(a/2) = n/d: sin a = 2 n d / W, cos a = (d^2 - n^2) / W (eq. 13's substitution).
-        let sin_cos = |(num, den): (T, T), w: T| {
-            let inv = T::one() / w;
-            (c::<T>(2.0) * num * den * inv, (den * den - num * num) * inv)
-        };
-        let ((s1, c1), (s2, c2), (s3, c3)) =
-            (sin_cos(q[0], w1), sin_cos(q[1], w2), sin_cos(q[2], w3));
-        Some(IpkSolution {
-            alpha,
-            sin: Vector3::new(s1, s2, s3),
-            cos: Vector3::new(c1, c2, c3),
-        })
+        // `!(>)`: as before, a NaN product (never from accepted quotients) is not a rejection.
+        !(d * e > T::zero())
     }
 
     /// The paper's criterion (section 6) alone: a real knee-out IPK inside the joint limits,
@@ -359,6 +352,23 @@ fn half_angle_to_alpha<T: Real>((num, den): (T, T)) -> T {
         c::<T>(2.0) * (num / den).atan()
     } else {
         wrap_pi(c::<T>(2.0) * num.atan2(den))
+    }
+}
+
+/// The solution with the sines and cosines of its angles, from the half-angle quotients:
+/// tan(a/2) = n/d gives sin a = 2 n d / W, cos a = (d^2 - n^2) / W with W = n^2 + d^2
+/// (eq. 13's substitution).
+#[inline(always)]
+fn solution<T: Real>(q: [(T, T); 3], alpha: Vector3<T>) -> IpkSolution<T> {
+    let sin_cos = |(num, den): (T, T)| {
+        let inv = T::one() / (num * num + den * den);
+        (c::<T>(2.0) * num * den * inv, (den * den - num * num) * inv)
+    };
+    let ((s1, c1), (s2, c2), (s3, c3)) = (sin_cos(q[0]), sin_cos(q[1]), sin_cos(q[2]));
+    IpkSolution {
+        alpha,
+        sin: Vector3::new(s1, s2, s3),
+        cos: Vector3::new(c1, c2, c3),
     }
 }
 
