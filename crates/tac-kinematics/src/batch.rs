@@ -11,7 +11,7 @@
 //! `batch_matches_scalar`).
 
 use crate::geometry::TacGeometry;
-use crate::lanes::Lanes;
+use crate::lanes::{Lanes, Lanes4, Tri};
 use wide::f64x4;
 
 type V = f64x4;
@@ -22,7 +22,7 @@ fn splat(x: f64) -> V {
 
 /// Loads four rows (padding with the last) as three coordinate lanes.
 #[inline(always)]
-fn load<L: Lanes>(ctx: L::Ctx, rows: &[[f64; 3]]) -> [L; 3] {
+fn load<L: Lanes4>(ctx: L::Ctx, rows: &[[f64; 3]]) -> [L; 3] {
     let row = |i: usize| rows.get(i).or(rows.last()).copied().unwrap_or([0.0; 3]);
     let (a, b, c, d) = (row(0), row(1), row(2), row(3));
     [
@@ -34,7 +34,7 @@ fn load<L: Lanes>(ctx: L::Ctx, rows: &[[f64; 3]]) -> [L; 3] {
 
 /// Stores lanes into up to four rows, NaN where `keep` is false.
 #[inline(always)]
-fn store<L: Lanes>(ctx: L::Ctx, out: &mut [[f64; 3]], ok: &mut [bool], v: [L; 3], keep: L) {
+fn store<L: Lanes4>(ctx: L::Ctx, out: &mut [[f64; 3]], ok: &mut [bool], v: [L; 3], keep: L) {
     let nan = L::splat(ctx, f64::NAN);
     let [c0, c1, c2] = v;
     let cols = [
@@ -174,7 +174,7 @@ impl TacGeometry<f64> {
     }
 
     #[inline(always)]
-    fn ipk_lanes<L: Lanes>(
+    fn ipk_lanes<L: Lanes4>(
         &self,
         ctx: L::Ctx,
         points: &[[f64; 3]],
@@ -210,42 +210,48 @@ impl TacGeometry<f64> {
         }
     }
 
-    /// Four IPKs: eqs. (11)-(16) per arm as in `half_angle_quotient`, then the limits and the
-    /// assembly-mode determinants as in `ipk_with`. The arms are three calls, not a loop: as
-    /// a loop the compiler kept it rolled, and each arm's long chain (square root, two
-    /// divisions, the arctangent's polynomial) waited for the one before.
+    /// Four IPKs: eqs. (11)-(16) per arm as in `half_angle_quotient`, the three arms side by
+    /// side in [`Tri`], then the limits and the assembly-mode determinants as in `ipk_with`.
     #[inline(always)]
-    fn ipk4<L: Lanes>(&self, ctx: L::Ctx, [x, y, z]: [L; 3]) -> ([L; 3], L) {
+    fn ipk4<L: Lanes4>(&self, ctx: L::Ctx, [x, y, z]: [L; 3]) -> ([L; 3], L) {
         let zero = L::splat(ctx, 0.0);
         let finite = x.is_finite() & y.is_finite() & z.is_finite();
-        let (q1, a1, k1) = self.arm4(ctx, 0, [x, y, z]);
-        let (q2, a2, k2) = self.arm4(ctx, 1, [x, y, z]);
-        let (q3, a3, k3) = self.arm4(ctx, 2, [x, y, z]);
-        // Assembly mode in homogeneous coordinates (see `ipk_with`).
-        let (x1, w1) = self.homogeneous_knee(ctx, 0, q1);
-        let (x2, w2) = self.homogeneous_knee(ctx, 1, q2);
-        let (x3, w3) = self.homogeneous_knee(ctx, 2, q3);
+        let cs = [self.arm_cs(0), self.arm_cs(1), self.arm_cs(2)];
+        let co = Tri::splat3(ctx, cs.map(|(c, _)| c));
+        let si = Tri::splat3(ctx, cs.map(|(_, s)| s));
+        let p = [Tri::all(x), Tri::all(y), Tri::all(z)];
+        let ((num, den), alpha, arm_ok) = self.arms(ctx, co, si, p);
+        // Arm i's knee in homogeneous coordinates, W c_i and W = num^2 + den^2 (see
+        // `ipk_with`), the three at once.
+        let (la, a) = (self.l_a(), self.a());
+        let splat = |c: f64| Tri::<L>::splat(ctx, c);
+        let w = num * num + den * den;
+        let rho = splat(a) * w - splat(la) * (den * den - num * num);
+        let (kx, ky, kz) = (splat(2.0 * la) * num * den, co * rho, si * rho);
+        let knee = |i: usize| ([kx.0[i], ky.0[i], kz.0[i]], w.0[i]);
+        let ((x1, w1), (x2, w2), (x3, w3)) = (knee(0), knee(1), knee(2));
+        // Assembly mode (see `ipk_with`).
         let d = det(
             relative(x1, w1, [x, y, z]),
             relative(x2, w2, [x, y, z]),
             relative(x3, w3, [x, y, z]),
         );
         let e = det([x1[1], x1[2], w1], [x2[1], x2[2], w2], [x3[1], x3[2], w3]);
+        let [k1, k2, k3] = arm_ok.0;
         let keep = finite & k1 & k2 & k3 & (d * e).cmp_le(zero);
-        ([a1, a2, a3], keep)
+        (alpha.0, keep)
     }
 
-    /// Arm i of [`Self::ipk4`]: the half-angle quotient (num, den), the angle and whether it
-    /// is real and within the joint limits.
+    /// The arms of [`Self::ipk4`] (each lane vector of `L` one arm, with its frame's cosine
+    /// `co` and sine `si`): the half-angle quotient (num, den), the angle and whether it is
+    /// real and within the joint limits.
     #[inline(always)]
-    fn arm4<L: Lanes>(&self, ctx: L::Ctx, i: usize, [x, y, z]: [L; 3]) -> ((L, L), L, L) {
+    fn arms<L: Lanes>(&self, ctx: L::Ctx, co: L, si: L, [x, y, z]: [L; 3]) -> ((L, L), L, L) {
         let splat = |c: f64| L::splat(ctx, c);
         let zero = splat(0.0);
         let (la, lr, a) = (self.l_a(), self.l_r(), self.a());
         let scale = la * lr;
         let tol = f64::EPSILON * 16.0 * core::f64::consts::PI;
-        let (co, si) = self.arm_cs(i);
-        let (co, si) = (splat(co), splat(si));
         let y_i = co * y + si * z;
         let z_i = -si * y + co * z;
         let dy = y_i - splat(a);
@@ -273,26 +279,6 @@ impl TacGeometry<f64> {
         let within =
             t.cmp_ge(splat(self.alpha_min() - tol)) & t.cmp_le(splat(self.alpha_max() + tol));
         ((num, den), t, real & within)
-    }
-
-    /// Arm i's knee in homogeneous coordinates, W c_i and W = num^2 + den^2 (see `ipk_with`).
-    /// A function marked `inline(always)`: as a closure it was not inlined into the AVX region,
-    /// and each of its lane operations became a call.
-    #[inline(always)]
-    fn homogeneous_knee<L: Lanes>(&self, ctx: L::Ctx, i: usize, (num, den): (L, L)) -> ([L; 3], L) {
-        let splat = |c: f64| L::splat(ctx, c);
-        let (la, a) = (self.l_a(), self.a());
-        let w = num * num + den * den;
-        let (co, si) = self.arm_cs(i);
-        let rho = splat(a) * w - splat(la) * (den * den - num * num);
-        (
-            [
-                splat(2.0 * la) * num * den,
-                splat(co) * rho,
-                splat(si) * rho,
-            ],
-            w,
-        )
     }
 
     /// Four FPKs: the circumcentre method of `fpk`.

@@ -5,7 +5,8 @@
 //! at the baseline x86-64 target. [`Avx`] implements it with AVX's four, through `pulp`'s
 //! `V3` token, which exists only once the CPU was found to have AVX2 and FMA (pulp keeps the
 //! `unsafe` of the target-feature call). Both do the same IEEE operations (no fused
-//! multiply-add), so both give the same bits; test `batch_paths_agree_bit_for_bit`.
+//! multiply-add), so both give the same bits; test `batch_paths_agree_bit_for_bit`. [`Tri`]
+//! holds three such vectors, one per arm of the TAC, and applies each operation to all three.
 
 use core::ops::{Add, BitAnd, BitAndAssign, BitXor, Div, Mul, Neg, Not, Sub};
 use wide::{CmpGe, CmpGt, CmpLe, CmpLt, f64x4};
@@ -26,8 +27,6 @@ pub(crate) trait Lanes:
     /// What building a vector needs (pulp's token; nothing for `wide`).
     type Ctx: Copy;
     fn splat(ctx: Self::Ctx, x: f64) -> Self;
-    fn from_array(ctx: Self::Ctx, v: [f64; 4]) -> Self;
-    fn to_array(self) -> [f64; 4];
     fn abs(self) -> Self;
     fn max(self, o: Self) -> Self;
     fn min(self, o: Self) -> Self;
@@ -39,6 +38,12 @@ pub(crate) trait Lanes:
     fn cmp_le(self, o: Self) -> Self;
     /// Per lane, `t` where this mask is set, else `f`.
     fn blend(self, t: Self, f: Self) -> Self;
+}
+
+/// One SIMD vector of four lanes: what loading and storing rows needs.
+pub(crate) trait Lanes4: Lanes {
+    fn from_array(ctx: Self::Ctx, v: [f64; 4]) -> Self;
+    fn to_array(self) -> [f64; 4];
     /// Bit i set where lane i of the mask is.
     fn move_mask(self) -> u32;
 }
@@ -55,12 +60,7 @@ macro_rules! forward {
     };
 }
 
-impl Lanes for f64x4 {
-    type Ctx = ();
-    #[inline(always)]
-    fn splat(_: (), x: f64) -> Self {
-        f64x4::splat(x)
-    }
+impl Lanes4 for f64x4 {
     #[inline(always)]
     fn from_array(_: (), v: [f64; 4]) -> Self {
         f64x4::new(v)
@@ -71,6 +71,16 @@ impl Lanes for f64x4 {
     }
     forward! {
         to_array() -> [f64; 4] => f64x4::to_array;
+    }
+}
+
+impl Lanes for f64x4 {
+    type Ctx = ();
+    #[inline(always)]
+    fn splat(_: (), x: f64) -> Self {
+        f64x4::splat(x)
+    }
+    forward! {
         abs() -> Self => f64x4::abs;
         sqrt() -> Self => f64x4::sqrt;
         is_finite() -> Self => f64x4::is_finite;
@@ -161,12 +171,7 @@ mod avx {
         };
     }
 
-    impl Lanes for Avx {
-        type Ctx = V3;
-        #[inline(always)]
-        fn splat(s: V3, x: f64) -> Self {
-            Avx(s, s.splat_f64x4(x))
-        }
+    impl Lanes4 for Avx {
         #[inline(always)]
         fn from_array(s: V3, [a, b, c, d]: [f64; 4]) -> Self {
             Avx(s, P(a, b, c, d))
@@ -175,6 +180,21 @@ mod avx {
         fn to_array(self) -> [f64; 4] {
             let P(a, b, c, d) = self.1;
             [a, b, c, d]
+        }
+        #[inline(always)]
+        fn move_mask(self) -> u32 {
+            let bits: [u64; 4] = pulp::cast(self.1);
+            bits.iter()
+                .enumerate()
+                .fold(0, |acc, (i, b)| acc | (((b >> 63) as u32) << i))
+        }
+    }
+
+    impl Lanes for Avx {
+        type Ctx = V3;
+        #[inline(always)]
+        fn splat(s: V3, x: f64) -> Self {
+            Avx(s, s.splat_f64x4(x))
         }
         #[inline(always)]
         fn is_finite(self) -> Self {
@@ -195,12 +215,103 @@ mod avx {
         fn blend(self, t: Self, f: Self) -> Self {
             self.of(self.0.select_f64x4(pulp::cast(self.1), t.1, f.1))
         }
-        #[inline(always)]
-        fn move_mask(self) -> u32 {
-            let bits: [u64; 4] = pulp::cast(self.1);
-            bits.iter()
-                .enumerate()
-                .fold(0, |acc, (i, b)| acc | (((b >> 63) as u32) << i))
-        }
+    }
+}
+
+/// Three independent vectors, one per arm, each operation applied to all three in turn: the
+/// three arms' long dependency chains (square root, divisions, the arctangent's polynomial)
+/// then sit side by side in the instruction stream, within reach of the CPU's reorder window,
+/// instead of one arm's hundred instructions after another's.
+#[derive(Clone, Copy)]
+pub(crate) struct Tri<L>(pub [L; 3]);
+
+impl<L: Lanes> Tri<L> {
+    /// Each of `v`'s values in all four lanes of its vector.
+    #[inline(always)]
+    pub(crate) fn splat3(ctx: L::Ctx, [a, b, c]: [f64; 3]) -> Self {
+        Tri([L::splat(ctx, a), L::splat(ctx, b), L::splat(ctx, c)])
+    }
+    /// The same vector three times.
+    #[inline(always)]
+    pub(crate) fn all(v: L) -> Self {
+        Tri([v, v, v])
+    }
+}
+
+/// `Tri`'s operators, element by element, written out (a closure or a loop was left as a call
+/// or rolled in the AVX region before).
+macro_rules! tri_binary {
+    ($($trait:ident $fn:ident;)*) => {
+        $(
+            impl<L: Lanes> $trait for Tri<L> {
+                type Output = Self;
+                #[inline(always)]
+                fn $fn(self, o: Self) -> Self {
+                    let ([a, b, c], [x, y, z]) = (self.0, o.0);
+                    Tri([a.$fn(x), b.$fn(y), c.$fn(z)])
+                }
+            }
+        )*
+    };
+}
+tri_binary! {
+    Add add;
+    Sub sub;
+    Mul mul;
+    Div div;
+    BitAnd bitand;
+    BitXor bitxor;
+}
+
+macro_rules! tri_methods {
+    (unary $($name:ident;)*) => {
+        $(
+            #[inline(always)]
+            fn $name(self) -> Self {
+                let [a, b, c] = self.0;
+                Tri([a.$name(), b.$name(), c.$name()])
+            }
+        )*
+    };
+    (binary $($name:ident;)*) => {
+        $(
+            #[inline(always)]
+            fn $name(self, o: Self) -> Self {
+                let ([a, b, c], [x, y, z]) = (self.0, o.0);
+                Tri([a.$name(x), b.$name(y), c.$name(z)])
+            }
+        )*
+    };
+}
+
+impl<L: Lanes> Neg for Tri<L> {
+    type Output = Self;
+    tri_methods! { unary neg; }
+}
+
+impl<L: Lanes> Not for Tri<L> {
+    type Output = Self;
+    tri_methods! { unary not; }
+}
+
+impl<L: Lanes> BitAndAssign for Tri<L> {
+    #[inline(always)]
+    fn bitand_assign(&mut self, o: Self) {
+        *self = *self & o;
+    }
+}
+
+impl<L: Lanes> Lanes for Tri<L> {
+    type Ctx = L::Ctx;
+    #[inline(always)]
+    fn splat(ctx: L::Ctx, x: f64) -> Self {
+        Tri::all(L::splat(ctx, x))
+    }
+    tri_methods! { unary abs; sqrt; is_finite; }
+    tri_methods! { binary max; min; cmp_gt; cmp_ge; cmp_lt; cmp_le; }
+    #[inline(always)]
+    fn blend(self, t: Self, f: Self) -> Self {
+        let ([m0, m1, m2], [t0, t1, t2], [f0, f1, f2]) = (self.0, t.0, f.0);
+        Tri([m0.blend(t0, f0), m1.blend(t1, f1), m2.blend(t2, f2)])
     }
 }
