@@ -38,7 +38,7 @@ fn main() {
     let mut long = s.clone();
     long.duration = 3.0 * 3600.0;
     let w3 = timed(&long);
-    println!("sim: 3-hour sea state at 1 kHz on one core: {w3:.2} s wall (target 5 s)");
+    println!("sim: 3-hour sea state at 1 kHz on one core: {w3:.2} s wall (target 3 s, issue 19)");
     long.control.rate_hz = 500.0;
     let w5 = timed(&long);
     println!("sim: 3-hour sea state at 500 Hz on one core: {w5:.2} s wall");
