@@ -13,6 +13,9 @@ import sys
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 CRITERION = ROOT / "target" / "criterion"
+# A full `cargo bench -p tac-benches` takes about 12 minutes; results more than this much older
+# than the newest are not from the same run.
+STALE_SECONDS = 6 * 3600
 
 
 def cpu_model() -> str:
@@ -36,7 +39,14 @@ def main() -> int:
     rows = []
     # Grouped benchmarks sit two levels deep, ungrouped ones one level.
     found = sorted(CRITERION.glob("*/*/new/estimates.json")) + sorted(CRITERION.glob("*/new/estimates.json"))
-    for est in found:
+    # criterion never deletes a result: one far older than the newest is from a benchmark
+    # renamed or removed since (or not re-run), and is left out, saying so.
+    newest = max((est.stat().st_mtime for est in found), default=0.0)
+    stale = [est for est in found if newest - est.stat().st_mtime > STALE_SECONDS]
+    for est in stale:
+        print(f"left out, {(newest - est.stat().st_mtime) / 3600:.1f} h older than the newest result: "
+              f"{est.parent.parent.relative_to(CRITERION)}", file=sys.stderr)
+    for est in (e for e in found if e not in stale):
         data = json.loads(est.read_text())
         bench = est.parent.parent
         group = bench.parent.name if bench.parent != CRITERION else "-"
