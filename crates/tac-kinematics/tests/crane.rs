@@ -414,3 +414,71 @@ fn closed_form_refuses_non_finite_angles_like_the_chain() {
     );
     assert!(crane.forward_and_jacobian(&bad).is_err());
 }
+
+/// Limits on the 5-link chain's four joints (link 2 fixed), each joint's pair ordered.
+fn limited_chain(bounds: [(f64, f64); 4]) -> DhChain<f64, 5, 4> {
+    let r = DhLink::revolute(1.0, 0.3, 0.5, 0.1);
+    let [b0, b1, b2, b3] = bounds;
+    let ordered = |(a, b): (f64, f64)| (a.min(b), a.max(b) + 1e-3);
+    let lim = |l: DhLink<f64>, b| {
+        let (lo, hi) = ordered(b);
+        l.with_limits(lo, hi)
+    };
+    DhChain::new([
+        lim(r, b0),
+        DhLink::fixed(0.2, 0.0, 1.0, 0.0),
+        lim(r, b1),
+        lim(DhLink::prismatic(0.0, 0.0, 1.0, 0.0), b2),
+        lim(r, b3),
+    ])
+    .unwrap()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(20_000))]
+
+    /// `check_limits` (one flag over the cached limits, then the walk over the links) against
+    /// the DH table read directly: Ok exactly when every value is finite and within its link's
+    /// [min, max]; else the first non-finite value, or the first joint outside, with its bound.
+    /// Values sit on the bounds, just outside them, and are NaN or infinite in some cases.
+    #[test]
+    fn check_limits_agrees_with_the_table(
+        bounds in prop::array::uniform4((-2.0..2.0f64, -2.0..2.0f64)),
+        picks in prop::array::uniform4((0usize..6, -2.5..2.5f64)),
+    ) {
+        let chain = limited_chain(bounds);
+        let movable: Vec<_> = chain
+            .links()
+            .iter()
+            .filter(|l| l.kind != JointKind::Fixed)
+            .map(|l| l.limits)
+            .collect();
+        let q = SVector::<f64, 4>::from_fn(|j, _| {
+            let (kind, v) = picks[j];
+            let l = movable[j];
+            match kind {
+                0 => l.min,
+                1 => l.max,
+                2 => l.min - 1e-12,
+                3 => [f64::NAN, f64::INFINITY][usize::from(v > 0.0)],
+                _ => v,
+            }
+        });
+        let want = if q.iter().any(|v| !v.is_finite()) {
+            Err(CraneError::NonFinite { field: "q", link: 0 })
+        } else {
+            match q.iter().zip(&movable).position(|(v, l)| *v < l.min || *v > l.max) {
+                None => Ok(()),
+                Some(joint) => {
+                    let (v, l) = (q[joint], movable[joint]);
+                    Err(CraneError::OutsideJointLimits {
+                        joint,
+                        value: v,
+                        bound: if v < l.min { l.min } else { l.max },
+                    })
+                }
+            }
+        };
+        prop_assert_eq!(chain.check_limits(&q), want);
+    }
+}

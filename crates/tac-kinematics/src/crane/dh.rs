@@ -131,6 +131,8 @@ pub struct DhChain<T: Real, const N: usize, const M: usize> {
     links: [DhLink<T>; N],
     /// Per link: (sin, cos) of the twist, and A_j itself for a fixed link; computed once.
     cache: [(T, T, Option<Transform<T>>); N],
+    /// The movable links' limits in joint order, for `check_limits`' one-pass test.
+    limits: [JointLimits<T>; M],
 }
 
 impl<T: Real, const N: usize, const M: usize> DhChain<T, N, M> {
@@ -174,7 +176,16 @@ impl<T: Real, const N: usize, const M: usize> DhChain<T, N, M> {
             let fixed = (!l.is_movable()).then(|| l.transform(T::zero()));
             (sa, ca, fixed)
         });
-        Self { links, cache }
+        let mut limits = [JointLimits::none(); M];
+        let movable = links.iter().filter(|l| l.is_movable());
+        for (slot, l) in limits.iter_mut().zip(movable) {
+            *slot = l.limits;
+        }
+        Self {
+            links,
+            cache,
+            limits,
+        }
     }
 
     /// The DH table.
@@ -271,6 +282,14 @@ impl<T: Real, const N: usize, const M: usize> DhChain<T, N, M> {
 
     /// Checks every joint variable against its limits.
     pub fn check_limits(&self, q: &SVector<T, M>) -> Result<(), CraneError> {
+        // Every joint in one flag, without a branch (the controller asks this every tick);
+        // only a failure walks the links to name the first bad joint.
+        let inside = q.iter().zip(&self.limits).fold(true, |ok, (&v, l)| {
+            ok & v.is_finite() & !(v < l.min) & !(v > l.max)
+        });
+        if inside {
+            return Ok(());
+        }
         check_finite(q)?;
         let movable = self.links.iter().filter(|l| l.is_movable());
         for (joint, (link, &v)) in movable.zip(q.iter()).enumerate() {
