@@ -148,7 +148,7 @@ impl<T: Real> TacGeometry<T> {
             Vector3::new(x2.y, x2.z, w2),
             Vector3::new(x3.y, x3.z, w3),
         );
-        // `!(>)`: as before, a NaN product (never from accepted quotients) is not a rejection.
+        // `!(>)`: a NaN product (never from accepted quotients) is not a rejection.
         !(d * e > T::zero())
     }
 

@@ -238,31 +238,8 @@ impl<L: Lanes> Tri<L> {
     }
 }
 
-/// `Tri`'s operators, element by element, written out (a closure or a loop was left as a call
+/// `Tri`'s methods, element by element, written out (a closure or a loop was left as a call
 /// or rolled in the AVX region before).
-macro_rules! tri_binary {
-    ($($trait:ident $fn:ident;)*) => {
-        $(
-            impl<L: Lanes> $trait for Tri<L> {
-                type Output = Self;
-                #[inline(always)]
-                fn $fn(self, o: Self) -> Self {
-                    let ([a, b, c], [x, y, z]) = (self.0, o.0);
-                    Tri([a.$fn(x), b.$fn(y), c.$fn(z)])
-                }
-            }
-        )*
-    };
-}
-tri_binary! {
-    Add add;
-    Sub sub;
-    Mul mul;
-    Div div;
-    BitAnd bitand;
-    BitXor bitxor;
-}
-
 macro_rules! tri_methods {
     (unary $($name:ident;)*) => {
         $(
@@ -282,6 +259,26 @@ macro_rules! tri_methods {
             }
         )*
     };
+}
+
+/// `Tri`'s operators through the binary form above.
+macro_rules! tri_ops {
+    ($($trait:ident $fn:ident;)*) => {
+        $(
+            impl<L: Lanes> $trait for Tri<L> {
+                type Output = Self;
+                tri_methods! { binary $fn; }
+            }
+        )*
+    };
+}
+tri_ops! {
+    Add add;
+    Sub sub;
+    Mul mul;
+    Div div;
+    BitAnd bitand;
+    BitXor bitxor;
 }
 
 impl<L: Lanes> Neg for Tri<L> {

@@ -131,7 +131,7 @@ pub struct DhChain<T: Real, const N: usize, const M: usize> {
     links: [DhLink<T>; N],
     /// Per link: (sin, cos) of the twist, and A_j itself for a fixed link; computed once.
     cache: [(T, T, Option<Transform<T>>); N],
-    /// The movable links' limits in joint order, for `check_limits`' one-pass test.
+    /// The movable links' limits in joint order (what `check_limits` compares with).
     limits: [JointLimits<T>; M],
 }
 
@@ -291,12 +291,11 @@ impl<T: Real, const N: usize, const M: usize> DhChain<T, N, M> {
             return Ok(());
         }
         check_finite(q)?;
-        let movable = self.links.iter().filter(|l| l.is_movable());
-        for (joint, (link, &v)) in movable.zip(q.iter()).enumerate() {
-            let bound = if v < link.limits.min {
-                link.limits.min
-            } else if v > link.limits.max {
-                link.limits.max
+        for (joint, (limits, &v)) in self.limits.iter().zip(q.iter()).enumerate() {
+            let bound = if v < limits.min {
+                limits.min
+            } else if v > limits.max {
+                limits.max
             } else {
                 continue;
             };
