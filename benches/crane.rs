@@ -5,6 +5,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::Vector3;
 use std::hint::black_box;
 use tac_benches::POSES;
+use tac_kinematics::Real;
 use tac_kinematics::crane::ElbowCrane;
 
 fn crane(c: &mut Criterion) {
@@ -49,6 +50,10 @@ fn crane(c: &mut Criterion) {
     // The floor: the three sin_cos any closed-form FK of three revolute joints needs.
     group.bench_function("baseline_3_sin_cos", |b| {
         b.iter(|| black_box(betas[next()]).map(|x| x.sin_cos()))
+    });
+    // The same with libm's sincos, which the closed form calls in f64 (`Real::sin_cos_fast`).
+    group.bench_function("baseline_3_sin_cos_libm", |b| {
+        b.iter(|| black_box(betas[next()]).map(Real::sin_cos_fast))
     });
     group.finish();
 }

@@ -7,21 +7,21 @@ use nalgebra::{Matrix3, Vector3};
 
 /// R_{x,phi}: rotation by `phi` rad about x.
 pub fn rot_x<T: Real>(phi: T) -> Matrix3<T> {
-    let (s, c) = phi.sin_cos();
+    let (s, c) = phi.sin_cos_fast();
     let (o, l) = (T::zero(), T::one());
     Matrix3::new(l, o, o, o, c, -s, o, s, c)
 }
 
 /// R_{y,theta}: rotation by `theta` rad about y.
 pub fn rot_y<T: Real>(theta: T) -> Matrix3<T> {
-    let (s, c) = theta.sin_cos();
+    let (s, c) = theta.sin_cos_fast();
     let (o, l) = (T::zero(), T::one());
     Matrix3::new(c, o, s, o, l, o, -s, o, c)
 }
 
 /// R_{z,psi}: rotation by `psi` rad about z.
 pub fn rot_z<T: Real>(psi: T) -> Matrix3<T> {
-    let (s, c) = psi.sin_cos();
+    let (s, c) = psi.sin_cos_fast();
     let (o, l) = (T::zero(), T::one());
     Matrix3::new(c, -s, o, s, c, o, o, o, l)
 }
@@ -32,9 +32,9 @@ pub fn rot_z<T: Real>(psi: T) -> Matrix3<T> {
 /// convention R_b^n = R_z(psi) R_y(theta) R_x(phi), as in the MSS toolbox the paper used.
 /// Written out (Fossen 2011, eq. 2.18) rather than as three products.
 pub fn r_b_n<T: Real>(phi: T, theta: T, psi: T) -> Matrix3<T> {
-    let (sf, cf) = phi.sin_cos();
-    let (st, ct) = theta.sin_cos();
-    let (sp, cp) = psi.sin_cos();
+    let (sf, cf) = phi.sin_cos_fast();
+    let (st, ct) = theta.sin_cos_fast();
+    let (sp, cp) = psi.sin_cos_fast();
     Matrix3::new(
         cp * ct,
         -sp * cf + cp * st * sf,
@@ -55,8 +55,8 @@ pub const MIN_COS_PITCH: f64 = 1e-6;
 /// T(Theta) of Fossen (2011, eq. 2.41): Theta_dot = T(Theta) omega_b^n for the zyx angles, with
 /// omega_b^n = [p q r] in {b}. Singular at theta = +-pi/2, where a typed error is returned.
 pub fn euler_rate_matrix<T: Real>(phi: T, theta: T) -> Result<Matrix3<T>, KinematicsError> {
-    let (sf, cf) = phi.sin_cos();
-    let (st, ct) = theta.sin_cos();
+    let (sf, cf) = phi.sin_cos_fast();
+    let (st, ct) = theta.sin_cos_fast();
     if !(ct.abs() >= nalgebra::convert::<f64, T>(MIN_COS_PITCH)) {
         return Err(KinematicsError::PitchSingular {
             theta: to_f64(theta),
@@ -80,8 +80,8 @@ pub fn euler_rate_matrix<T: Real>(phi: T, theta: T) -> Result<Matrix3<T>, Kinema
 /// T(Theta)^-1 of Fossen (2011, eq. 2.42): omega_b^n = T(Theta)^-1 Theta_dot, the body rates
 /// from the zyx Euler-angle rates. Unlike T(Theta) it is defined at every attitude.
 pub fn euler_rate_matrix_inverse<T: Real>(phi: T, theta: T) -> Matrix3<T> {
-    let (sf, cf) = phi.sin_cos();
-    let (st, ct) = theta.sin_cos();
+    let (sf, cf) = phi.sin_cos_fast();
+    let (st, ct) = theta.sin_cos_fast();
     let (o, l) = (T::zero(), T::one());
     Matrix3::new(l, o, -st, o, cf, ct * sf, o, -sf, ct * cf)
 }

@@ -201,7 +201,7 @@ impl<T: Real> TacGeometry<T> {
     /// c_i^t (eq. 4, m) and d_i^t = d c_i^t / d alpha_i (eq. 28, m/rad), from one sin_cos.
     #[inline]
     pub(crate) fn c_d_i_t(&self, i: usize, alpha_i: T) -> (Vector3<T>, Vector3<T>) {
-        let (s, cs) = alpha_i.sin_cos();
+        let (s, cs) = alpha_i.sin_cos_fast();
         self.c_d_i_t_sc(i, s, cs)
     }
 
@@ -220,7 +220,7 @@ impl<T: Real> TacGeometry<T> {
     /// Knee point k_i^t (eq. 3, ERRATA item 1: R_{t_i}^t [l_a sin a_i, -l_k - l_a cos a_i, 0]), m.
     pub fn knee_t(&self, arm: crate::Arm, alpha_i: T) -> Vector3<T> {
         let (co, si) = self.arm_cs(arm.index());
-        let (s, cs) = alpha_i.sin_cos();
+        let (s, cs) = alpha_i.sin_cos_fast();
         let rho = -self.l_k - self.l_a * cs;
         Vector3::new(self.l_a * s, co * rho, si * rho)
     }

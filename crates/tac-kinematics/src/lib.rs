@@ -46,6 +46,7 @@ mod jacobian;
 mod lanes;
 mod scalar;
 mod transform;
+mod trig;
 pub mod vessel;
 pub mod workspace;
 

@@ -100,7 +100,7 @@ impl<T: Real> DhLink<T> {
     /// A_j (eq. 38) for joint variable `q` (ignored for a fixed link).
     #[inline]
     pub fn transform(&self, q: T) -> Transform<T> {
-        self.transform_with_twist(q, self.alpha.sin_cos())
+        self.transform_with_twist(q, self.alpha.sin_cos_fast())
     }
 
     /// A_j with sin and cos of the constant twist alpha_j given.
@@ -111,7 +111,7 @@ impl<T: Real> DhLink<T> {
             JointKind::Prismatic => (self.theta, self.d + q),
             JointKind::Fixed => (self.theta, self.d),
         };
-        let (st, ct) = theta.sin_cos();
+        let (st, ct) = theta.sin_cos_fast();
         let o = T::zero();
         Transform {
             r: nalgebra::Matrix3::new(ct, -st * ca, st * sa, st, ct * ca, -ct * sa, o, sa, ca),
@@ -172,7 +172,7 @@ impl<T: Real, const N: usize, const M: usize> DhChain<T, N, M> {
     /// A chain whose validity the caller guarantees (presets, with a test calling `new`).
     pub(crate) fn from_links_unchecked(links: [DhLink<T>; N]) -> Self {
         let cache = links.map(|l| {
-            let (sa, ca) = l.alpha.sin_cos();
+            let (sa, ca) = l.alpha.sin_cos_fast();
             let fixed = (!l.is_movable()).then(|| l.transform(T::zero()));
             (sa, ca, fixed)
         });

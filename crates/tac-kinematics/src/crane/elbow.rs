@@ -195,10 +195,10 @@ impl<T: Real> ElbowCrane<T> {
     fn closed_form(&self, beta: &Vector3<T>) -> Result<(Transform<T>, Axes<T>), CraneError> {
         check_finite(beta)?;
         let [_, link2, link3, link4] = *self.chain.links();
-        let (s2, c2) = (link2.theta + beta.x).sin_cos();
+        let (s2, c2) = (link2.theta + beta.x).sin_cos_fast();
         let theta_3 = link3.theta + beta.y;
-        let (s3, c3) = theta_3.sin_cos();
-        let (s34, c34) = (theta_3 + link4.theta + beta.z).sin_cos();
+        let (s3, c3) = theta_3.sin_cos_fast();
+        let (s34, c34) = (theta_3 + link4.theta + beta.z).sin_cos_fast();
         let ((sa2, ca2), (sa4, ca4)) = (self.chain.twist(1), self.chain.twist(3));
         let o = T::zero();
         // A_2 (a_2 = 0) and the boom-jib pair A_3 A_4 (alpha_3 = 0, d_3 = d_4 = 0).
@@ -311,7 +311,7 @@ impl<T: Real> ElbowCrane<T> {
         };
         // Geometric angles of boom (from x_2) and jib (from the boom), then minus the offsets.
         let jib = (sigma * (T::one() - delta * delta).sqrt()).atan2(delta);
-        let (s2, c2) = jib.sin_cos();
+        let (s2, c2) = jib.sin_cos_fast();
         let boom = y.atan2(x) - (l_2 * s2).atan2(self.l_1 + l_2 * c2);
         let beta = Vector3::new(
             wrap(beta_0),
