@@ -207,6 +207,90 @@ fn projection_is_the_nearest_point() {
     assert!(nan.distance.is_infinite() && nan.point.iter().all(|x| x.is_finite()));
 }
 
+/// The nearest point by exhaustion: the feet inside every face and the nearest points of
+/// every edge, whichever is nearest (no use of which planes are violated).
+fn nearest_by_exhaustion(hull: &ConvexHull<'_, f64>, p: &Vector3<f64>) -> (Vector3<f64>, f64) {
+    let corner = |i: u16| Vector3::from(hull.vertices()[usize::from(i)]);
+    let mut best = (*p, f64::INFINITY);
+    let mut consider = |q: Vector3<f64>| {
+        if (q - p).norm() < best.1 {
+            best = (q, (q - p).norm());
+        }
+    };
+    for (k, (n, d)) in hull.planes().iter().enumerate() {
+        let face: Vec<Vector3<f64>> = hull.face(k).iter().map(|&i| corner(i)).collect();
+        let edges: Vec<(Vector3<f64>, Vector3<f64>)> = (0..face.len())
+            .map(|j| (face[j], face[(j + 1) % face.len()]))
+            .collect();
+        let foot = p - n * (n.dot(p) - d);
+        if edges
+            .iter()
+            .all(|(a, b)| n.dot(&(b - a).cross(&(foot - a))) >= 0.0)
+        {
+            consider(foot);
+        }
+        for (a, b) in edges {
+            let t = ((p - a).dot(&(b - a)) / (b - a).norm_squared()).clamp(0.0, 1.0);
+            consider(a + (b - a) * t);
+        }
+    }
+    best
+}
+
+/// `project` (the most violated face's edges tried first, accepted by the vertex test) gives
+/// what an exhaustive search of every face and edge gives, near the hull, far from it and on
+/// the rays of the `workspace` bench's far set.
+#[test]
+fn projection_equals_an_exhaustive_search() {
+    let (hull, hull32) = (table4::hull(), table4::hull_f32());
+    let home = Vector3::new(table4::X_D, 0.0, 0.0);
+    let mut rng = ChaCha8Rng::seed_from_u64(17);
+    let mut checked = 0;
+    while checked < 5_000 {
+        let dir = Vector3::new(
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+        );
+        if dir.norm() < 1e-3 {
+            continue;
+        }
+        let dir = dir.normalize();
+        // From the home along dir to the boundary (bisection on membership), then outwards.
+        let (mut lo, mut hi) = (0.0, 20.0);
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            if hull.contains(&(home + dir * mid)) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let out = [1e-6, 1e-3, 0.1, 0.5, 1.0, 3.0][checked % 6];
+        let p = home + dir * (hi + out);
+        let proj = hull.project(&p);
+        let (q, d) = nearest_by_exhaustion(&hull, &p);
+        assert!(
+            (proj.distance - d).abs() <= 1e-12 * (1.0 + d),
+            "{p}: {} against {d}",
+            proj.distance
+        );
+        assert!(
+            (proj.point - q).norm() <= 1e-9,
+            "{p}: {} against {q}",
+            proj.point
+        );
+        // The f32 tables (rounded by < 1e-6 m) in f32 arithmetic.
+        let proj32 = hull32.project(&p.map(|x| x as f32));
+        assert!(
+            (f64::from(proj32.distance) - d).abs() <= 2e-5 * (1.0 + d),
+            "{p}: f32 {} against {d}",
+            proj32.distance
+        );
+        checked += 1;
+    }
+}
+
 /// Inside, the signed distance is minus the radius of the largest ball around p in the hull.
 #[test]
 fn signed_distance_inside_is_the_inscribed_radius() {

@@ -108,12 +108,13 @@ impl<T: Real> Planes<'_, T> {
 /// A convex polytope {p : n_k . p <= d_k for all k} in {t}, m, with its faces.
 ///
 /// - `planes`: unit outward normal and offset of each face.
-/// - `vertices`: the polytope's corners.
+/// - `vertices`: the polytope's corners, all of them (`project` proves its answer against them).
 /// - face k's corners are `face_vertices[face_start[k]..face_start[k + 1]]`, ordered
 ///   counter-clockwise seen from outside (about n_k).
 ///
 /// Work per call is bounded by the table sizes: [`Self::contains`] is one dot product per
-/// plane, [`Self::project`] at most one polygon search per face. Every index is read with a
+/// plane, [`Self::project`] at most two polygon searches per face and two passes over the
+/// vertices. Every index is read with a
 /// checked `get`, so a malformed table cannot panic (tables are validated once by [`Self::new`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ConvexHull<'a, T: Real = f64> {
@@ -256,6 +257,61 @@ impl<'a, T: Real> ConvexHull<'a, T> {
         worst
     }
 
+    /// The most violated plane and its violation: (k, n_k . p - d_k) with the largest
+    /// violation (the first such k), for a finite `p`; [`Self::plane_distance`] with the plane.
+    fn most_violated(&self, p: &Vector3<T>) -> (usize, T) {
+        let n = self.planes.len();
+        let column = |c: &'a [T]| c.get(..n).unwrap_or(&[]).as_chunks::<4>();
+        let ((x4, xr), (y4, yr), (z4, zr), (d4, dr)) = (
+            column(self.planes.n_x),
+            column(self.planes.n_y),
+            column(self.planes.n_z),
+            column(self.planes.d),
+        );
+        // Four running maxima and the chunk each was found in, as in `plane_distance`.
+        let mut acc = [-T::one() / T::zero(); 4];
+        let mut at = [0usize; 4];
+        let chunks = x4.iter().zip(y4).zip(z4).zip(d4);
+        for (j, (((x, y), z), d)) in chunks.enumerate() {
+            for l in 0..4 {
+                let g = x[l] * p.x + y[l] * p.y + z[l] * p.z - d[l];
+                if g > acc[l] {
+                    acc[l] = g;
+                    at[l] = j;
+                }
+            }
+        }
+        let mut best = (0, -T::one() / T::zero());
+        for l in 0..4 {
+            let k = 4 * at[l] + l;
+            if acc[l] > best.1 || (acc[l] == best.1 && k < best.0) {
+                best = (k, acc[l]);
+            }
+        }
+        let rest = xr.iter().zip(yr).zip(zr).zip(dr);
+        for (j, (((x, y), z), d)) in rest.enumerate() {
+            let g = *x * p.x + *y * p.y + *z * p.z - *d;
+            if g > best.1 {
+                best = (4 * x4.len() + j, g);
+            }
+        }
+        best
+    }
+
+    /// The three most violated planes, most violated first (ties by index).
+    fn three_most_violated(&self, p: &Vector3<T>) -> [usize; 3] {
+        let mut top = [(0, -T::one() / T::zero()); 3];
+        for (k, (n, d)) in self.planes.iter().enumerate() {
+            let mut entry = (k, n.dot(p) - d);
+            for slot in &mut top {
+                if entry.1 > slot.1 {
+                    core::mem::swap(slot, &mut entry);
+                }
+            }
+        }
+        top.map(|(k, _)| k)
+    }
+
     /// Whether `p` (m, {t}) is inside or on the polytope. NaN is outside.
     #[inline]
     pub fn contains(&self, p: &Vector3<T>) -> bool {
@@ -276,11 +332,15 @@ impl<'a, T: Real> ConvexHull<'a, T> {
     /// The nearest point of the polytope to `p` (saturation, paper section 6), exact.
     ///
     /// The nearest point lies on a face whose plane `p` violates (n_k . p > d_k). If the foot
-    /// of the perpendicular on such a plane lies inside its face, it is the answer: then
-    /// (p - q) . (y - q) = g (n_k . y - d_k) <= 0 for every y of the polytope, the optimality
-    /// condition. Otherwise the answer is on an edge of a violated face, and those edges are
-    /// searched. A non-finite `p` is returned as the polytope's first vertex at infinite
-    /// distance.
+    /// of the perpendicular on the most violated plane lies inside its face, it is the
+    /// answer: then (p - q) . (y - q) = g (n_k . y - d_k) <= 0 for every y of the polytope,
+    /// the optimality condition. Otherwise the answer is on an edge of a violated face. The
+    /// nearest point s of the most violated face's edges is tried first, then the nearest of
+    /// those and the next two faces' edges: s is the answer when it meets the same condition,
+    /// (p - s) . v <= (p - s) . s for every vertex v (one pass over the vertices instead of
+    /// every edge of every violated face, which is searched only when both fail; never, over
+    /// the `workspace` bench's references 0.5-3 m outside). A non-finite `p` is returned as
+    /// the polytope's first vertex at infinite distance.
     pub fn project(&self, p: &Vector3<T>) -> Projection<T> {
         let inf = T::one() / T::zero();
         if !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()) {
@@ -289,7 +349,7 @@ impl<'a, T: Real> ConvexHull<'a, T> {
                 distance: inf,
             };
         }
-        let g_max = self.plane_distance(p);
+        let (k_max, g_max) = self.most_violated(p);
         if g_max <= T::zero() {
             return Projection {
                 point: *p,
@@ -298,12 +358,40 @@ impl<'a, T: Real> ConvexHull<'a, T> {
         }
         // The interior case first: the cheap exit. Every point of the polytope is at least
         // g_k from p for every k, so a foot inside face k (at distance g_k) is the answer only
-        // where g_k is the largest violation: only the planes within rounding of g_max are
-        // tried, not every violated one.
+        // where g_k is the largest violation. Then the most violated face's edges.
+        if let Some((n, _)) = self.planes.get(k_max) {
+            let q = p - n * g_max;
+            if self.inside_face(k_max, &n, &q) {
+                return Projection {
+                    point: q,
+                    distance: g_max,
+                };
+            }
+        }
+        let edges_of = |k: usize| self.face_edges(k);
+        let (s, d2) = nearest_on_edges(p, edges_of(k_max), (*p, inf));
+        if self.supports(p, &s) {
+            return Projection {
+                point: s,
+                distance: d2.sqrt(),
+            };
+        }
+        // Then the edges of the next two most violated faces (where the nearest point lay in
+        // every case the first face's edges missed, over the `workspace` bench's far set).
+        let [_, k_2, k_3] = self.three_most_violated(p);
+        let (s, d2) = nearest_on_edges(p, edges_of(k_2).chain(edges_of(k_3)), (s, d2));
+        if self.supports(p, &s) {
+            return Projection {
+                point: s,
+                distance: d2.sqrt(),
+            };
+        }
+        // The rest, rarely needed: the feet of the planes as violated as the first to
+        // rounding (ties), then every edge of every violated face.
         let tol = T::default_epsilon() * c(64.0) * (g_max + p.norm() + T::one());
         for (k, (n, d)) in self.planes.iter().enumerate() {
             let g = n.dot(p) - d;
-            if g >= g_max - tol {
+            if k != k_max && g >= g_max - tol {
                 let q = p - n * g;
                 if self.inside_face(k, &n, &q) {
                     return Projection {
@@ -313,32 +401,48 @@ impl<'a, T: Real> ConvexHull<'a, T> {
                 }
             }
         }
-        let mut best = *p;
-        let mut best_d2 = inf;
-        for (k, (n, d)) in self.planes.iter().enumerate() {
-            if n.dot(p) - d <= T::zero() {
-                continue;
-            }
-            for (a, b) in self.face_edges(k) {
-                let ab = b - a;
-                let len2 = ab.norm_squared();
-                let t = if len2 > T::zero() {
-                    ((p - a).dot(&ab) / len2).max(T::zero()).min(T::one())
-                } else {
-                    T::zero()
-                };
-                let s = a + ab * t;
-                let d2 = (s - p).norm_squared();
-                if d2 < best_d2 {
-                    best_d2 = d2;
-                    best = s;
-                }
-            }
-        }
+        let violated = self
+            .planes
+            .iter()
+            .enumerate()
+            .filter(|(_, (n, d))| n.dot(p) - *d > T::zero());
+        let (best, best_d2) = violated.fold((*p, inf), |best, (k, _)| {
+            nearest_on_edges(p, edges_of(k), best)
+        });
         Projection {
             point: best,
             distance: best_d2.sqrt(),
         }
+    }
+
+    /// Whether the polytope lies on the inner side of the plane through `s` normal to
+    /// `p - s`: (p - s) . v <= (p - s) . s for every vertex v, to rounding. For s on the
+    /// boundary that is the optimality condition of the nearest point to `p`.
+    fn supports(&self, p: &Vector3<T>, s: &Vector3<T>) -> bool {
+        let r = p - s;
+        // Rounding: a true nearest point refused (a vertex far larger than s) only costs the
+        // full search; one accepted wrongly is nearer than the true one's distance by less
+        // than 64 eps (|s| + 1) m.
+        let bound = r.dot(s) + T::default_epsilon() * c(64.0) * r.amax() * (s.amax() + T::one());
+        // Four running maxima: the pass vectorises and no chain waits on each comparison; a
+        // point that is not the nearest one usually fails early, so the maxima are looked at
+        // every 16 vertices.
+        let max = |a: T, b: T| if b > a { b } else { a };
+        let (chunks, rest) = self.vertices.as_chunks::<4>();
+        let mut acc = [-T::one() / T::zero(); 4];
+        for sixteen in chunks.chunks(4) {
+            for four in sixteen {
+                for l in 0..4 {
+                    let [x, y, z] = four[l];
+                    acc[l] = max(acc[l], r.x * x + r.y * y + r.z * z);
+                }
+            }
+            if max(max(acc[0], acc[1]), max(acc[2], acc[3])) > bound {
+                return false;
+            }
+        }
+        rest.iter()
+            .all(|&[x, y, z]| r.x * x + r.y * y + r.z * z <= bound)
     }
 
     /// Vertex i, or the origin for an index out of range (impossible for validated tables).
@@ -361,9 +465,68 @@ impl<'a, T: Real> ConvexHull<'a, T> {
     }
 
     /// Whether `q`, on the plane of face k (normal `n`), lies inside the face polygon: on the
-    /// inner side of every edge.
+    /// inner side of every edge, n . ((b - a) x (q - a)) >= 0.
+    ///
+    /// In the plane that drops n's largest component: for a, b, q on the face's plane
+    /// (b - a) x (q - a) is parallel to n, so the test is the sign of that one component of
+    /// the cross product (times the sign of n's), a 2-D cross product per edge.
     fn inside_face(&self, k: usize, n: &Vector3<T>, q: &Vector3<T>) -> bool {
-        self.face_edges(k)
-            .all(|(a, b)| n.dot(&(b - a).cross(&(q - a))) >= T::zero())
+        let (ax, ay, az) = (n.x.abs(), n.y.abs(), n.z.abs());
+        if ax >= ay && ax >= az {
+            self.inside_flat::<1, 2>(k, n.x, q)
+        } else if ay >= az {
+            self.inside_flat::<2, 0>(k, n.y, q)
+        } else {
+            self.inside_flat::<0, 1>(k, n.z, q)
+        }
     }
+
+    /// [`Self::inside_face`] in the (U, V) plane, `n_dominant` the normal's other component.
+    fn inside_flat<const U: usize, const V: usize>(
+        &self,
+        k: usize,
+        n_dominant: T,
+        q: &Vector3<T>,
+    ) -> bool {
+        let flat = |i: u16| {
+            self.vertices
+                .get(usize::from(i))
+                .map_or((T::zero(), T::zero()), |c| (c[U], c[V]))
+        };
+        let (qu, qv) = (q[U], q[V]);
+        let face = self.face(k);
+        let mut a = face.last().map_or((T::zero(), T::zero()), |&i| flat(i));
+        let mut inside = true;
+        for &i in face {
+            let b = flat(i);
+            let cross = (b.0 - a.0) * (qv - a.1) - (b.1 - a.1) * (qu - a.0);
+            inside &= cross * n_dominant >= T::zero();
+            a = b;
+        }
+        inside
+    }
+}
+
+/// The nearest point to `p` on the segments `edges` and its squared distance, if nearer than
+/// `best` (a point and its squared distance; else `best`).
+fn nearest_on_edges<T: Real>(
+    p: &Vector3<T>,
+    edges: impl Iterator<Item = (Vector3<T>, Vector3<T>)>,
+    mut best: (Vector3<T>, T),
+) -> (Vector3<T>, T) {
+    for (a, b) in edges {
+        let ab = b - a;
+        let len2 = ab.norm_squared();
+        let t = if len2 > T::zero() {
+            ((p - a).dot(&ab) / len2).max(T::zero()).min(T::one())
+        } else {
+            T::zero()
+        };
+        let s = a + ab * t;
+        let d2 = (s - p).norm_squared();
+        if d2 < best.1 {
+            best = (s, d2);
+        }
+    }
+    best
 }
