@@ -1,13 +1,15 @@
 //! Workspace (paper section 6): build time of the paper's grid hull for each step h and of the
 //! boundary-sampling hull (FPK of the joint box's faces), their volumes printed in the same
 //! run for the accuracy comparison; runtime `contains` and `project` latency of the committed
-//! conservative hull. Run: `cargo bench -p tac-benches --bench workspace`.
+//! conservative hull, and each reference's projection time (`each`: p50, p99, max). Run:
+//! `cargo bench -p tac-benches --bench workspace`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::Vector3;
 use parry3d_f64::math::Vector3 as PVec;
 use parry3d_f64::transformation::try_convex_hull;
 use std::hint::black_box;
+use std::time::Instant;
 use tac_benches::POSES;
 use tac_kinematics::TacGeometry;
 use tac_kinematics::workspace::table4;
@@ -123,5 +125,41 @@ fn runtime(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, build, runtime);
+/// Every reference on its own (issue 19: projection within 500 ns for every reference): each
+/// reference's time is the median over 101 rounds of 16 calls; prints p50, p99 and max over
+/// the near and the far set.
+fn each(_: &mut Criterion) {
+    let hull = table4::hull();
+    let near = ray_points(|_| 1.0, |u| 1e-6 + 0.3 * (89.0 * u).fract());
+    let far = ray_points(|_| 1.0, |u| 0.5 + 2.5 * (83.0 * u).fract());
+    for (name, set) in [("near", &near), ("far", &far)] {
+        let mut per: Vec<f64> = set
+            .iter()
+            .map(|p| {
+                let mut rounds: Vec<f64> = (0..101)
+                    .map(|_| {
+                        let t0 = Instant::now();
+                        for _ in 0..16 {
+                            black_box(hull.project(black_box(p)));
+                        }
+                        t0.elapsed().as_nanos() as f64 / 16.0
+                    })
+                    .collect();
+                rounds.sort_by(f64::total_cmp);
+                rounds[50]
+            })
+            .collect();
+        per.sort_by(f64::total_cmp);
+        let at = |q: f64| per[((per.len() - 1) as f64 * q) as usize];
+        println!(
+            "project_{name}_f64 per reference over {}: p50 {:.0} ns, p99 {:.0} ns, max {:.0} ns",
+            per.len(),
+            at(0.5),
+            at(0.99),
+            at(1.0)
+        );
+    }
+}
+
+criterion_group!(benches, build, runtime, each);
 criterion_main!(benches);

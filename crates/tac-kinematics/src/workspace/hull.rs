@@ -338,9 +338,9 @@ impl<'a, T: Real> ConvexHull<'a, T> {
     /// nearest point s of the most violated face's edges is tried first, then the nearest of
     /// those and the next two faces' edges: s is the answer when it meets the same condition,
     /// (p - s) . v <= (p - s) . s for every vertex v (one pass over the vertices instead of
-    /// every edge of every violated face, which is searched only when both fail; never, over
-    /// the `workspace` bench's references 0.5-3 m outside). A non-finite `p` is returned as
-    /// the polytope's first vertex at infinite distance.
+    /// every edge of every violated face, which is searched only when both fail: for 1 of the
+    /// `workspace` bench's 1024 references 0.5-3 m outside, 365 of which end on an edge). A
+    /// non-finite `p` is returned as the polytope's first vertex at infinite distance.
     pub fn project(&self, p: &Vector3<T>) -> Projection<T> {
         let inf = T::one() / T::zero();
         if !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()) {
@@ -377,7 +377,7 @@ impl<'a, T: Real> ConvexHull<'a, T> {
             };
         }
         // Then the edges of the next two most violated faces (where the nearest point lay in
-        // every case the first face's edges missed, over the `workspace` bench's far set).
+        // 28 of the 29 cases of the `workspace` bench's far set the first face's edges missed).
         let [_, k_2, k_3] = self.three_most_violated(p);
         let (s, d2) = nearest_on_edges(p, edges_of(k_2).chain(edges_of(k_3)), (s, d2));
         if self.supports(p, &s) {
