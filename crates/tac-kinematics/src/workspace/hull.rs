@@ -113,7 +113,7 @@ impl<T: Real> Planes<'_, T> {
 ///   counter-clockwise seen from outside (about n_k).
 ///
 /// Work per call is bounded by the table sizes: [`Self::contains`] is one dot product per
-/// plane, [`Self::project`] at most two polygon searches per face and two passes over the
+/// plane, [`Self::project`] at most two polygon searches per face and three passes over the
 /// vertices. Every index is read with a
 /// checked `get`, so a malformed table cannot panic (tables are validated once by [`Self::new`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -298,14 +298,18 @@ impl<'a, T: Real> ConvexHull<'a, T> {
         best
     }
 
-    /// The three most violated planes, most violated first (ties by index).
-    fn three_most_violated(&self, p: &Vector3<T>) -> [usize; 3] {
-        let mut top = [(0, -T::one() / T::zero()); 3];
+    /// The N most violated planes, most violated first (ties by index).
+    fn most_violated_planes<const N: usize>(&self, p: &Vector3<T>) -> [usize; N] {
+        let mut top = [(0, -T::one() / T::zero()); N];
         for (k, (n, d)) in self.planes.iter().enumerate() {
-            let mut entry = (k, n.dot(p) - d);
-            for slot in &mut top {
-                if entry.1 > slot.1 {
-                    core::mem::swap(slot, &mut entry);
+            let g = n.dot(p) - d;
+            // Most planes are not among the N: one comparison with the N-th.
+            if top.last().is_some_and(|last| g > last.1) {
+                let mut entry = (k, g);
+                for slot in &mut top {
+                    if entry.1 > slot.1 {
+                        core::mem::swap(slot, &mut entry);
+                    }
                 }
             }
         }
@@ -335,12 +339,13 @@ impl<'a, T: Real> ConvexHull<'a, T> {
     /// of the perpendicular on the most violated plane lies inside its face, it is the
     /// answer: then (p - q) . (y - q) = g (n_k . y - d_k) <= 0 for every y of the polytope,
     /// the optimality condition. Otherwise the answer is on an edge of a violated face. The
-    /// nearest point s of the most violated face's edges is tried first, then the nearest of
-    /// those and the next two faces' edges: s is the answer when it meets the same condition,
-    /// (p - s) . v <= (p - s) . s for every vertex v (one pass over the vertices instead of
-    /// every edge of every violated face, which is searched only when both fail: for 1 of the
-    /// `workspace` bench's 1024 references 0.5-3 m outside, 365 of which end on an edge). A
-    /// non-finite `p` is returned as the polytope's first vertex at infinite distance.
+    /// nearest point s of the most violated face's edges is tried first, then the nearest
+    /// point of those and the next two faces' edges, then of those and the three faces after
+    /// them: s is the answer when it meets the same condition, (p - s) . v <= (p - s) . s for
+    /// every vertex v (one pass over the vertices instead of every edge of every violated
+    /// face, which is searched only when all three fail: for none of the `workspace` bench's
+    /// 1024 references 0.5-3 m outside, 365 of which end on an edge). A non-finite `p` is
+    /// returned as the polytope's first vertex at infinite distance.
     pub fn project(&self, p: &Vector3<T>) -> Projection<T> {
         let inf = T::one() / T::zero();
         if !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()) {
@@ -369,22 +374,25 @@ impl<'a, T: Real> ConvexHull<'a, T> {
             }
         }
         let edges_of = |k: usize| self.face_edges(k);
+        let at_edge = |(point, d2): (Vector3<T>, T)| Projection {
+            point,
+            distance: d2.sqrt(),
+        };
         let (s, d2) = nearest_on_edges(p, edges_of(k_max), (*p, inf));
         if self.supports(p, &s) {
-            return Projection {
-                point: s,
-                distance: d2.sqrt(),
-            };
+            return at_edge((s, d2));
         }
-        // Then the edges of the next two most violated faces (where the nearest point lay in
-        // 28 of the 29 cases of the `workspace` bench's far set the first face's edges missed).
-        let [_, k_2, k_3] = self.three_most_violated(p);
-        let (s, d2) = nearest_on_edges(p, edges_of(k_2).chain(edges_of(k_3)), (s, d2));
-        if self.supports(p, &s) {
-            return Projection {
-                point: s,
-                distance: d2.sqrt(),
-            };
+        // Then the edges of the next two most violated faces, then of the three after them
+        // (where the nearest point lay in 28 and 1 of the 29 cases of the `workspace` bench's
+        // far set that the first face's edges missed).
+        let [_, k_2, k_3, k_4, k_5, k_6] = self.most_violated_planes(p);
+        let best = nearest_on_edges(p, edges_of(k_2).chain(edges_of(k_3)), (s, d2));
+        if self.supports(p, &best.0) {
+            return at_edge(best);
+        }
+        let best = nearest_on_edges(p, [k_4, k_5, k_6].into_iter().flat_map(edges_of), best);
+        if self.supports(p, &best.0) {
+            return at_edge(best);
         }
         // The rest, rarely needed: the feet of the planes as violated as the first to
         // rounding (ties), then every edge of every violated face.
@@ -406,13 +414,9 @@ impl<'a, T: Real> ConvexHull<'a, T> {
             .iter()
             .enumerate()
             .filter(|(_, (n, d))| n.dot(p) - *d > T::zero());
-        let (best, best_d2) = violated.fold((*p, inf), |best, (k, _)| {
+        at_edge(violated.fold((*p, inf), |best, (k, _)| {
             nearest_on_edges(p, edges_of(k), best)
-        });
-        Projection {
-            point: best,
-            distance: best_d2.sqrt(),
-        }
+        }))
     }
 
     /// Whether the polytope lies on the inner side of the plane through `s` normal to
