@@ -114,8 +114,8 @@ impl<T: Real> Planes<'_, T> {
 ///
 /// Work per call is bounded by the table sizes: [`Self::contains`] is one dot product per
 /// plane, [`Self::project`] at most two polygon searches per face and three passes over the
-/// vertices. Every index is read with a
-/// checked `get`, so a malformed table cannot panic (tables are validated once by [`Self::new`]).
+/// vertices. Every index is read with a checked `get`, so a malformed table cannot panic
+/// (tables are validated once by [`Self::new`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ConvexHull<'a, T: Real = f64> {
     planes: Planes<'a, T>,
@@ -268,7 +268,8 @@ impl<'a, T: Real> ConvexHull<'a, T> {
             column(self.planes.n_z),
             column(self.planes.d),
         );
-        // Four running maxima and the chunk each was found in, as in `plane_distance`.
+        // Four running maxima and the chunk each was found in, as in `plane_distance` (whose
+        // branch-free maxima are twice as fast: it stays the one the step calls every tick).
         let mut acc = [-T::one() / T::zero(); 4];
         let mut at = [0usize; 4];
         let chunks = x4.iter().zip(y4).zip(z4).zip(d4);
@@ -425,8 +426,8 @@ impl<'a, T: Real> ConvexHull<'a, T> {
     fn supports(&self, p: &Vector3<T>, s: &Vector3<T>) -> bool {
         let r = p - s;
         // Rounding: a true nearest point refused (a vertex far larger than s) only costs the
-        // full search; one accepted wrongly is nearer than the true one's distance by less
-        // than 64 eps (|s| + 1) m.
+        // full search; one accepted wrongly is farther from p than the true one by less than
+        // 64 eps (|s| + 1) m.
         let bound = r.dot(s) + T::default_epsilon() * c(64.0) * r.amax() * (s.amax() + T::one());
         // Four running maxima: the pass vectorises and no chain waits on each comparison; a
         // point that is not the nearest one usually fails early, so the maxima are looked at
