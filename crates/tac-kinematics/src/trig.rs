@@ -4,9 +4,10 @@
 //! libm's `sincosf` (which `nalgebra` calls, through simba) evaluates its kernels in f64, which
 //! the Cortex-M4F's FPU does not have: there it runs in software and took half of the f32
 //! control tick (`scripts/cortex-m4f.sh`: mean 908 SysTick counts a tick with libm's, 438 with
-//! this; the longest tick 1971 and 1499). The scheme is libm's (Cody-Waite reduction x = n pi/2 + r, |r| <= pi/4, polynomials
-//! in r^2, the quadrant from n mod 4) with Cephes' single-precision `sinf`/`cosf` coefficients
-//! and three-part pi/2 (Moshier 1989); arguments beyond 1.2e4 rad (or not finite) go to libm.
+//! this; the longest tick 1971 and 1499). The scheme is libm's (Cody-Waite reduction
+//! x = n pi/2 + r, |r| <= pi/4, polynomials in r^2, the quadrant from n mod 4) with Cephes'
+//! single-precision `sinf`/`cosf` coefficients and three-part pi/2 (Moshier 1989); arguments
+//! beyond 1.2e4 rad (or not finite) go to libm.
 //! In f64 the crate keeps libm's `sincos`: a kernel of this form with FreeBSD's double
 //! coefficients, tried while this was written, was no faster on the x86-64 host (31.9 against
 //! 25.3 ns for three angles in `cargo bench -p tac-benches --bench crane -- sin_cos`).
