@@ -101,7 +101,7 @@ struct Channel<T> {
 }
 
 fn phi<T: Real>(omega: T, tau: T) -> [[T; 2]; 2] {
-    let (s, c) = (omega * tau).sin_cos();
+    let (s, c) = (omega * tau).sin_cos_fast();
     [[c, s / omega], [-omega * s, c]]
 }
 

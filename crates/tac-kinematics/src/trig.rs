@@ -1,10 +1,11 @@
 //! sin and cos together in single precision, for the firmware's f32 controller (R_b^n, the
-//! crane's pose, the knees): one reduction by pi/2 and two short polynomials, all in f32.
+//! crane's pose, the knees, tac-io's predictor): one reduction by pi/2 and two short
+//! polynomials, all in f32.
 //!
 //! libm's `sincosf` (which `nalgebra` calls, through simba) evaluates its kernels in f64, which
 //! the Cortex-M4F's FPU does not have: there it runs in software and took half of the f32
-//! control tick (`scripts/cortex-m4f.sh`: mean 908 SysTick counts a tick with libm's, 438 with
-//! this; the longest tick 1971 and 1499). The scheme is libm's (Cody-Waite reduction
+//! control tick (`scripts/cortex-m4f.sh`: mean 908 SysTick counts a tick with libm's, 212 with
+//! this; the longest tick 1971 and 1089). The scheme is libm's (Cody-Waite reduction
 //! x = n pi/2 + r, |r| <= pi/4, polynomials in r^2, the quadrant from n mod 4) with Cephes'
 //! single-precision `sinf`/`cosf` coefficients and three-part pi/2 (Moshier 1989); arguments
 //! beyond 1.2e4 rad (or not finite) go to libm.

@@ -207,6 +207,17 @@ fn projection_is_the_nearest_point() {
     assert!(nan.distance.is_infinite() && nan.point.iter().all(|x| x.is_finite()));
 }
 
+/// A unit vector from a point drawn uniformly in the cube [-1, 1]^3 (`None` for the rare draw
+/// too near the centre to normalise).
+fn random_direction(rng: &mut ChaCha8Rng) -> Option<Vector3<f64>> {
+    let u = Vector3::new(
+        rng.random_range(-1.0..1.0),
+        rng.random_range(-1.0..1.0),
+        rng.random_range(-1.0..1.0),
+    );
+    (u.norm() >= 1e-3).then(|| u.normalize())
+}
+
 /// The nearest point by exhaustion: the feet inside every face and the nearest points of
 /// every edge, whichever is nearest (no use of which planes are violated).
 fn nearest_by_exhaustion(hull: &ConvexHull<'_, f64>, p: &Vector3<f64>) -> (Vector3<f64>, f64) {
@@ -247,15 +258,9 @@ fn projection_equals_an_exhaustive_search() {
     let mut rng = ChaCha8Rng::seed_from_u64(17);
     let mut checked = 0;
     while checked < 5_000 {
-        let dir = Vector3::new(
-            rng.random_range(-1.0..1.0),
-            rng.random_range(-1.0..1.0),
-            rng.random_range(-1.0..1.0),
-        );
-        if dir.norm() < 1e-3 {
+        let Some(dir) = random_direction(&mut rng) else {
             continue;
-        }
-        let dir = dir.normalize();
+        };
         // From the home along dir to the boundary (bisection on membership), then outwards.
         let (mut lo, mut hi) = (0.0, 20.0);
         for _ in 0..60 {
@@ -310,15 +315,9 @@ fn signed_distance_inside_is_the_inscribed_radius() {
         checked += 1;
         let r = -sd;
         for _ in 0..50 {
-            let u = Vector3::new(
-                rng.random_range(-1.0..1.0),
-                rng.random_range(-1.0..1.0),
-                rng.random_range(-1.0..1.0),
-            );
-            if u.norm() < 1e-3 {
-                continue;
+            if let Some(u) = random_direction(&mut rng) {
+                assert!(hull.contains(&(p + u * r * (1.0 - 1e-9))));
             }
-            assert!(hull.contains(&(p + u.normalize() * r * (1.0 - 1e-9))));
         }
         // Along the nearest face's normal the boundary is exactly r away.
         let planes = hull.planes();
@@ -402,15 +401,9 @@ fn home_is_the_deepest_axis_point() {
     let centre = Vector3::new(home.x_d, 0.0, 0.0);
     let mut outside = 0;
     for _ in 0..20_000 {
-        let u = Vector3::new(
-            rng.random_range(-1.0..1.0),
-            rng.random_range(-1.0..1.0),
-            rng.random_range(-1.0..1.0),
-        );
-        if u.norm() < 1e-3 {
+        let Some(u) = random_direction(&mut rng) else {
             continue;
-        }
-        let u = u.normalize();
+        };
         assert!(g.ipk(&(centre + u * home.margin * 0.99)).is_ok());
         if g.ipk(&(centre + u * home.margin * 1.02)).is_err() {
             outside += 1;

@@ -224,6 +224,14 @@ impl<'a, T: Real> ConvexHull<'a, T> {
             .unwrap_or(&[])
     }
 
+    /// The plane columns cut to one length, each as chunks of four and the rest: the loops
+    /// over planes run four lanes at a time.
+    fn chunked_columns(&self) -> [(&'a [[T; 4]], &'a [T]); 4] {
+        let n = self.planes.len();
+        let p = self.planes;
+        [p.n_x, p.n_y, p.n_z, p.d].map(|c| c.get(..n).unwrap_or(&[]).as_chunks::<4>())
+    }
+
     /// max_k (n_k . p - d_k), m: <= 0 inside. Outside it is a lower bound of the distance to
     /// the polytope; inside, minus the exact distance to the boundary. 1-Lipschitz in p.
     /// A non-finite p is infinitely far outside (+inf).
@@ -233,14 +241,7 @@ impl<'a, T: Real> ConvexHull<'a, T> {
         if !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()) {
             return inf;
         }
-        let n = self.planes.len();
-        let column = |c: &'a [T]| c.get(..n).unwrap_or(&[]).as_chunks::<4>();
-        let ((x4, xr), (y4, yr), (z4, zr), (d4, dr)) = (
-            column(self.planes.n_x),
-            column(self.planes.n_y),
-            column(self.planes.n_z),
-            column(self.planes.d),
-        );
+        let [(x4, xr), (y4, yr), (z4, zr), (d4, dr)] = self.chunked_columns();
         // Four running maxima over fixed-size chunks of the columns: one chain through every
         // plane would be bound by the latency of each comparison, and four lanes vectorise.
         let max = |a: T, b: T| if b > a { b } else { a };
@@ -260,14 +261,7 @@ impl<'a, T: Real> ConvexHull<'a, T> {
     /// The most violated plane and its violation: (k, n_k . p - d_k) with the largest
     /// violation (the first such k), for a finite `p`; [`Self::plane_distance`] with the plane.
     fn most_violated(&self, p: &Vector3<T>) -> (usize, T) {
-        let n = self.planes.len();
-        let column = |c: &'a [T]| c.get(..n).unwrap_or(&[]).as_chunks::<4>();
-        let ((x4, xr), (y4, yr), (z4, zr), (d4, dr)) = (
-            column(self.planes.n_x),
-            column(self.planes.n_y),
-            column(self.planes.n_z),
-            column(self.planes.d),
-        );
+        let [(x4, xr), (y4, yr), (z4, zr), (d4, dr)] = self.chunked_columns();
         // Four running maxima and the chunk each was found in, as in `plane_distance` (whose
         // branch-free maxima are twice as fast: it stays the one the step calls every tick).
         let mut acc = [-T::one() / T::zero(); 4];
