@@ -153,6 +153,16 @@ pub fn rust_tables(hull: &ConservativeHull, params: &ConservativeParams, command
         p.face_vertices().len(),
         list(p.face_vertices())
     );
+    let _ = writeln!(
+        w,
+        "/// The face across each face's edge from its corner j - 1 to its corner j (`FACE_VERTICES`'s layout)."
+    );
+    let _ = writeln!(
+        w,
+        "#[rustfmt::skip]\npub static FACE_ACROSS: [u16; {}] = [{}];",
+        p.face_across().len(),
+        list(p.face_across())
+    );
     let _ = writeln!(w);
     for (suffix, ty, doc) in [
         ("", "f64", "The hull in f64."),
@@ -172,7 +182,7 @@ pub fn rust_tables(hull: &ConservativeHull, params: &ConservativeParams, command
         );
         let _ = writeln!(
             w,
-            "    ConvexHull::from_tables_unchecked(planes, &VERTICES{suffix}, &FACE_START, &FACE_VERTICES)"
+            "    ConvexHull::from_tables_unchecked(planes, &VERTICES{suffix}, &FACE_START, &FACE_VERTICES, &FACE_ACROSS)"
         );
         let _ = writeln!(w, "}}");
         if suffix.is_empty() {

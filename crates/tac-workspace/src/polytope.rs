@@ -18,6 +18,8 @@ pub struct Polytope {
     face_start: Vec<u16>,
     /// Corner indices, counter-clockwise about each face's outward normal.
     face_vertices: Vec<u16>,
+    /// The face across each face's edge from its corner j - 1 to its corner j.
+    face_across: Vec<u16>,
 }
 
 /// Tolerance for a point to lie on a plane, m.
@@ -56,6 +58,7 @@ impl Polytope {
             vertices: vertices.iter().map(|v| [v.x, v.y, v.z]).collect(),
             face_start: vec![0],
             face_vertices: Vec::new(),
+            face_across: Vec::new(),
         };
         for (n, d) in planes {
             let mut on: Vec<usize> = (0..vertices.len())
@@ -87,6 +90,7 @@ impl Polytope {
             return Err(WorkspaceError::Hull("fewer than 4 faces"));
         }
         out.columns = [0, 1, 2, 3].map(|c| out.planes.iter().map(|p| p[c]).collect());
+        out.face_across = out.across()?;
         Ok(out)
     }
 
@@ -110,6 +114,41 @@ impl Polytope {
         &self.face_vertices
     }
 
+    /// The face across each face's edge from its corner j - 1 to its corner j, in the layout
+    /// of [`Self::face_vertices`].
+    pub fn face_across(&self) -> &[u16] {
+        &self.face_across
+    }
+
+    /// [`Self::face_across`] from the faces: each edge a -> b of one face is b -> a in
+    /// exactly one other.
+    fn across(&self) -> Result<Vec<u16>, WorkspaceError> {
+        let mut face_of = std::collections::HashMap::new();
+        let edges = |k: usize| {
+            let corners = &self.face_vertices
+                [usize::from(self.face_start[k])..usize::from(self.face_start[k + 1])];
+            (0..corners.len())
+                .map(move |j| (corners[(j + corners.len() - 1) % corners.len()], corners[j]))
+        };
+        for k in 0..self.planes.len() {
+            for e in edges(k) {
+                if face_of.insert(e, k).is_some() {
+                    return Err(WorkspaceError::Hull("an edge twice in one direction"));
+                }
+            }
+        }
+        let mut across = Vec::with_capacity(self.face_vertices.len());
+        for k in 0..self.planes.len() {
+            for (a, b) in edges(k) {
+                let g = face_of
+                    .get(&(b, a))
+                    .ok_or(WorkspaceError::Hull("an edge with one face"))?;
+                across.push(u16::try_from(*g).map_err(|_| WorkspaceError::Hull("too many faces"))?);
+            }
+        }
+        Ok(across)
+    }
+
     /// The runtime view of these tables.
     pub fn hull(&self) -> Result<ConvexHull<'_, f64>, WorkspaceError> {
         let [n_x, n_y, n_z, d] = &self.columns;
@@ -119,6 +158,7 @@ impl Polytope {
             &self.vertices,
             &self.face_start,
             &self.face_vertices,
+            &self.face_across,
         )?)
     }
 

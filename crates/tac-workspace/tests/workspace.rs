@@ -86,6 +86,7 @@ fn committed_tables_validate() {
         &table4::VERTICES,
         &table4::FACE_START,
         &table4::FACE_VERTICES,
+        &table4::FACE_ACROSS,
     )
     .unwrap();
     assert_eq!(t, table4::hull());
@@ -100,9 +101,33 @@ fn committed_tables_validate() {
             planes32,
             &table4::VERTICES_F32,
             &table4::FACE_START,
-            &table4::FACE_VERTICES
+            &table4::FACE_VERTICES,
+            &table4::FACE_ACROSS,
         )
         .is_ok()
+    );
+    // An edge whose face across is wrong, or an across table of the wrong length.
+    let mut across = table4::FACE_ACROSS;
+    across.swap(0, 1);
+    let hull_with = |across| {
+        ConvexHull::new(
+            planes,
+            &table4::VERTICES,
+            &table4::FACE_START,
+            &table4::FACE_VERTICES,
+            across,
+        )
+    };
+    assert_eq!(hull_with(&across), Err(HullError::Across { face: 0 }));
+    let mut across = table4::FACE_ACROSS;
+    across[40] = 66;
+    // Named from either side of the broken edge: the face holding slot 40, or the face across.
+    let face_of_40 = table4::FACE_START.iter().rposition(|&s| s <= 40).unwrap();
+    let sides = [face_of_40, usize::from(table4::FACE_ACROSS[40])];
+    assert!(matches!(hull_with(&across), Err(HullError::Across { face }) if sides.contains(&face)));
+    assert_eq!(
+        hull_with(&table4::FACE_ACROSS[1..]),
+        Err(HullError::Across { face: 0 })
     );
     // Non-finite points are outside (regression: a NaN plane distance never won the maximum,
     // so contains(NaN) was true).
@@ -131,20 +156,20 @@ fn committed_tables_validate() {
         ..planes
     };
     assert_eq!(
-        ConvexHull::new(short, &verts, &faces, &[0; 12]),
+        ConvexHull::new(short, &verts, &faces, &[0; 12], &[0; 12]),
         Err(HullError::Shape)
     );
     assert_eq!(
-        ConvexHull::new(planes, &verts, &[0, 3, 6, 9], &[0; 9]),
+        ConvexHull::new(planes, &verts, &[0, 3, 6, 9], &[0; 9], &[0; 9]),
         Err(HullError::Shape)
     );
     let bad_index = [0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 5];
     assert_eq!(
-        ConvexHull::new(planes, &verts, &faces, &bad_index),
+        ConvexHull::new(planes, &verts, &faces, &bad_index, &bad_index),
         Err(HullError::VertexIndex { face: 3 })
     );
     assert_eq!(
-        ConvexHull::new(planes, &verts, &[0, 3, 6, 9, 11], &[0; 11]),
+        ConvexHull::new(planes, &verts, &[0, 3, 6, 9, 11], &[0; 11], &[0; 11]),
         Err(HullError::FaceRange { face: 3 })
     );
     let two = [1.0, 1.0, 2.0, 1.0];
@@ -153,7 +178,7 @@ fn committed_tables_validate() {
         ..planes
     };
     assert_eq!(
-        ConvexHull::new(not_unit, &verts, &faces, &[0; 12]),
+        ConvexHull::new(not_unit, &verts, &faces, &[0; 12], &[0; 12]),
         Err(HullError::NotUnit { plane: 2 })
     );
     let nan = [1.0, 1.0, f64::NAN, 1.0];
@@ -162,7 +187,7 @@ fn committed_tables_validate() {
         ..planes
     };
     assert_eq!(
-        ConvexHull::new(non_finite, &verts, &faces, &[0; 12]),
+        ConvexHull::new(non_finite, &verts, &faces, &[0; 12], &[0; 12]),
         Err(HullError::NonFinite {
             table: "planes",
             row: 2
@@ -248,7 +273,7 @@ fn nearest_by_exhaustion(hull: &ConvexHull<'_, f64>, p: &Vector3<f64>) -> (Vecto
     best
 }
 
-/// `project` (the most violated face's edges tried first, accepted by the vertex test) gives
+/// `project` (the walk from face to face, each answer proven by its normal cone) gives
 /// what an exhaustive search of every face and edge gives, near the hull, far from it and on
 /// the rays of the `workspace` bench's far set.
 #[test]
@@ -261,30 +286,9 @@ fn projection_equals_an_exhaustive_search() {
         let Some(dir) = random_direction(&mut rng) else {
             continue;
         };
-        // From the home along dir to the boundary (bisection on membership), then outwards.
-        let (mut lo, mut hi) = (0.0, 20.0);
-        for _ in 0..60 {
-            let mid = 0.5 * (lo + hi);
-            if hull.contains(&(home + dir * mid)) {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
         let out = [1e-6, 1e-3, 0.1, 0.5, 1.0, 3.0][checked % 6];
-        let p = home + dir * (hi + out);
-        let proj = hull.project(&p);
-        let (q, d) = nearest_by_exhaustion(&hull, &p);
-        assert!(
-            (proj.distance - d).abs() <= 1e-12 * (1.0 + d),
-            "{p}: {} against {d}",
-            proj.distance
-        );
-        assert!(
-            (proj.point - q).norm() <= 1e-9,
-            "{p}: {} against {q}",
-            proj.point
-        );
+        let p = beyond(&hull, &home, &dir, out);
+        let d = assert_nearest(&hull, &p);
         // The f32 tables (rounded by < 1e-6 m) in f32 arithmetic.
         let proj32 = hull32.project(&p.map(|x| x as f32));
         assert!(
@@ -294,6 +298,69 @@ fn projection_equals_an_exhaustive_search() {
         );
         checked += 1;
     }
+}
+
+/// `project` on polytopes of other shapes (planes touching an ellipsoid of axes 3, 1 and 0.2
+/// in random directions), where the walk must cross edges and corners that the Table 4 hull's
+/// references never make it cross, gives what the exhaustive search gives.
+#[test]
+fn projection_onto_other_polytopes_equals_an_exhaustive_search() {
+    let mut rng = ChaCha8Rng::seed_from_u64(23);
+    let axes = Vector3::new(3.0, 1.0, 0.2);
+    for _ in 0..12 {
+        // The support function of the ellipsoid: h(n) = |diag(axes) n|.
+        let planes: Vec<(Vector3<f64>, f64)> = (0..40)
+            .filter_map(|_| random_direction(&mut rng))
+            .map(|n| (n, axes.component_mul(&n).norm()))
+            .collect();
+        let polytope = Polytope::from_planes(&planes).unwrap();
+        let hull = polytope.hull().unwrap();
+        for k in 0..400 {
+            let Some(dir) = random_direction(&mut rng) else {
+                continue;
+            };
+            let out = [1e-6, 1e-3, 0.05, 0.3, 1.0, 4.0][k % 6];
+            assert_nearest(&hull, &beyond(&hull, &Vector3::zeros(), &dir, out));
+        }
+    }
+}
+
+/// The point `out` m beyond the boundary along the ray from `origin` (inside) along `dir`:
+/// the boundary by bisection on membership.
+fn beyond(
+    hull: &ConvexHull<'_, f64>,
+    origin: &Vector3<f64>,
+    dir: &Vector3<f64>,
+    out: f64,
+) -> Vector3<f64> {
+    let (mut lo, mut hi) = (0.0, 20.0);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if hull.contains(&(origin + dir * mid)) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    origin + dir * (hi + out)
+}
+
+/// `hull.project(p)` against [`nearest_by_exhaustion`]: the distance to 1e-12 (relative),
+/// the point to 1e-9 m. Returns the distance.
+fn assert_nearest(hull: &ConvexHull<'_, f64>, p: &Vector3<f64>) -> f64 {
+    let proj = hull.project(p);
+    let (q, d) = nearest_by_exhaustion(hull, p);
+    assert!(
+        (proj.distance - d).abs() <= 1e-12 * (1.0 + d),
+        "{p}: {} against {d}",
+        proj.distance
+    );
+    assert!(
+        (proj.point - q).norm() <= 1e-9,
+        "{p}: {} against {q}",
+        proj.point
+    );
+    d
 }
 
 /// Inside, the signed distance is minus the radius of the largest ball around p in the hull.

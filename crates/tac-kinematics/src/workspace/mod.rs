@@ -7,6 +7,7 @@
 //! *conservative*: every point it contains is reachable.
 
 mod hull;
+mod project;
 pub mod table4;
 
 pub use hull::{ConvexHull, HullError, Planes, Projection};
