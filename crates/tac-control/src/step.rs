@@ -18,6 +18,7 @@ use crate::pid::{PidInput, clamp};
 use crate::reference::{reference_moving, tcp_in_n};
 use nalgebra::{Vector3, Vector6};
 use tac_kinematics::Real;
+use tac_kinematics::crane::CraneError;
 use tac_kinematics::vessel::{TacBaseMotion, tac_base_motion};
 
 /// The reference after saturation onto the hull.
@@ -50,8 +51,11 @@ impl<'a, T: Real> Prepared<'a, T> {
         } else {
             0
         };
+        // Borrowed out of the Result: turning it into an Option moved its 240 bytes (a
+        // memcpy call every tick).
         let kin = self.crane_kinematics(inp);
-        let live = self.live_reference(state, inp, faults, &alpha_meas, kin.as_ref());
+        let kin = kin.as_ref().ok();
+        let live = self.live_reference(state, inp, faults, &alpha_meas, kin);
         let command_changed = match (state.active, inp.command) {
             (Active::Track(a), Command::Track(b)) => a != b,
             (Active::HoldHere, Command::HoldHere)
@@ -65,7 +69,7 @@ impl<'a, T: Real> Prepared<'a, T> {
         // The crane shares the compensation on the ticks that start compensating; then the
         // blend passes the live reference through, and its margin comes from the saturation.
         let crane_live = (state.mode == Mode::Compensating && sensors_ok)
-            .then(|| kin.as_ref().zip(live.map(|l| l.0)))
+            .then(|| kin.zip(live.map(|l| l.0)))
             .flatten();
         let (p_ref, v_ref) = self.blend(state, live);
         let sat = self.saturate(state, &p_ref, &v_ref, &mut faults);
@@ -147,11 +151,10 @@ impl<'a, T: Real> Prepared<'a, T> {
     }
 
     /// The crane's forward kinematics and Jacobian (eqs. 38-48) at the measured beta.
-    fn crane_kinematics(&self, inp: &Inputs<T>) -> Option<CraneKinematics<T>> {
+    fn crane_kinematics(&self, inp: &Inputs<T>) -> Result<CraneKinematics<T>, CraneError> {
         self.cfg
             .crane
             .forward_and_jacobian(&Vector3::from(inp.beta))
-            .ok()
     }
 
     /// The motion of the TAC base {t} in {n} (eq. 49) from the vessel's eta, nu and the crane's
