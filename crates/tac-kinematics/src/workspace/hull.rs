@@ -119,7 +119,7 @@ impl<T: Real> Planes<'_, T> {
 /// A convex polytope {p : n_k . p <= d_k for all k} in {t}, m, with its faces.
 ///
 /// - `planes`: unit outward normal and offset of each face.
-/// - `vertices`: the polytope's corners, all of them (`project` proves its answer against them).
+/// - `vertices`: the polytope's corners.
 /// - face k's corners are `face_vertices[face_start[k]..face_start[k + 1]]`, ordered
 ///   counter-clockwise seen from outside (about n_k).
 /// - `face_across[face_start[k] + j]` is the face on the other side of face k's edge from
@@ -128,8 +128,9 @@ impl<T: Real> Planes<'_, T> {
 ///
 /// Work per call is bounded by the table sizes: [`Self::contains`] is one dot product per
 /// plane, [`Self::project`] one pass over the planes, then a walk over at most 8 faces (a
-/// polygon search on each) or, should it give up, a search of every violated face's edges. Every index is read with a checked `get`, so a malformed table cannot panic
-/// (tables are validated once by [`Self::new`]).
+/// polygon search on each) or, should it give up, a search of every violated face's edges.
+/// Every index is read with a checked `get`, so a malformed table cannot panic (tables are
+/// validated once by [`Self::new`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ConvexHull<'a, T: Real = f64> {
     pub(super) planes: Planes<'a, T>,
