@@ -57,11 +57,9 @@ impl<T: Real> MotionInput<T> {
             let Some(sample) = self.decoder.push(b) else {
                 continue;
             };
-            match self.mounting.vessel_motion(&sample) {
+            match self.mounting.vessel_motion_as::<T>(&sample) {
                 Some(m) => {
-                    let eta = m.eta.map(|x| x.map(nalgebra::convert::<f64, T>));
-                    let rates = m.eta_dot.map(|x| x.map(nalgebra::convert::<f64, T>));
-                    if self.predictor.update(t_arrival, &eta, &rates) {
+                    if self.predictor.update(t_arrival, &m.eta, &m.eta_dot) {
                         self.sequence = self.sequence.wrapping_add(1);
                         self.invalid = false;
                     }

@@ -12,6 +12,7 @@
 
 use crate::sample::{MotionSample, Quality, RollConvention};
 use nalgebra::{Matrix3, Vector3};
+use tac_kinematics::Real;
 use tac_kinematics::frames::{euler_rate_matrix, r_b_n};
 
 /// WGS-84 semi-major axis, m, and first eccentricity squared.
@@ -46,29 +47,40 @@ impl Default for Mounting {
 
 /// The vessel's motion channel by channel; `None` where the protocol does not carry it.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct VesselMotion {
+pub struct VesselMotion<T = f64> {
     /// eta = [x y z phi theta psi] in {n}, m and rad.
-    pub eta: [Option<f64>; 6],
+    pub eta: [Option<T>; 6],
     /// d eta / dt, m/s and rad/s.
-    pub eta_dot: [Option<f64>; 6],
+    pub eta_dot: [Option<T>; 6],
 }
 
 /// Tait-Bryan roll from roll measured from the horizontal plane: sin(roll_h) = sin(phi) cos(theta).
-pub fn tait_bryan_roll(roll_horizontal: f64, pitch: f64) -> f64 {
-    let c = libm::cos(pitch);
-    if c.abs() < 1e-9 {
-        return 0.0;
+pub fn tait_bryan_roll<T: Real>(roll_horizontal: T, pitch: T) -> T {
+    let c = pitch.sin_cos_fast().1;
+    if c.abs() < nalgebra::convert(1e-9) {
+        return T::zero();
     }
-    libm::asin((libm::sin(roll_horizontal) / c).clamp(-1.0, 1.0))
+    unit_clamp(roll_horizontal.sin_cos_fast().0 / c).asin()
 }
 
 /// zyx Euler angles [phi theta psi] of a rotation matrix R_b^n (inverse of eq. 37's zyx form).
-pub fn euler_zyx(r: &Matrix3<f64>) -> [f64; 3] {
+pub fn euler_zyx<T: Real>(r: &Matrix3<T>) -> [T; 3] {
     [
-        libm::atan2(r[(2, 1)], r[(2, 2)]),
-        libm::asin((-r[(2, 0)]).clamp(-1.0, 1.0)),
-        libm::atan2(r[(1, 0)], r[(0, 0)]),
+        r[(2, 1)].atan2(r[(2, 2)]),
+        unit_clamp(-r[(2, 0)]).asin(),
+        r[(1, 0)].atan2(r[(0, 0)]),
     ]
+}
+
+/// x clamped to [-1, 1], NaN kept (a NaN attitude must not become +-pi/2).
+fn unit_clamp<T: Real>(x: T) -> T {
+    if x > T::one() {
+        T::one()
+    } else if x < -T::one() {
+        -T::one()
+    } else {
+        x
+    }
 }
 
 /// Metres per radian of latitude and of longitude at latitude `lat` (WGS-84 meridional and
@@ -87,8 +99,8 @@ fn wrap_pi(a: f64) -> f64 {
 
 impl Mounting {
     /// R_s^b.
-    pub(crate) fn r_s_b(&self) -> Matrix3<f64> {
-        let [a, b, c] = self.angles_b;
+    pub(crate) fn r_s_b<T: Real>(&self) -> Matrix3<T> {
+        let [a, b, c] = self.angles_b.map(nalgebra::convert::<f64, T>);
         r_b_n(a, b, c)
     }
 
@@ -96,45 +108,57 @@ impl Mounting {
     /// attitude or says it is not valid. The vessel's heading follows from the sample's if it
     /// has one, else it is [`Mounting::heading_fallback`].
     pub fn vessel_motion(&self, s: &MotionSample) -> Option<VesselMotion> {
+        self.vessel_motion_as::<f64>(s)
+    }
+
+    /// [`Mounting::vessel_motion`] in `T`: the sample's numbers are taken into `T` first and
+    /// the rotations computed in `T` (f32 on a Cortex-M4F, whose FPU has no double precision),
+    /// but for latitude and longitude, whose differences from the reference point are taken
+    /// in f64 (in f32 a latitude near 1 rad rounds by about 0.4 m).
+    pub fn vessel_motion_as<T: Real>(&self, s: &MotionSample) -> Option<VesselMotion<T>> {
         if s.quality == Quality::Invalid {
             return None;
         }
-        let (roll, pitch) = (s.roll?, s.pitch?);
+        let to_t = nalgebra::convert::<f64, T>;
+        let (roll, pitch) = (to_t(s.roll?), to_t(s.pitch?));
         let phi = match s.roll_convention {
             RollConvention::TaitBryan => roll,
             RollConvention::Horizontal => tait_bryan_roll(roll, pitch),
         };
-        let r_s_b = self.r_s_b();
-        let r_n = r_b_n(phi, pitch, s.heading.unwrap_or(0.0)) * r_s_b.transpose();
+        let r_s_b = self.r_s_b::<T>();
+        let r_n = r_b_n(phi, pitch, to_t(s.heading.unwrap_or(0.0))) * r_s_b.transpose();
         let [phi_b, theta_b, mut psi_b] = euler_zyx(&r_n);
         // Without a heading the vessel's (not the sensor's) is the fallback: a turn about the
         // vertical changes neither roll nor pitch.
         let r_n = match s.heading {
             Some(_) => r_n,
             None => {
-                psi_b = self.heading_fallback;
+                psi_b = to_t(self.heading_fallback);
                 r_b_n(phi_b, theta_b, psi_b)
             }
         };
-        let r = Vector3::from(self.lever_arm_b);
+        let r = Vector3::from(self.lever_arm_b.map(to_t));
         let arm_n = r_n * r;
-        let mut m = VesselMotion::default();
-        m.eta[2] = s.heave_up.map(|h| r.z - h - arm_n.z);
+        let mut m = VesselMotion {
+            eta: [None; 6],
+            eta_dot: [None; 6],
+        };
+        m.eta[2] = s.heave_up.map(|h| r.z - to_t(h) - arm_n.z);
         m.eta[3..].copy_from_slice(&[Some(phi_b), Some(theta_b), Some(psi_b)]);
         if let Some([lat, lon]) = s.lat_lon {
             let [lat0, lon0] = self.reference_lat_lon;
             let [k_lat, k_lon] = metres_per_rad(lat0);
-            m.eta[0] = Some((lat - lat0) * k_lat - arm_n.x);
-            m.eta[1] = Some(wrap_pi(lon - lon0) * k_lon - arm_n.y);
+            m.eta[0] = Some(to_t((lat - lat0) * k_lat) - arm_n.x);
+            m.eta[1] = Some(to_t(wrap_pi(lon - lon0) * k_lon) - arm_n.y);
         }
         if let Some(w_s) = s.rates {
-            let w_b = r_s_b * Vector3::from(w_s);
+            let w_b = r_s_b * Vector3::from(w_s.map(to_t));
             if let Ok(t) = euler_rate_matrix(phi_b, theta_b) {
                 let d = t * w_b;
                 m.eta_dot[3..].copy_from_slice(&[Some(d.x), Some(d.y), Some(d.z)]);
             }
             if let Some(v_s) = s.velocity_ned {
-                let v = Vector3::from(v_s) - r_n * w_b.cross(&r);
+                let v = Vector3::from(v_s.map(to_t)) - r_n * w_b.cross(&r);
                 for k in 0..3 {
                     m.eta_dot[k] = Some(v[k]).filter(|x| x.is_finite());
                 }
@@ -143,7 +167,7 @@ impl Mounting {
         Some(m)
     }
 
-    /// [`Mounting::vessel_motion`]'s eta.
+    /// [`Mounting::vessel_motion`]'s eta, in f64.
     pub fn vessel_eta(&self, s: &MotionSample) -> Option<[Option<f64>; 6]> {
         self.vessel_motion(s).map(|m| m.eta)
     }

@@ -194,3 +194,25 @@ fn without_a_heading_the_fallback_is_the_vessels() {
     let e = eta(&m, &s);
     assert!(close(e[5], 30.0 * DEG, 1e-12), "heading {}", e[5] / DEG);
 }
+
+/// A NaN attitude stays NaN through the conversion, in f64 and in f32, so the controller sees
+/// a non-finite reading (regression guard: clamping before the arcsine must not turn NaN into
+/// +-pi/2, as `max`/`min` would).
+#[test]
+fn a_nan_attitude_stays_nan() {
+    for convention in [RollConvention::TaitBryan, RollConvention::Horizontal] {
+        let s = MotionSample {
+            roll: Some(f64::NAN),
+            pitch: Some(0.01),
+            roll_convention: convention,
+            ..Default::default()
+        };
+        let m = Mounting::default();
+        assert!(m.vessel_motion(&s).unwrap().eta[3].unwrap().is_nan());
+        assert!(
+            m.vessel_motion_as::<f32>(&s).unwrap().eta[3]
+                .unwrap()
+                .is_nan()
+        );
+    }
+}

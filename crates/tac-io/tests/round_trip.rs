@@ -72,6 +72,36 @@ proptest! {
         }
     }
 
+    /// The conversion in f32 (what the Cortex-M4F firmware runs) gives the f64 one's motion
+    /// to f32's rounding, with either roll convention and with or without a heading.
+    #[test]
+    fn the_conversion_in_f32_agrees_with_f64(
+        e in eta(), n in nu(), m in mounting(), horizontal in any::<bool>(), heading in any::<bool>(),
+    ) {
+        let v = m.sensor_view(&e, &n);
+        let s = tac_io::MotionSample {
+            roll: Some(v.attitude[0]),
+            pitch: Some(v.attitude[1]),
+            heading: heading.then(|| v.attitude[2].rem_euclid(std::f64::consts::TAU)),
+            heave_up: Some(v.heave_up),
+            lat_lon: Some(v.lat_lon),
+            velocity_ned: Some(v.velocity_ned),
+            rates: Some(v.rates),
+            roll_convention: if horizontal { RollConvention::Horizontal } else { RollConvention::TaitBryan },
+            ..Default::default()
+        };
+        let (wide, narrow) = (m.vessel_motion(&s).unwrap(), m.vessel_motion_as::<f32>(&s).unwrap());
+        for k in 0..6 {
+            // Metres through a 15 m lever arm, radians, m/s and rad/s.
+            let tol = if k < 3 { 2e-5 } else { 1e-6 };
+            let (a, b) = (wide.eta[k].unwrap(), f64::from(narrow.eta[k].unwrap()));
+            let diff = if k < 3 { a - b } else { angle_diff(a, b) };
+            prop_assert!(diff.abs() < tol, "eta[{}]: {} against {}", k, b, a);
+            let (a, b) = (wide.eta_dot[k].unwrap(), f64::from(narrow.eta_dot[k].unwrap()));
+            prop_assert!((a - b).abs() < 1e-5, "eta_dot[{}]: {} against {}", k, b, a);
+        }
+    }
+
     #[test]
     fn every_protocol_round_trips_to_its_resolution(e in eta(), n in nu(), m in mounting(), t in 0.0f64..86_000.0) {
         let st = NmeaSettings::default();
