@@ -71,16 +71,7 @@ fn ray_points(scale: impl Fn(f64) -> f64, offset: impl Fn(f64) -> f64) -> Vec<Ve
                 (1.0 - z * z).sqrt() * phi.cos(),
                 (1.0 - z * z).sqrt() * phi.sin(),
             );
-            let (mut lo, mut hi) = (0.0, 20.0);
-            for _ in 0..60 {
-                let mid = 0.5 * (lo + hi);
-                if hull.contains(&(home + dir * mid)) {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
-            home + dir * (lo * scale(u) + offset(u))
+            home + dir * (hull.ray_exit(&home, &dir) * scale(u) + offset(u))
         })
         .collect()
 }

@@ -325,24 +325,35 @@ fn projection_onto_other_polytopes_equals_an_exhaustive_search() {
     }
 }
 
-/// The point `out` m beyond the boundary along the ray from `origin` (inside) along `dir`:
-/// the boundary by bisection on membership.
+/// The point `out` m beyond the boundary along the ray from `origin` (inside) along `dir`.
 fn beyond(
     hull: &ConvexHull<'_, f64>,
     origin: &Vector3<f64>,
     dir: &Vector3<f64>,
     out: f64,
 ) -> Vector3<f64> {
-    let (mut lo, mut hi) = (0.0, 20.0);
-    for _ in 0..60 {
-        let mid = 0.5 * (lo + hi);
-        if hull.contains(&(origin + dir * mid)) {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
+    origin + dir * (hull.ray_exit(origin, dir) + out)
+}
+
+/// `ray_exit` against membership: the exit point is on the boundary (plane distance within
+/// rounding of zero), a millimetre before it inside, a millimetre after outside.
+#[test]
+fn ray_exit_is_where_the_ray_leaves() {
+    let hull = table4::hull();
+    let home = Vector3::new(table4::X_D, 0.0, 0.0);
+    let mut rng = ChaCha8Rng::seed_from_u64(29);
+    for _ in 0..2_000 {
+        let Some(dir) = random_direction(&mut rng) else {
+            continue;
+        };
+        let t = hull.ray_exit(&home, &dir);
+        assert!(
+            hull.plane_distance(&(home + dir * t)).abs() < 1e-12,
+            "{dir}"
+        );
+        assert!(hull.contains(&(home + dir * (t - 1e-3))));
+        assert!(!hull.contains(&(home + dir * (t + 1e-3))));
     }
-    origin + dir * (hi + out)
 }
 
 /// `hull.project(p)` against [`nearest_by_exhaustion`]: the distance to 1e-12 (relative),

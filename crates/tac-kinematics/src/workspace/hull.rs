@@ -312,6 +312,20 @@ impl<'a, T: Real> ConvexHull<'a, T> {
         worst
     }
 
+    /// How far from `origin` (m, {t}, inside) the ray along `dir` leaves the polytope, in
+    /// units of |dir| (m for a unit `dir`): min over the planes `dir` points out of of
+    /// (d_k - n_k . origin) / (n_k . dir); infinite if it points out of none.
+    pub fn ray_exit(&self, origin: &Vector3<T>, dir: &Vector3<T>) -> T {
+        let mut exit = T::one() / T::zero();
+        for (n, d) in self.planes.iter() {
+            let rate = n.dot(dir);
+            if rate > T::zero() {
+                exit = exit.min((d - n.dot(origin)) / rate);
+            }
+        }
+        exit
+    }
+
     /// Whether `p` (m, {t}) is inside or on the polytope. NaN is outside.
     #[inline]
     pub fn contains(&self, p: &Vector3<T>) -> bool {

@@ -322,16 +322,7 @@ mod tests {
             let hull = table4::hull();
             let home = Vector3::new(table4::X_D, 0.0, 0.0);
             let dir = Vector3::new(z, (1.0 - z * z).sqrt() * phi.cos(), (1.0 - z * z).sqrt() * phi.sin());
-            let (mut lo, mut hi) = (0.0, 20.0);
-            for _ in 0..60 {
-                let mid = 0.5 * (lo + hi);
-                if hull.contains(&(home + dir * mid)) {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
-            let p = home + dir * (hi + 10f64.powf(log_out));
+            let p = home + dir * (hull.ray_exit(&home, &dir) + 10f64.powf(log_out));
             let (_, g_max) = hull.most_violated(&p);
             let (walk, all) = (hull.project(&p), hull.search_all(&p, g_max));
             prop_assert!((walk.distance - all.distance).abs() <= 1e-12 * (1.0 + all.distance));
