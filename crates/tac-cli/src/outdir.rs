@@ -2,10 +2,18 @@
 //! into place when the run is done, and a `manifest.json` written last (tool, version,
 //! command, scenario, seed, the files and their sizes) says the folder is one complete run.
 //!
-//! On start the old manifest is removed and an `INCOMPLETE` note written, so a run stopped at
-//! any point leaves a folder that says it is not a complete run; the files a previous manifest
-//! listed are removed when the new run commits, so no file of an older run stays beside them;
-//! the staging folders of stopped runs are removed when the next run starts.
+//! The rule a reader applies: **a folder is one complete run when it has `manifest.json` and no
+//! `INCOMPLETE` note**; with `INCOMPLETE` (whatever else is there) it is not. The writer keeps
+//! one of the two markers in the folder at every moment, whichever file operation a stopped
+//! run was killed at (tested by stopping it at each of them in turn, `tests` below):
+//! - on start the `INCOMPLETE` note goes in first (written beside it and renamed into place, so
+//!   it is whole or absent), and only then is the old manifest removed; a folder that did not
+//!   exist is made as a sibling with its note inside and renamed into place;
+//! - on commit the files are moved in, then the new manifest, then the note is removed: a run
+//!   stopped between the last two leaves both, which reads as incomplete (the safe side);
+//! - the files a previous manifest listed are removed when the new run commits, so no file of
+//!   an older run stays beside them; the staging folders of stopped runs are removed when the
+//!   next run starts.
 
 use serde::{Deserialize, Serialize};
 use std::fs::{self, File};
@@ -37,6 +45,51 @@ pub fn at<T>(
         path: path.to_path_buf(),
         source,
     })
+}
+
+/// A file operation of the writer: [`at`] of `f()`, and in this crate's tests a point where
+/// a run can be stopped (see `kill::before`).
+fn op<T>(
+    action: &'static str,
+    path: &Path,
+    f: impl FnOnce() -> std::io::Result<T>,
+) -> Result<T, OutputError> {
+    #[cfg(test)]
+    kill::before(action, path)?;
+    at(action, path, f())
+}
+
+#[cfg(test)]
+mod kill {
+    //! Fault injection: the n-th file operation fails as if the process had been killed just
+    //! before it (nothing after it runs; nothing is cleaned up).
+    use super::OutputError;
+    use std::cell::Cell;
+    use std::path::Path;
+
+    thread_local! {
+        static LEFT: Cell<Option<u32>> = const { Cell::new(None) };
+    }
+
+    /// Stop before the `n`-th operation from now (0: the next one); `None`: never.
+    pub(super) fn arm(n: Option<u32>) {
+        LEFT.with(|l| l.set(n));
+    }
+
+    pub(super) fn before(action: &'static str, path: &Path) -> Result<(), OutputError> {
+        LEFT.with(|l| match l.get() {
+            Some(0) => Err(OutputError {
+                action,
+                path: path.to_path_buf(),
+                source: std::io::Error::other("killed (fault injection)"),
+            }),
+            Some(n) => {
+                l.set(Some(n - 1));
+                Ok(())
+            }
+            None => Ok(()),
+        })
+    }
 }
 
 /// One file of a complete run.
@@ -86,7 +139,34 @@ impl RunDir {
     /// Starts a run in `out` (created if needed): marks it incomplete and opens the staging
     /// folder.
     pub fn begin(out: &Path) -> Result<Self, OutputError> {
-        at("create folder", out, fs::create_dir_all(out))?;
+        let note_text = "A tac run writing into this folder has not finished (or was stopped): the \
+             files here do not belong together. A complete run has manifest.json and no \
+             INCOMPLETE.\n";
+        if !out.exists() {
+            // Made beside it with its note, then renamed into place: never without a marker.
+            let parent = out.parent().filter(|p| !p.as_os_str().is_empty());
+            if let Some(parent) = parent {
+                op("create folder", parent, || fs::create_dir_all(parent))?;
+            }
+            let name = out
+                .file_name()
+                .map_or("out".into(), |n| n.to_string_lossy());
+            let fresh = out.with_file_name(format!(".{name}{STAGING}{}", std::process::id()));
+            if fresh.exists() {
+                op("clear", &fresh, || fs::remove_dir_all(&fresh))?;
+            }
+            op("create folder", &fresh, || fs::create_dir(&fresh))?;
+            let note = fresh.join(INCOMPLETE);
+            op("write", &note, || fs::write(&note, note_text))?;
+            // Another run may have made it meanwhile: then ours is dropped and theirs used.
+            if op("move into place", out, || fs::rename(&fresh, out)).is_err() {
+                op("clear", &fresh, || fs::remove_dir_all(&fresh))?;
+            }
+        }
+        let note = out.join(INCOMPLETE);
+        let staged_note = out.join(format!("{INCOMPLETE}{STAGING}{}", std::process::id()));
+        op("write", &staged_note, || fs::write(&staged_note, note_text))?;
+        op("move into place", &note, || fs::rename(&staged_note, &note))?;
         let manifest = out.join(MANIFEST);
         let stale = fs::read_to_string(&manifest)
             .ok()
@@ -94,28 +174,18 @@ impl RunDir {
             .map(|m| m.files.into_iter().map(|f| f.name).collect())
             .unwrap_or_default();
         if manifest.exists() {
-            at("remove", &manifest, fs::remove_file(&manifest))?;
+            op("remove", &manifest, || fs::remove_file(&manifest))?;
         }
-        let note = out.join(INCOMPLETE);
-        at(
-            "write",
-            &note,
-            fs::write(
-                &note,
-                "A tac run writing into this folder has not finished (or was stopped): the files \
-                 here do not belong together. A complete run has manifest.json and no INCOMPLETE.\n",
-            ),
-        )?;
         // Staging folders of runs that were stopped before they cleaned up.
-        for entry in at("read", out, fs::read_dir(out))?.flatten() {
+        for entry in op("read", out, || fs::read_dir(out))?.flatten() {
             let path = entry.path();
             let name = entry.file_name();
             if name.to_string_lossy().starts_with(STAGING) && path.is_dir() {
-                at("clear", &path, fs::remove_dir_all(&path))?;
+                op("clear", &path, || fs::remove_dir_all(&path))?;
             }
         }
         let staging = out.join(format!("{STAGING}{}", std::process::id()));
-        at("create folder", &staging, fs::create_dir_all(&staging))?;
+        op("create folder", &staging, || fs::create_dir_all(&staging))?;
         let now = SystemTime::now()
             .duration_since(UNIX_EPOCH)
             .map_or(0, |d| d.as_secs());
@@ -135,13 +205,13 @@ impl RunDir {
     /// Writes a whole file into the staging folder.
     pub fn write(&self, name: &str, bytes: impl AsRef<[u8]>) -> Result<(), OutputError> {
         let path = self.staging.join(name);
-        at("write", &path, fs::write(&path, bytes))
+        op("write", &path, || fs::write(&path, bytes))
     }
 
     /// A buffered file in the staging folder, for writing in pieces.
     pub fn create(&self, name: &str) -> Result<StagedFile, OutputError> {
         let path = self.staging.join(name);
-        let file = at("create", &path, File::create(&path))?;
+        let file = op("create", &path, || File::create(&path))?;
         Ok(StagedFile {
             w: BufWriter::with_capacity(1 << 16, file),
             path,
@@ -156,7 +226,7 @@ impl RunDir {
         scenario: Option<(&str, u64)>,
     ) -> Result<Manifest, OutputError> {
         let mut names = Vec::new();
-        for entry in at("read", &self.staging, fs::read_dir(&self.staging))? {
+        for entry in op("read", &self.staging, || fs::read_dir(&self.staging))? {
             let entry = at("read", &self.staging, entry)?;
             names.push(entry.file_name().to_string_lossy().into_owned());
         }
@@ -164,8 +234,8 @@ impl RunDir {
         let mut files = Vec::new();
         for name in &names {
             let (from, to) = (self.staging.join(name), self.out.join(name));
-            let bytes = at("read", &from, fs::metadata(&from))?.len();
-            at("move into place", &to, fs::rename(&from, &to))?;
+            let bytes = op("read", &from, || fs::metadata(&from))?.len();
+            op("move into place", &to, || fs::rename(&from, &to))?;
             files.push(FileEntry {
                 name: name.clone(),
                 bytes,
@@ -174,7 +244,7 @@ impl RunDir {
         for old in self.stale.iter().filter(|o| !names.contains(o)) {
             let p = self.out.join(old);
             if p.is_file() {
-                at("remove", &p, fs::remove_file(&p))?;
+                op("remove", &p, || fs::remove_file(&p))?;
             }
         }
         let manifest = Manifest {
@@ -189,12 +259,12 @@ impl RunDir {
         };
         let text = serde_json::to_string_pretty(&manifest).unwrap_or_default();
         let staged = self.staging.join(MANIFEST);
-        at("write", &staged, fs::write(&staged, text))?;
+        op("write", &staged, || fs::write(&staged, text))?;
         let path = self.out.join(MANIFEST);
-        at("move into place", &path, fs::rename(&staged, &path))?;
+        op("move into place", &path, || fs::rename(&staged, &path))?;
         let note = self.out.join(INCOMPLETE);
-        at("remove", &note, fs::remove_file(&note))?;
-        at("remove", &self.staging, fs::remove_dir(&self.staging))?;
+        op("remove", &note, || fs::remove_file(&note))?;
+        op("remove", &self.staging, || fs::remove_dir(&self.staging))?;
         Ok(manifest)
     }
 }
@@ -209,17 +279,110 @@ pub struct StagedFile {
 impl StagedFile {
     /// Appends `bytes`.
     pub fn write(&mut self, bytes: &[u8]) -> Result<(), OutputError> {
-        at("write", &self.path, self.w.write_all(bytes))
+        op("write", &self.path, || self.w.write_all(bytes))
     }
 
     /// Flushes and closes it (its data on disk before it is moved into place).
     pub fn finish(self) -> Result<(), OutputError> {
         let path = self.path;
-        let file = at(
-            "write",
-            &path,
-            self.w.into_inner().map_err(|e| e.into_error()),
-        )?;
-        at("write", &path, file.sync_all())
+        let file = op("write", &path, || {
+            self.w.into_inner().map_err(|e| e.into_error())
+        })?;
+        op("write", &path, || file.sync_all())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// What a reader makes of a folder by the rule in the module docs.
+    #[derive(Debug, PartialEq)]
+    enum Reads {
+        Absent,
+        Complete(Vec<String>),
+        Incomplete,
+        Unmarked,
+    }
+
+    fn reads(out: &Path) -> Reads {
+        if !out.exists() {
+            return Reads::Absent;
+        }
+        if out.join(INCOMPLETE).exists() {
+            return Reads::Incomplete;
+        }
+        match fs::read_to_string(out.join(MANIFEST)) {
+            Ok(t) => {
+                let m: Manifest = serde_json::from_str(&t).expect("a whole manifest");
+                for f in &m.files {
+                    let len = fs::metadata(out.join(&f.name)).map(|x| x.len());
+                    assert_eq!(len.ok(), Some(f.bytes), "{} as listed", f.name);
+                }
+                Reads::Complete(m.files.into_iter().map(|f| f.name).collect())
+            }
+            Err(_) => Reads::Unmarked,
+        }
+    }
+
+    fn run(out: &Path, files: &[(&str, &str)]) -> Result<(), OutputError> {
+        let dir = RunDir::begin(out)?;
+        for (name, text) in files {
+            let mut f = dir.create(name)?;
+            f.write(text.as_bytes())?;
+            f.finish()?;
+        }
+        dir.commit("test", None).map(|_| ())
+    }
+
+    /// Regression (issue 31): `begin` removed the manifest before it wrote INCOMPLETE, so a
+    /// kill in between left the old files with neither marker. Stopped before each file
+    /// operation in turn, a first run into a new folder and a second run over a complete one
+    /// leave a folder that reads as absent, incomplete or complete (with exactly its listed
+    /// files), never unmarked; and the next run completes.
+    #[test]
+    fn a_run_killed_at_any_file_operation_leaves_a_marked_folder() {
+        let first = [("a.csv", "1,2\n"), ("b.json", "{}")];
+        let second = [("a.csv", "3,4,5\n")];
+        for previous in [false, true] {
+            let mut n = 0;
+            loop {
+                let root = std::env::temp_dir().join(format!(
+                    "tac-outdir-kill-{}-{previous}-{n}",
+                    std::process::id()
+                ));
+                let _ = fs::remove_dir_all(&root);
+                let out = root.join("nested").join("out");
+                if previous {
+                    run(&out, &first).unwrap();
+                    assert_eq!(
+                        reads(&out),
+                        Reads::Complete(vec!["a.csv".into(), "b.json".into()])
+                    );
+                }
+                kill::arm(Some(n));
+                let result = run(&out, if previous { &second } else { &first });
+                kill::arm(None);
+                let state = reads(&out);
+                assert_ne!(state, Reads::Unmarked, "killed before operation {n}");
+                if result.is_ok() {
+                    assert!(matches!(state, Reads::Complete(_)));
+                    fs::remove_dir_all(&root).unwrap();
+                    break;
+                }
+                if !previous {
+                    assert!(matches!(
+                        state,
+                        Reads::Absent | Reads::Incomplete | Reads::Complete(_)
+                    ));
+                }
+                // The next run after the kill completes.
+                run(&out, &second).unwrap();
+                assert_eq!(reads(&out), Reads::Complete(vec!["a.csv".into()]));
+                fs::remove_dir_all(&root).unwrap();
+                n += 1;
+            }
+            assert!(n >= 10, "only {n} file operations were tried");
+        }
     }
 }

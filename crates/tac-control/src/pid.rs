@@ -4,7 +4,12 @@
 //! analytic velocity reference (eq. 56), not from differencing alpha_ref, so a jump of the set
 //! point does not kick the derivative; alpha_dot is the measured angle differenced and low-pass
 //! filtered. Anti-windup by conditional integration: the integral does not grow while the
-//! command is clipped in the direction the error pushes it, and is bounded in any case.
+//! command is held at a command limit (u_min, u_max) in the direction the error pushes it, and
+//! is bounded in any case. The rate limit is not a reason to stop integrating: it only delays
+//! the command by a few ticks, and judging the integral against it froze the integrator for
+//! good whenever K_i e dt alone exceeded the rate clip (|e| above about 0.05 rad with Table 4's
+//! gains), leaving a joint off its reference while the mode said "compensating" (regression
+//! test `the_integrator_unwinds_after_a_large_error` in tests/controller.rs).
 
 use crate::io::PidTerms;
 use tac_kinematics::Real;
@@ -83,10 +88,11 @@ impl<T: Real> JointPid<T> {
             p.integral_limit,
         );
         let u_with = pt + candidate + dt_term + input.ff;
+        // Conditional integration: keep the new integral unless it pushes further into a
+        // command limit (not the rate limit: see the module docs).
+        let pushes_out = (u_with > p.u_max && e > T::zero()) || (u_with < p.u_min && e < T::zero());
         let lo = p.u_min.max(u_prev - p.du_max);
         let hi = p.u_max.min(u_prev + p.du_max);
-        // Conditional integration: keep the new integral unless it pushes further into a clip.
-        let pushes_out = (u_with > hi && e > T::zero()) || (u_with < lo && e < T::zero());
         if !pushes_out {
             self.integral = candidate;
         }

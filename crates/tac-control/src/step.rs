@@ -55,7 +55,6 @@ impl<'a, T: Real> Prepared<'a, T> {
         // memcpy call every tick).
         let kin = self.crane_kinematics(inp);
         let kin = kin.as_ref().ok();
-        let live = self.live_reference(state, inp, faults, &alpha_meas, kin);
         let command_changed = match (state.active, inp.command) {
             (Active::Track(a), Command::Track(b)) => a != b,
             (Active::HoldHere, Command::HoldHere)
@@ -63,7 +62,7 @@ impl<'a, T: Real> Prepared<'a, T> {
             | (Active::Follow, Command::Follow { .. }) => false,
             _ => true,
         };
-        state.active = Active::of(&inp.command);
+        let live = self.live_reference(state, inp, faults, &alpha_meas, kin);
         let wants = !matches!(inp.command, Command::Off);
         self.update_mode(state, wants, live.is_some(), sensors_ok, command_changed);
         // The crane shares the compensation on the ticks that start compensating; then the
@@ -173,6 +172,12 @@ impl<'a, T: Real> Prepared<'a, T> {
     /// The live compensating reference p_ref^t, v_ref^t (eqs. 50-55, the velocity per ERRATA
     /// item 8), when the vessel and crane data allow it; latches the target in {n} on entering
     /// HoldHere or a new Track point, and takes a Follow target every tick.
+    ///
+    /// The command becomes the active one here, once it is latched: a Track point or a Follow
+    /// target is in {n} and latches whatever the vessel data; HoldHere needs the vessel's
+    /// motion to say where the TCP is, so on a tick without it the command stays pending and
+    /// latches on the first tick with it (regression: a command arriving on a tick with a NaN
+    /// in the MRU data was marked active without being latched, and was never obeyed).
     fn live_reference(
         &self,
         state: &mut State<T>,
@@ -181,24 +186,29 @@ impl<'a, T: Real> Prepared<'a, T> {
         alpha_meas: &Vector3<T>,
         kin: Option<&CraneKinematics<T>>,
     ) -> Option<(Vector3<T>, Vector3<T>)> {
-        if faults.intersects(Faults::REFERENCE) {
-            return None;
-        }
-        let base = self.base_motion(inp, kin?);
+        let base = if faults.intersects(Faults::REFERENCE) {
+            None
+        } else {
+            kin.map(|k| self.base_motion(inp, k))
+        };
         let compensating = state.mode == Mode::Compensating;
         // The measured TCP only for the load-aware mode (`and_then`: no FPK on the hot path
         // without it).
-        if let Some(p) = (self.cfg.sway).and_then(|_| self.cfg.geometry.fpk(alpha_meas).ok()) {
-            let p_n = tcp_in_n(&p, &base);
+        if let (Some(base), Some(p)) = (
+            &base,
+            (self.cfg.sway).and_then(|_| self.cfg.geometry.fpk(alpha_meas).ok()),
+        ) {
+            let p_n = tcp_in_n(&p, base);
             self.sway_offset(state, inp.load.as_ref(), &base.r_t_n, &p_n, compensating);
         }
         let now = Active::of(&inp.command);
         let target_ok = !faults.contains(Faults::TARGET);
-        // The TCP where it is now, in {n}: the HoldHere target.
+        // The TCP where it is now, in {n}: the HoldHere target (None without the vessel data).
         let here = |s: &State<T>| {
             let p = self.cfg.geometry.fpk(alpha_meas).unwrap_or(s.last_p_ref_t);
-            Some(tcp_in_n(&p, &base))
+            base.as_ref().map(|b| tcp_in_n(&p, b))
         };
+        let mut latched = true;
         // Off keeps the last target, so that disengaging blends out of the reference it was
         // following (regression: re-latching on Off stepped the reference by the tracking error).
         match (now, inp.command) {
@@ -212,16 +222,25 @@ impl<'a, T: Real> Prepared<'a, T> {
             }
             (_, Command::Follow { .. }) => state.target_v_n = Vector3::zeros(),
             (Active::HoldHere, _) if now != state.active || state.target_n.is_none() => {
-                state.target_n = here(state);
-                state.target_v_n = Vector3::zeros();
+                match here(state) {
+                    Some(h) => {
+                        state.target_n = Some(h);
+                        state.target_v_n = Vector3::zeros();
+                    }
+                    None => latched = false,
+                }
             }
             _ if state.target_n.is_none() => state.target_n = here(state),
             _ => {}
+        }
+        if latched {
+            state.active = now;
         }
         if matches!(inp.command, Command::Off) {
             // Disengaging blends out of a still reference.
             state.target_v_n = Vector3::zeros();
         }
+        let base = base?;
         let (d, d_v) = (state.sway.offset, state.sway.offset_rate);
         state
             .target_n

@@ -67,7 +67,7 @@ pub fn decode(f: &[u8; FRAME_LEN], roll_convention: RollConvention) -> Option<Mo
         0x91..=0x99 => Quality::Reduced,
         _ => Quality::Invalid,
     };
-    Some(MotionSample {
+    let sample = MotionSample {
         roll: Some(f64::from(roll) * 0.01 * DEG),
         pitch: Some(f64::from(pitch) * 0.01 * DEG),
         heading: Some(f64::from(heading) * 0.01 * DEG),
@@ -76,7 +76,8 @@ pub fn decode(f: &[u8; FRAME_LEN], roll_convention: RollConvention) -> Option<Mo
         quality,
         roll_convention,
         ..MotionSample::default()
-    })
+    };
+    sample.plausible().then_some(sample)
 }
 
 /// Writes a datagram (status 90h) for roll, pitch (rad), heave (m, up) and heading (rad);

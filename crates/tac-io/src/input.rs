@@ -99,4 +99,10 @@ impl<T: Real> MotionInput<T> {
     pub fn counters(&self) -> Counters {
         self.decoder.counters()
     }
+
+    /// The predictor (its outlier gate's counts: [`Predictor::rejected`],
+    /// [`Predictor::resets`]).
+    pub fn predictor(&self) -> &Predictor<T> {
+        &self.predictor
+    }
 }

@@ -22,7 +22,13 @@
 //! | 120, 124, 128 | delayed heave: UTC seconds, nanoseconds, heave m | u32, u32, f32 |
 //!
 //! No checksum: a datagram is accepted when its start ID, length and version are right, every
-//! number finite and angles in range. The rates are read as body rates of the sensor's axes
+//! number finite, angles in range and every value within the physical envelope
+//! ([`MotionSample::plausible`]). Without a checksum a datagram cut short by a lost packet or
+//! a serial dropout would otherwise be completed by the next one's bytes and decoded as one
+//! sample mixing both (and the next one lost): the decoder watches for the eight bytes of a
+//! datagram's header (start ID, length 132, version 1) inside the one it is reading and starts
+//! again there, counting the cut one as a bad frame; a header that begins in the last bytes of a
+//! complete datagram is carried over as the start of the next. The rates are read as body rates of the sensor's axes
 //! (the manual names them only "roll rate", "pitch rate", "yaw rate"; at a working vessel's
 //! angles the difference to Euler-angle rates is second order).
 
@@ -32,6 +38,9 @@ use crate::sample::{Counters, DEG, Decoder, MotionSample, Quality, RollConventio
 pub const FRAME_LEN: usize = 132;
 
 const START: &[u8; 4] = b"#KMB";
+
+/// A version-1 datagram's first eight bytes: start ID, length 132 (u16 LE), version 1 (u16 LE).
+const HEADER: [u8; 8] = [b'#', b'K', b'M', b'B', FRAME_LEN as u8, 0, 1, 0];
 
 /// The streaming KM Binary decoder.
 #[derive(Debug, Clone)]
@@ -110,7 +119,7 @@ pub fn decode(f: &[u8; FRAME_LEN], roll_convention: RollConvention) -> Option<Mo
     let horizontal = !bit(0);
     let vertical = !bit(3);
     let t = f64::from(u32_at(f, 8) % 86_400) + f64::from(u32_at(f, 12)) * 1e-9;
-    Some(MotionSample {
+    let sample = MotionSample {
         roll: Some(roll * DEG),
         pitch: Some(pitch * DEG),
         heading: Some(crate::number::wrap(heading, 360.0) * DEG),
@@ -122,7 +131,8 @@ pub fn decode(f: &[u8; FRAME_LEN], roll_convention: RollConvention) -> Option<Mo
         quality,
         roll_convention,
         ..MotionSample::default()
-    })
+    };
+    sample.plausible().then_some(sample)
 }
 
 /// What a KM Binary datagram carries, in SI units.
@@ -183,6 +193,23 @@ pub fn encode(k: &KmFields) -> [u8; FRAME_LEN] {
     f
 }
 
+impl KmBinary {
+    /// Moves to the front of the buffer the bytes from the first position at or after `from`
+    /// that can begin a datagram (what follows it there is a prefix of [`HEADER`]); returns how
+    /// many bytes went before it.
+    fn restart_from(&mut self, from: usize) -> usize {
+        let len = self.len.min(FRAME_LEN);
+        let starts_here = |p: usize| {
+            let n = (len - p).min(HEADER.len());
+            self.buf.get(p..p + n) == HEADER.get(..n)
+        };
+        let at = (from..len).find(|&p| starts_here(p)).unwrap_or(len);
+        self.buf.copy_within(at..len, 0);
+        self.len = len - at;
+        at
+    }
+}
+
 impl Decoder for KmBinary {
     fn push(&mut self, byte: u8) -> Option<MotionSample> {
         if self.len < START.len() {
@@ -205,20 +232,27 @@ impl Decoder for KmBinary {
             *slot = byte;
             self.len += 1;
         }
-        if self.len == 8
-            && (u16::from_le_bytes([self.buf[4], self.buf[5]]) as usize != FRAME_LEN
-                || u16::from_le_bytes([self.buf[6], self.buf[7]]) != 1)
-        {
-            // Not a version-1 datagram: refused now rather than after 132 bytes.
+        if self.len == HEADER.len() && self.buf[..HEADER.len()] != HEADER {
+            // Not a version-1 datagram: refused now rather than after 132 bytes; a datagram
+            // that starts inside these eight bytes is kept.
             self.counters.bad_frames += 1;
-            self.len = 0;
+            self.counters.skipped_bytes += self.restart_from(1) as u32;
+            return None;
+        }
+        if self.len >= 2 * HEADER.len()
+            && self.buf.get(self.len - HEADER.len()..self.len) == Some(&HEADER[..])
+        {
+            // A new datagram's header inside this one: this one was cut short.
+            self.counters.bad_frames += 1;
+            self.counters.skipped_bytes += self.restart_from(self.len - HEADER.len()) as u32;
             return None;
         }
         if self.len < FRAME_LEN {
             return None;
         }
-        self.len = 0;
         let s = decode(&self.buf, self.roll_convention);
+        // A header beginning in the last bytes is the next datagram's start.
+        self.restart_from(FRAME_LEN - HEADER.len() + 1);
         self.counters.outcome(s)
     }
 

@@ -45,7 +45,7 @@ pub use kmbinary::KmBinary;
 pub use mounting::{Mounting, VesselMotion, euler_zyx, tait_bryan_roll};
 pub use nmea::{Nmea, NmeaSettings};
 pub use predict::{Estimate, Predictor, PredictorConfig};
-pub use sample::{Counters, Decoder, HeaveSign, MotionSample, Quality, RollConvention};
+pub use sample::{Counters, Decoder, HeaveSign, MotionSample, Quality, RollConvention, envelope};
 pub use tss1::Tss1;
 pub use wire::{MAX_FRAME, SensorView, Wire};
 

@@ -241,7 +241,7 @@ pub fn decode(sentence: &[u8], settings: &NmeaSettings) -> Option<MotionSample> 
     let s = sentence.strip_suffix(b"\n").unwrap_or(sentence);
     let s = s.strip_suffix(b"\r").unwrap_or(s);
     match parse(body(s)?, settings) {
-        Sentence::Sample(x) => Some(x),
+        Sentence::Sample(x) if x.plausible() => Some(x),
         _ => None,
     }
 }
@@ -256,7 +256,7 @@ impl Decoder for Nmea {
         let line = line.strip_suffix(b"\r").unwrap_or(line);
         let parsed = body(line).map(|b| parse(b, &self.settings));
         match parsed {
-            Some(Sentence::Sample(x)) => {
+            Some(Sentence::Sample(x)) if x.plausible() => {
                 self.counters.frames += 1;
                 Some(x)
             }
@@ -264,7 +264,7 @@ impl Decoder for Nmea {
                 self.counters.ignored += 1;
                 None
             }
-            Some(Sentence::Bad) | None => {
+            Some(Sentence::Bad | Sentence::Sample(_)) | None => {
                 self.counters.bad_frames += 1;
                 None
             }

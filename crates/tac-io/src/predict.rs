@@ -25,6 +25,21 @@
 //! by FFT; a one-mode oscillator suffices for milliseconds and runs in fixed time without
 //! buffers. Fossen (2011, sec. 11.3) uses the same wave model in DP wave filters.
 //!
+//! Outlier gate: every measurement is tested against the filter's own prediction before it is
+//! used, by its normalised innovation squared nu^2 / S (S = P + R, one degree of freedom):
+//! above `gate` (default 25, five standard deviations; a Gaussian innovation exceeds it once
+//! in 1.7 million) it is refused, counted ([`Predictor::rejected`]), and changes nothing: the
+//! channel keeps its state, the mean and variances of the fit are not updated, and its
+//! prediction goes on from its last accepted sample (capped at `max_horizon` as always). A
+//! flipped bit that leaves a value inside the decoders' physical envelope
+//! ([`crate::envelope`]) therefore moves eta by nothing, not by the tens of metres it did. The
+//! way back from a real step in the data (a sensor re-zeroed, a position fix that jumps): a
+//! channel whose measurements have all been refused for `reacquire_time` starts afresh at the
+//! next one ([`Predictor::resets`]), so consistent data are followed again at most
+//! `reacquire_time` plus one sample period after they begin. A sample none of whose channels
+//! was accepted is not a new sample ([`Predictor::update`] returns false): the controller's
+//! staleness check then sees the stream as stopped and holds.
+//!
 //! Fixed work: [`Predictor::update`] (at the sensor's rate) and [`Predictor::predict`] (every
 //! tick) run the same operations whatever the data; no allocation; no panics.
 
@@ -59,13 +74,19 @@ pub struct PredictorConfig<T> {
     pub sigma_velocity: T,
     /// See `sigma_velocity`.
     pub sigma_rate: T,
+    /// Largest normalised innovation squared (nu^2 / S) of an accepted measurement.
+    pub gate: T,
+    /// After this long (s) with every measurement of a channel refused, the channel starts
+    /// afresh at the next one.
+    pub reacquire_time: T,
 }
 
 impl<T: Real> PredictorConfig<T> {
     /// For a sensor `latency` s late: horizon capped at 0.5 s, 60 s memory, omega in
     /// 0.2-3 rad/s (periods 2-30 s), positions to 3 mm and angles to 0.003 deg (the rounding
     /// error of TSS1's and EM3000's 1 cm and 0.01 deg, resolution / sqrt 12), rates to 1 cm/s
-    /// and 0.05 deg/s.
+    /// and 0.05 deg/s; the outlier gate at 25 (five standard deviations), re-acquisition after
+    /// 1 s of refused measurements.
     pub fn new(latency: T) -> Self {
         let c = |x: f64| nalgebra::convert::<f64, T>(x);
         Self {
@@ -78,6 +99,8 @@ impl<T: Real> PredictorConfig<T> {
             sigma_angle: c(0.003f64.to_radians()),
             sigma_velocity: c(0.01),
             sigma_rate: c(0.05f64.to_radians()),
+            gate: c(25.0),
+            reacquire_time: c(1.0),
         }
     }
 }
@@ -98,6 +121,19 @@ struct Channel<T> {
     last_raw: T,
     last_unwrapped: T,
     measured: bool,
+    /// Time from the channel's state to the predictor's newest sample, s: nonzero while its
+    /// measurements are refused.
+    lag: T,
+}
+
+/// What became of one channel's measurement.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Outcome {
+    Accepted,
+    /// Refused by the gate; the channel unchanged.
+    Refused,
+    /// Refused for `reacquire_time`: the channel started afresh at this measurement.
+    Reset,
 }
 
 fn phi<T: Real>(omega: T, tau: T) -> [[T; 2]; 2] {
@@ -123,56 +159,45 @@ impl<T: Real> Channel<T> {
             last_raw: z,
             last_unwrapped: z,
             measured: false,
+            lag: z,
         }
     }
 
-    /// Scalar measurement `z` of state component `k` with variance `r`.
-    fn measure(&mut self, k: usize, z: T, r: T) {
+    /// Starts the channel at measurement `y` (its raw value `raw`) and rate.
+    fn start(&mut self, y: T, raw: T, rate: Option<T>, r0: T) {
+        *self = Self::new();
+        self.mean = y;
+        self.x = [T::zero(), rate.unwrap_or(T::zero())];
+        self.p = [[r0, T::zero()], [T::zero(), T::one()]];
+        self.last_raw = raw;
+        self.last_unwrapped = y;
+        self.measured = true;
+    }
+
+    /// Scalar measurement `z` of state component `k` with variance `r`, if its normalised
+    /// innovation squared is within `gate`; true when taken.
+    fn measure(&mut self, k: usize, z: T, r: T, gate: T) -> bool {
         let s = self.p[k][k] + r;
-        if !(s > T::zero()) {
-            return;
+        let innovation = z - self.x[k];
+        if !(s > T::zero() && innovation * innovation <= gate * s) {
+            return false;
         }
         let gain = [self.p[0][k] / s, self.p[1][k] / s];
-        let innovation = z - self.x[k];
         let pk = [self.p[k][0], self.p[k][1]];
         for (i, g) in gain.iter().enumerate() {
             self.x[i] += *g * innovation;
             self.p[i][0] -= *g * pk[0];
             self.p[i][1] -= *g * pk[1];
         }
+        true
     }
 
-    fn update(
-        &mut self,
-        dt: T,
-        raw: T,
-        rate: Option<T>,
-        r: (T, T),
-        cfg: &PredictorConfig<T>,
-        wraps: bool,
-    ) {
-        // A wrapping angle (the heading) is unwrapped: each step taken the short way round.
-        let y = if wraps && self.measured {
-            self.last_unwrapped + wrap_pi(raw - self.last_raw)
-        } else {
-            raw
-        };
-        self.last_raw = raw;
-        self.last_unwrapped = y;
-        if !self.measured {
-            *self = Self::new();
-            self.mean = y;
-            self.x = [T::zero(), rate.unwrap_or(T::zero())];
-            self.p = [[r.0, T::zero()], [T::zero(), T::one()]];
-            self.last_raw = raw;
-            self.last_unwrapped = y;
-            self.measured = true;
-            return;
-        }
-        // Time update over dt: Phi P Phi^T + Q (white acceleration, intensity q).
+    /// The state and covariance moved over `dt`: Phi x, Phi P Phi^T + Q (white acceleration,
+    /// intensity q).
+    fn time_update(&self, dt: T, r0: T) -> ([T; 2], [[T; 2]; 2]) {
         let f = phi(self.omega, dt);
         let x = self.x;
-        self.x = [
+        let x = [
             f[0][0] * x[0] + f[0][1] * x[1],
             f[1][0] * x[0] + f[1][1] * x[1],
         ];
@@ -189,25 +214,67 @@ impl<T: Real> Channel<T> {
             * self.omega
             * self.omega
             * self.omega
-            * self.var_xi.max(r.0);
+            * self.var_xi.max(r0);
         let qm = [
             [q * dt * dt * dt * third, q * dt * dt * half],
             [q * dt * dt * half, q * dt],
         ];
+        let mut pn = [[T::zero(); 2]; 2];
         for i in 0..2 {
             for j in 0..2 {
-                self.p[i][j] = fp[i][0] * f[j][0] + fp[i][1] * f[j][1] + qm[i][j];
+                pn[i][j] = fp[i][0] * f[j][0] + fp[i][1] * f[j][1] + qm[i][j];
             }
         }
+        (x, pn)
+    }
+
+    fn update(
+        &mut self,
+        dt: T,
+        raw: T,
+        rate: Option<T>,
+        r: (T, T),
+        cfg: &PredictorConfig<T>,
+        wraps: bool,
+    ) -> Outcome {
+        // A wrapping angle (the heading) is unwrapped: each step taken the short way round
+        // from the last accepted measurement.
+        let y = if wraps && self.measured {
+            self.last_unwrapped + wrap_pi(raw - self.last_raw)
+        } else {
+            raw
+        };
+        if !self.measured {
+            self.start(y, raw, rate, r.0);
+            return Outcome::Accepted;
+        }
+        let dt = dt + self.lag;
+        let (x, p) = self.time_update(dt, r.0);
+        // The gate, before anything of the fit moves: the innovation of the position against
+        // the predicted xi + mean (the running mean's shift below cancels out of it).
+        let innovation = y - self.mean - x[0];
+        let s = p[0][0] + r.0;
+        if !(s > T::zero() && innovation * innovation <= cfg.gate * s) {
+            if dt > cfg.reacquire_time {
+                self.start(y, raw, rate, r.0);
+                return Outcome::Reset;
+            }
+            self.lag = dt;
+            return Outcome::Refused;
+        }
+        self.x = x;
+        self.p = p;
+        self.lag = T::zero();
+        self.last_raw = raw;
+        self.last_unwrapped = y;
         // The running mean moves; xi moves the other way by as much.
         let a = dt / (cfg.memory + dt);
         let shift = a * (y - self.mean);
         self.mean += shift;
         self.x[0] -= shift;
-        self.measure(0, y - self.mean, r.0);
-        if let Some(v) = rate {
-            self.measure(1, v, r.1);
-        }
+        let accepted = self.measure(0, y - self.mean, r.0, cfg.gate);
+        // A rate that fails the gate is dropped alone (the position was good).
+        let rate_ok = rate.is_none_or(|v| self.measure(1, v, r.1, cfg.gate));
         let xi = y - self.mean;
         self.var_xi += a * (xi * xi - self.var_xi);
         self.var_v += a * (self.x[1] * self.x[1] - self.var_v);
@@ -217,13 +284,20 @@ impl<T: Real> Channel<T> {
                 .sqrt()
                 .clamp(cfg.omega_min, cfg.omega_max);
         }
+        if accepted && rate_ok {
+            Outcome::Accepted
+        } else {
+            Outcome::Refused
+        }
     }
 
-    /// Value and rate `tau` s after the last sample.
-    fn at(&self, tau: T) -> (T, T) {
+    /// Value and rate `ahead` s after the predictor's newest sample (this channel's state is
+    /// `lag` older), at most `max_horizon` after the channel's own last sample.
+    fn at(&self, ahead: T, max_horizon: T) -> (T, T) {
         if !self.measured {
             return (T::zero(), T::zero());
         }
+        let tau = (ahead + self.lag).clamp(T::zero(), max_horizon);
         let f = phi(self.omega, tau);
         (
             self.mean + f[0][0] * self.x[0] + f[0][1] * self.x[1],
@@ -274,6 +348,8 @@ pub struct Predictor<T> {
     /// an f32 firmware keeps millisecond horizons after hours of running).
     t_sample: f64,
     started: bool,
+    rejected: u32,
+    resets: u32,
 }
 
 impl<T: Real> Predictor<T> {
@@ -284,6 +360,8 @@ impl<T: Real> Predictor<T> {
             ch: [Channel::new(); 6],
             t_sample: 0.0,
             started: false,
+            rejected: 0,
+            resets: 0,
         }
     }
 
@@ -292,9 +370,21 @@ impl<T: Real> Predictor<T> {
         &self.cfg
     }
 
+    /// Measurements refused by the outlier gate so far (a channel's position or rate each).
+    pub fn rejected(&self) -> u32 {
+        self.rejected
+    }
+
+    /// Channels started afresh after `reacquire_time` of refused measurements, so far.
+    pub fn resets(&self) -> u32 {
+        self.resets
+    }
+
     /// A sample received at `t_arrival` (s): eta measured channel by channel (`None`:
     /// not measured) and, where the sensor sends them, the rates d eta / dt. The sample
-    /// time is `t_arrival - latency`; a sample not newer than the last one is ignored (false).
+    /// time is `t_arrival - latency`; a sample not newer than the last one is ignored, and
+    /// true means the sample was taken: newer, and at least one channel's measurement passed
+    /// the outlier gate (or re-acquired the channel).
     /// Times are f64 seconds for every T: only their differences, milliseconds, become T.
     pub fn update(&mut self, t_arrival: f64, eta: &[Option<T>; 6], rates: &[Option<T>; 6]) -> bool {
         let latency: f64 = self.cfg.latency.to_subset().unwrap_or(0.0);
@@ -308,6 +398,7 @@ impl<T: Real> Predictor<T> {
             T::zero()
         };
         let (c, cfg) = (&mut self.ch, &self.cfg);
+        let mut taken = !self.started;
         for (k, ch) in c.iter_mut().enumerate() {
             let angle = k >= 3;
             let r = if angle {
@@ -323,13 +414,21 @@ impl<T: Real> Predictor<T> {
             };
             // Non-finite values are not measurements: the channel goes on from its last state.
             let rate = rates[k].filter(|v| v.is_finite());
-            if let Some(y) = eta[k].filter(|y| y.is_finite()) {
-                ch.update(dt, y, rate, r, cfg, k == 5);
+            match eta[k].filter(|y| y.is_finite()) {
+                Some(y) => match ch.update(dt, y, rate, r, cfg, k == 5) {
+                    Outcome::Accepted => taken = true,
+                    Outcome::Refused => self.rejected = self.rejected.saturating_add(1),
+                    Outcome::Reset => {
+                        self.resets = self.resets.saturating_add(1);
+                        taken = true;
+                    }
+                },
+                None => ch.lag += dt,
             }
         }
         self.t_sample = t;
         self.started = true;
-        true
+        taken
     }
 
     /// The filtered motion at the newest sample's time (no prediction).
@@ -342,11 +441,12 @@ impl<T: Real> Predictor<T> {
     /// never measured are 0.
     pub fn predict(&self, t_now: f64) -> Estimate<T> {
         let ahead: T = nalgebra::convert(t_now - self.t_sample);
-        let horizon = ahead.clamp(T::zero(), self.cfg.max_horizon);
+        let max = self.cfg.max_horizon;
+        let horizon = ahead.clamp(T::zero(), max);
         let mut eta = [T::zero(); 6];
         let mut eta_dot = [T::zero(); 6];
         for k in 0..6 {
-            let (y, v) = self.ch[k].at(horizon);
+            let (y, v) = self.ch[k].at(ahead, max);
             eta[k] = y;
             eta_dot[k] = v;
         }

@@ -64,6 +64,63 @@ pub struct MotionSample {
     pub roll_convention: RollConvention,
 }
 
+/// The physical envelope of a vessel's motion at its sensor: a decoded value beyond it is not
+/// a measurement (a flipped bit, a corrupted or misread field) and its frame is refused, counted
+/// in [`Counters::bad_frames`]. The bounds are those of a vessel afloat, with margin, not of any
+/// one sensor's range (which may be wider: a KM Binary heave is an f32, TSS1's goes to 99.99 m).
+/// Values inside the envelope but unlike the motion so far are the predictor's to refuse
+/// (its innovation gate, [`crate::predict`]).
+pub mod envelope {
+    use super::DEG;
+
+    /// |heave| at the sensor, m: a 40 m wave from crest to trough and more.
+    pub const HEAVE: f64 = 20.0;
+    /// |roll|, rad (60 deg: a vessel beyond it has capsized).
+    pub const ROLL: f64 = 60.0 * DEG;
+    /// |pitch|, rad (45 deg).
+    pub const PITCH: f64 = 45.0 * DEG;
+    /// |angular rate| about each axis, rad/s (90 deg/s: a 30-degree roll at a 2 s period).
+    pub const RATE: f64 = 90.0 * DEG;
+    /// |north| and |east velocity|, m/s (40 m/s, 78 knots).
+    pub const VELOCITY_HORIZONTAL: f64 = 40.0;
+    /// |down velocity|, m/s (an 8 m heave amplitude at a 3 s period).
+    pub const VELOCITY_VERTICAL: f64 = 15.0;
+    /// |vertical acceleration|, m/s^2 (3 g).
+    pub const ACCEL: f64 = 30.0;
+}
+
+impl MotionSample {
+    /// Every value present is finite and within the physical [`envelope`] (the heading in
+    /// [0, 2 pi], latitude and longitude on the globe).
+    pub fn plausible(&self) -> bool {
+        use envelope as e;
+        let within = |x: Option<f64>, bound: f64| x.is_none_or(|v| v.abs() <= bound);
+        let all_within = |x: Option<&[f64]>, bound: f64| {
+            x.is_none_or(|v| v.iter().all(|v| v.is_nan() || v.abs() <= bound))
+        };
+        let velocity_ok = self.velocity_ned.is_none_or(|[n, e_, d]| {
+            n.abs() <= e::VELOCITY_HORIZONTAL
+                && e_.abs() <= e::VELOCITY_HORIZONTAL
+                // NaN: the vertical part absent (heave flagged invalid).
+                && (d.is_nan() || d.abs() <= e::VELOCITY_VERTICAL)
+        });
+        let lat_lon_ok = self
+            .lat_lon
+            .is_none_or(|[la, lo]| la.abs() <= 90.0 * DEG && lo.abs() <= 180.0 * DEG);
+        within(self.heave_up, e::HEAVE)
+            && within(self.roll, e::ROLL)
+            && within(self.pitch, e::PITCH)
+            && self
+                .heading
+                .is_none_or(|h| (0.0..=360.0 * DEG).contains(&h))
+            && within(self.accel_up, e::ACCEL)
+            && all_within(self.rates.as_ref().map(|r| &r[..]), e::RATE)
+            && velocity_ok
+            && lat_lon_ok
+            && self.time_of_day.is_none_or(f64::is_finite)
+    }
+}
+
 /// What a decoder has seen: frames decoded, frames refused, bytes skipped looking for a start.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct Counters {

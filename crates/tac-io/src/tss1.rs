@@ -42,7 +42,8 @@ impl Tss1 {
 fn signed(sign: u8, magnitude: &[u8]) -> Option<f64> {
     let v = f64::from(digits(magnitude)?);
     match sign {
-        b' ' | b'+' => Some(v),
+        // TSS1's sign is a space or a minus: a `+` is not of the format (a corrupted byte).
+        b' ' => Some(v),
         b'-' => Some(-v),
         _ => None,
     }
@@ -63,7 +64,7 @@ pub fn decode(frame: &[u8; FRAME_LEN]) -> Option<MotionSample> {
     };
     let roll = signed(frame[14], &frame[15..19])?;
     let pitch = signed(frame[20], &frame[21..25])?;
-    Some(MotionSample {
+    let sample = MotionSample {
         roll: Some(roll * 0.01 * DEG),
         pitch: Some(pitch * 0.01 * DEG),
         heading: None,
@@ -72,7 +73,8 @@ pub fn decode(frame: &[u8; FRAME_LEN]) -> Option<MotionSample> {
         quality,
         roll_convention: RollConvention::Horizontal,
         ..MotionSample::default()
-    })
+    };
+    sample.plausible().then_some(sample)
 }
 
 /// Writes a frame for heave (m, up), roll and pitch (rad, TSS convention), status `U`,
