@@ -99,7 +99,7 @@ pub fn summary(m: &Metrics) -> String {
          uncompensated:  e_s RMS {srms:.1} mm, p95 {sp95:.1} mm, max {smax:.1} mm\n\
          compensated:    e_c RMS {crms:.2} mm, p95 {cp95:.2} mm, max {cmax:.2} mm  (RMS reduced {red:.2} %)\n\
          workspace:      min margin {margin:.3} m, saturated {sat:.2} s ({satp:.3} %), commands clipped {clip:.2} s\n\
-         sensors:        fault {fault:.2} s, not compensating {nc:.2} s; non-finite commands {nf}, unreachable {un}{crane}{load}",
+         sensors:        fault {fault:.2} s, not compensating {nc:.2} s; non-finite commands {nf}, unreachable {un}, claimed but off the reference {ut:.2} s{crane}{load}",
         name = m.name,
         hs = m.hs,
         tp = m.tp,
@@ -124,6 +124,7 @@ pub fn summary(m: &Metrics) -> String {
         nc = m.not_compensating_time,
         nf = m.non_finite_commands,
         un = m.unreachable_commands,
+        ut = m.untracked_time,
         crane = crane_line(m),
         load = load_line(m),
     )

@@ -74,6 +74,12 @@ pub struct FaultLimits<T: Real = f64> {
     pub max_angular_rate: T,
     /// Consecutive good ticks needed before leaving a fault hold.
     pub recover_ticks: u32,
+    /// Tracking supervision: a joint farther than this (plus `T_DC |alpha_dot_ref|`, the
+    /// first-order lag's own following error) from its reference, rad, for longer than
+    /// `following_time` is not following it (`TRACKING`).
+    pub max_following_error: T,
+    /// See `max_following_error`, s: longer than the joint loop takes to settle.
+    pub following_time: T,
 }
 
 /// Everything the controller needs, checked by [`ControllerConfig::validate`].
@@ -182,7 +188,8 @@ impl<T: Real> Default for CommandLimits<T> {
 
 /// Thresholds for a 1 kHz controller on a crane-mounted TAC: stale after 50 ticks; joints
 /// slower than 5 rad/s (the commands slew at most 3 rad/s, Table 4 motor K_DC 1), 0.01 rad of
-/// encoder noise allowed, 0.2 rad of model error, re-acquired after 100 consistent ticks; roll
+/// encoder noise allowed, 0.2 rad of model error, re-acquired after 100 consistent ticks; a
+/// joint 0.1 rad (plus its lag) off its reference for 1 s is not following it; roll
 /// or pitch over 0.6 rad; 20 good ticks to recover.
 impl<T: Real> Default for FaultLimits<T> {
     fn default() -> Self {
@@ -197,6 +204,8 @@ impl<T: Real> Default for FaultLimits<T> {
             max_linear_rate: convert(20.0),
             max_angular_rate: convert(2.0),
             recover_ticks: 20,
+            max_following_error: convert(0.1),
+            following_time: convert(1.0),
         }
     }
 }
@@ -297,6 +306,13 @@ impl<'a, T: Real> ControllerConfig<'a, T> {
             1.0,
             1e6,
         )?;
+        range(
+            "faults.max_following_error",
+            f.max_following_error,
+            1e-4,
+            pi,
+        )?;
+        range("faults.following_time", f.following_time, 1e-3, 600.0)?;
         range(
             "singularity_threshold",
             self.singularity_threshold,

@@ -24,6 +24,8 @@ pub struct Prepared<'a, T: Real = f64> {
     pub(crate) ramp_step: T,
     /// The motor model's pole per tick, e^(-dt / T_DC) (0 for T_DC = 0).
     pub(crate) motor_pole: T,
+    /// `faults.following_time` in ticks.
+    pub(crate) following_ticks: u32,
 }
 
 /// Which command was active last tick (to detect changes).
@@ -99,6 +101,8 @@ pub struct State<T: Real = f64> {
     /// Consecutive ticks without a compensation-blocking fault.
     pub(crate) good_ticks: u32,
     pub(crate) encoder_was_bad: bool,
+    /// Per joint, consecutive judged ticks beyond the following bound (tracking supervision).
+    pub(crate) off_reference: [u32; 3],
 }
 
 impl<T: Real> State<T> {
@@ -155,12 +159,15 @@ impl<'a, T: Real> ControllerConfig<'a, T> {
         } else {
             T::one()
         };
+        let ticks = (self.faults.following_time / self.dt).ceil();
+        let following_ticks = ticks.to_subset().map_or(u32::MAX, |t: f64| t as u32);
         Ok(Prepared {
             cfg: self,
             pid,
             ff_gains,
             ramp_step,
             motor_pole,
+            following_ticks,
         })
     }
 }
@@ -260,6 +267,7 @@ impl<'a, T: Real> Prepared<'a, T> {
             encoder: Staleness::default(),
             good_ticks: 0,
             encoder_was_bad: false,
+            off_reference: [0; 3],
         })
     }
 

@@ -29,6 +29,10 @@ bitflags::bitflags! {
         /// A joint angle farther than `max_tracking_error` from the motor model driven by the
         /// commands: a stuck or slipped encoder, or a jammed motor.
         const ENCODER_TRACKING = 1 << 9;
+        /// A joint has been farther from its reference than `max_following_error` plus its
+        /// lag (T_DC |alpha_dot_ref|) for longer than `following_time`: the loop is not
+        /// following (tracking supervision). Reported; compensation goes on.
+        const TRACKING = 1 << 10;
     }
 }
 
@@ -45,9 +49,12 @@ impl Faults {
         .union(Faults::MRU_STALE)
         .union(Faults::CRANE);
 
-    /// Faults that stop compensation: all but the kinematics flag, which is handled by holding
-    /// the last reference.
+    /// The faults that are reported while compensation goes on: the kinematics flag (the
+    /// last reachable reference is held) and the tracking supervision's.
+    pub const REPORTED: Faults = Faults::KINEMATICS.union(Faults::TRACKING);
+
+    /// Faults that stop compensation: all but [`Faults::REPORTED`].
     pub fn blocks_compensation(self) -> bool {
-        !self.difference(Faults::KINEMATICS).is_empty()
+        !self.difference(Faults::REPORTED).is_empty()
     }
 }

@@ -20,7 +20,8 @@
 //! # Fault contract (for firmware integrators)
 //!
 //! Every [`Faults`] bit is judged afresh each tick from that tick's data: none latches. While
-//! any bit but `KINEMATICS` is set the controller is in [`Mode::FaultHold`]: the TCP reference
+//! any bit but `KINEMATICS` and `TRACKING` ([`Faults::REPORTED`]) is set the controller is in
+//! [`Mode::FaultHold`]: the TCP reference
 //! is frozen where it was (in {t}), and with an encoder fault the motor commands are frozen at
 //! their last value (the PID cannot run without a joint angle); every output stays finite and
 //! within the command limits and rate limit. Compensation resumes by itself once
@@ -39,6 +40,7 @@
 //! | `ALPHA_JUMP` | a reading outside the joint's travel, or farther from the last accepted one than `max_joint_rate` allows (plus `alpha_tolerance`) | hold reference and commands | alarm; count glitches (a failing encoder or cable) | a reading within reach that follows one consistent tick, or `reacquire_ticks` consistent ticks (an encoder that slipped: it is taken where it reads) |
 //! | `ENCODER_TRACKING` | a reading more than `max_tracking_error` from the motor model (eq. 58) driven by the commands sent: a stuck or slipped encoder, or a jammed motor | hold reference and commands | alarm; if it lasts, brake and have the joint and encoder checked (a re-zeroed encoder) | the reading agrees with the model again |
 //! | `KINEMATICS` | the saturated reference not reachable, or J near singular | holds the last reachable reference; compensation goes on | log | next tick |
+//! | `TRACKING` | a joint farther than `max_following_error` plus its lag (T_DC \|alpha_dot_ref\|) from its reference for longer than `following_time` (tracking supervision: the loop is not following, whatever the mode says) | reports it; compensation goes on | alarm; if it lasts, stop the lift and check the drive (torque limit, brake, jam) | every joint within the bound (the next tick it is) |
 //!
 //! With the crane in the loop ([`CraneLoop`]), any bit that stops compensation also brings the
 //! crane's joint-rate commands to rest within their acceleration limits; they resume with

@@ -83,6 +83,9 @@ impl<'a, T: Real> Prepared<'a, T> {
         );
         let (alpha_ref, alpha_dot_ref, p_used) = self.joint_reference(state, &sat, &mut faults);
         let cmd = self.joint_pid(state, &alpha_ref, &alpha_dot_ref, &alpha_meas, encoder_ok);
+        if encoder_ok && self.off_reference(state, &alpha_ref, &alpha_dot_ref, &alpha_meas) {
+            faults |= Faults::TRACKING;
+        }
         state.last_alpha_ref = alpha_ref;
         state.last_p_ref_t = p_used;
         let finite_or_zero = |x: T| if x.is_finite() { x } else { T::zero() };
@@ -393,6 +396,30 @@ impl<'a, T: Real> Prepared<'a, T> {
                 (state.last_alpha_ref, Vector3::zeros(), state.last_p_ref_t)
             }
         }
+    }
+
+    /// Tracking supervision: counts, per joint, the consecutive ticks its measured angle lies
+    /// farther from its reference than `max_following_error + T_DC |alpha_dot_ref|`; true
+    /// when one has for longer than `following_time`. A tick within the bound resets the count
+    /// (the way back: the flag clears on the first tick every joint is within it).
+    fn off_reference(
+        &self,
+        state: &mut State<T>,
+        alpha_ref: &Vector3<T>,
+        alpha_dot_ref: &Vector3<T>,
+        alpha_meas: &Vector3<T>,
+    ) -> bool {
+        let f = &self.cfg.faults;
+        let mut off = false;
+        for k in 0..3 {
+            let bound = f.max_following_error + self.cfg.motor.t_dc * alpha_dot_ref[k].abs();
+            // NaN-safe: a non-finite error counts as beyond the bound.
+            let within = (alpha_ref[k] - alpha_meas[k]).abs() <= bound;
+            let n = &mut state.off_reference[k];
+            *n = if within { 0 } else { n.saturating_add(1) };
+            off |= *n > self.following_ticks;
+        }
+        off
     }
 
     /// eq. (57) per joint, or the last command held if the joints cannot be measured.

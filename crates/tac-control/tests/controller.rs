@@ -586,3 +586,39 @@ fn hold_here_on_a_faulty_tick_latches_when_the_data_return() {
     }
     assert_eq!(ctl.mode(), Mode::Compensating);
 }
+
+/// Tracking supervision (issue 31): commands that slew too slowly for the sea (rate limit
+/// 0.08 rad/s against joints that must move about 0.15 rad/s) leave the joints behind their
+/// reference while the motor model agrees with the encoders and the mode says compensating:
+/// `TRACKING` is raised within `following_time` of a joint leaving its bound, never blocks
+/// compensation, and clears once the sea calms (at 20 s) and the joints follow again. With
+/// Table 4's 3 rad/s it is never raised.
+#[test]
+fn a_loop_that_does_not_follow_is_reported() {
+    let home = Vector3::new(table4::X_D, 0.0, 0.0);
+    let amp = |t: f64| if t < 20.0 { 1.5 } else { 0.1 };
+    let run = |rate: f64| {
+        let mut cfg = config();
+        cfg.limits.rate = rate;
+        let target = tcp_in_n(&home, &parked_base(&cfg, 0.0, amp(0.0)));
+        let mut alpha: [f64; 3] = cfg.geometry.ipk(&home).unwrap().into();
+        let mut ctl = Controller::new(cfg, alpha).unwrap();
+        let mut flagged = Vec::new();
+        for i in 0..40_000u32 {
+            let t = f64::from(i) * DT;
+            let out = ctl.step(&inputs(t, amp(t), alpha, i, Command::Track(target.into())));
+            plant(&mut alpha, &out.u_alpha, DT);
+            let f = out.status.faults;
+            assert!(!f.blocks_compensation(), "{f:?} at {t}");
+            if f.contains(Faults::TRACKING) {
+                flagged.push(t);
+            }
+        }
+        flagged
+    };
+    assert!(run(3.0).is_empty(), "a healthy loop was flagged");
+    let slow = run(0.08);
+    let (first, last) = (slow[0], slow[slow.len() - 1]);
+    assert!(first < 10.0, "flagged only at {first} s");
+    assert!((20.0..30.0).contains(&last), "last flagged at {last} s");
+}

@@ -225,27 +225,65 @@ fn plant_t<T: Float>(alpha: &mut [T; 3], u: &[T; 3]) {
     *alpha = a.map(T::of);
 }
 
-/// The whole controller: `ticks` hostile ticks on the closed loop, then plant-consistent data
-/// with a Track command. Every output is sane throughout, and the controller is compensating
-/// again within `way_back` s of consistent data, and stays so.
-fn hostile_then_consistent<T: Float>(cfg: ControllerConfig<'_, T>, seq: &[Hostile]) -> f64 {
+/// How the controller is set up for a hostile run.
+#[derive(Debug, Clone, Copy)]
+enum Setup {
+    /// The paper's PID alone.
+    Pid,
+    /// PID and the motor-model feed-forward.
+    FeedForward,
+    /// PID with the crane in the loop.
+    CraneLoop,
+    /// PID with the load-aware mode (the wire sensor gets the same treatment).
+    AntiSway,
+    /// Feed-forward, the crane in the loop and the load-aware mode together.
+    All,
+}
+
+fn setup<T: Float>(cfg: &mut ControllerConfig<'_, T>, s: Setup) {
+    match s {
+        Setup::Pid => {}
+        Setup::FeedForward => cfg.feedforward = true,
+        Setup::CraneLoop => cfg.crane_loop = Some(CraneLoop::defaults(T::of(table4::X_D))),
+        Setup::AntiSway => cfg.sway = Some(SwayDamping::default()),
+        Setup::All => [Setup::FeedForward, Setup::CraneLoop, Setup::AntiSway]
+            .into_iter()
+            .for_each(|s| setup(cfg, s)),
+    }
+}
+
+/// Settling after the way back, s: the slowest loop here (PID alone) within its bounds below.
+const SETTLE: f64 = 5.0;
+
+/// The whole controller: `seq` hostile ticks on the closed loop, then plant-consistent data
+/// with a Track command. Every output is sane throughout; the controller is compensating again
+/// within `way_back` s of consistent data, and stays so; and `SETTLE` s later its joints, and
+/// the TCP, are where a twin controller that saw only consistent data has them (same config,
+/// same sea, its own plant). Returns the largest joint difference (rad) and TCP difference (m)
+/// to the twin after that.
+fn hostile_then_consistent<T: Float>(cfg: ControllerConfig<'_, T>, seq: &[Hostile]) -> (f64, f64) {
     let home = Vector3::new(T::of(table4::X_D), T::zero(), T::zero());
-    let mut alpha: [T; 3] = cfg.geometry.ipk(&home).unwrap().into();
+    let alpha0: [T; 3] = cfg.geometry.ipk(&home).unwrap().into();
+    let mut alpha = alpha0;
     let target = {
         let c64 = config();
         let h = Vector3::new(table4::X_D, 0.0, 0.0);
         Command::Track(tcp_in_n(&h, &parked_base(&c64, 0.0, 0.5)).into())
     };
     let mut ctl = Controller::new(cfg, alpha).unwrap();
+    let (mut twin, mut alpha_twin) = (Controller::new(cfg, alpha0).unwrap(), alpha0);
     let (mut prev, mut prev_crane) = (alpha, [T::zero(); 3]);
-    // One closed-loop tick on `inp(i, alpha)`: sane outputs, the plant advanced.
+    // One closed-loop tick on `inp(i, alpha)` with the twin beside it: sane outputs, both
+    // plants advanced.
     let mut tick = |i: u32, inp: &dyn Fn(u32, &[T; 3]) -> Inputs<T>| {
         let out = ctl.step(&inp(i, &alpha));
         assert_sane(&out, &prev, &cfg);
         assert_crane_sane(&out, &prev_crane, &cfg);
         (prev, prev_crane) = (out.u_alpha, out.beta_dot_cmd);
         plant_t(&mut alpha, &out.u_alpha);
-        out
+        let twin_out = twin.step(&sane(i, &alpha_twin, target));
+        plant_t(&mut alpha_twin, &twin_out.u_alpha);
+        (out, alpha, alpha_twin)
     };
     let mut i = 0u32;
     for h in seq {
@@ -257,15 +295,24 @@ fn hostile_then_consistent<T: Float>(cfg: ControllerConfig<'_, T>, seq: &[Hostil
         f64::from(f.reacquire_ticks + f.recover_ticks + 5) * cfg.dt.f() + 2.0 * cfg.ramp_time.f();
     let start = i;
     let mut back = None;
-    while f64::from(i - start) * DT < way_back + 1.0 {
-        let out = tick(i, &|i, a| sane(i, a, target));
+    let (mut d_joint, mut d_tcp) = (0.0f64, 0.0f64);
+    while f64::from(i - start) * DT < way_back + SETTLE + 1.0 {
+        let (out, a, a_twin) = tick(i, &|i, a| sane(i, a, target));
         i += 1;
+        let since = f64::from(i - start) * DT;
         match (back, out.status.mode) {
-            (None, Mode::Compensating) => back = Some(f64::from(i - start) * DT),
+            (None, Mode::Compensating) => back = Some(since),
             (Some(_), m) => {
                 assert_eq!(m, Mode::Compensating, "left compensation: {:?}", out.status)
             }
             _ => {}
+        }
+        if since > way_back + SETTLE {
+            let a64 = |a: [T; 3]| Vector3::from(a.map(Float::f));
+            d_joint = d_joint.max((a64(a) - a64(a_twin)).amax());
+            let g = config().geometry;
+            let (p, p_twin) = (g.fpk(&a64(a)).unwrap(), g.fpk(&a64(a_twin)).unwrap());
+            d_tcp = d_tcp.max((p - p_twin).norm());
         }
     }
     let back = back.unwrap_or(f64::INFINITY);
@@ -273,30 +320,93 @@ fn hostile_then_consistent<T: Float>(cfg: ControllerConfig<'_, T>, seq: &[Hostil
         back <= way_back,
         "compensating only after {back} s (bound {way_back} s)"
     );
-    back
+    (d_joint, d_tcp)
+}
+
+/// Joint and TCP bounds to the twin after the way back and `SETTLE`: 1 mrad and 3 mm in f64;
+/// f32's rounding of the angles (1e-7 rad relative) and its hull keep it to the same.
+const JOINT_TO_TWIN: f64 = 1e-3;
+const TCP_TO_TWIN: f64 = 3e-3;
+
+fn whole_controller<T: Float>(
+    cfg: ControllerConfig<'_, T>,
+    s: Setup,
+    seq: &[Hostile],
+) -> Result<(), TestCaseError> {
+    let mut cfg = cfg;
+    setup(&mut cfg, s);
+    let (d_joint, d_tcp) = hostile_then_consistent(cfg, seq);
+    if std::env::var_os("TAC_TWIN_LOG").is_some() {
+        eprintln!("twin {s:?} {d_joint:.3e} {d_tcp:.3e}");
+    }
+    prop_assert!(
+        d_joint <= JOINT_TO_TWIN && d_tcp <= TCP_TO_TWIN,
+        "{s:?}: joints {d_joint:.2e} rad, TCP {d_tcp:.2e} m from the twin's"
+    );
+    Ok(())
+}
+
+fn f32_config() -> ControllerConfig<'static, f32> {
+    ControllerConfig::<f32>::table4(DT as f32, table4::hull_f32())
 }
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(100))]
 
-    /// 100 runs x 1000 ticks = 10^5 hostile ticks (any f64 bit pattern in every input, frozen
-    /// counters, command switches), then consistent data: always sane outputs, and back to
-    /// compensating within (reacquire + recover) ticks + two blends (the recovery blend and
-    /// the engage blend of a command switch).
+    // Per configuration and float type, 100 runs x 1000 ticks = 10^5 hostile ticks (any bit
+    // pattern in every input, frozen counters, command switches), then consistent data:
+    // always sane outputs, back to compensating within (reacquire + recover) ticks + two blends
+    // (the recovery blend and the engage blend of a command switch), and on the twin's
+    // joints and TCP after settling.
+
     #[test]
-    fn whole_controller_f64(seq in proptest::collection::vec(hostile(), 1000)) {
-        // With the load-aware mode and the crane in the loop: the wire sensor gets the same
-        // treatment, and the crane's commands keep their limits whatever comes in.
-        let mut cfg = config();
-        cfg.sway = Some(SwayDamping::default());
-        cfg.crane_loop = Some(CraneLoop::defaults(table4::X_D));
-        hostile_then_consistent(cfg, &seq);
+    fn whole_controller_pid_f64(seq in proptest::collection::vec(hostile(), 1000)) {
+        whole_controller(config(), Setup::Pid, &seq)?;
     }
 
-    /// The same in f32 with the f32 hull: 10^5 ticks of any f32 bit pattern.
     #[test]
-    fn whole_controller_f32(seq in proptest::collection::vec(hostile(), 1000)) {
-        hostile_then_consistent(ControllerConfig::<f32>::table4(DT as f32, table4::hull_f32()), &seq);
+    fn whole_controller_feedforward_f64(seq in proptest::collection::vec(hostile(), 1000)) {
+        whole_controller(config(), Setup::FeedForward, &seq)?;
+    }
+
+    #[test]
+    fn whole_controller_crane_loop_f64(seq in proptest::collection::vec(hostile(), 1000)) {
+        whole_controller(config(), Setup::CraneLoop, &seq)?;
+    }
+
+    #[test]
+    fn whole_controller_anti_sway_f64(seq in proptest::collection::vec(hostile(), 1000)) {
+        whole_controller(config(), Setup::AntiSway, &seq)?;
+    }
+
+    #[test]
+    fn whole_controller_all_f64(seq in proptest::collection::vec(hostile(), 1000)) {
+        whole_controller(config(), Setup::All, &seq)?;
+    }
+
+    #[test]
+    fn whole_controller_all_f32(seq in proptest::collection::vec(hostile(), 1000)) {
+        whole_controller(f32_config(), Setup::All, &seq)?;
+    }
+
+    #[test]
+    fn whole_controller_pid_f32(seq in proptest::collection::vec(hostile(), 1000)) {
+        whole_controller(f32_config(), Setup::Pid, &seq)?;
+    }
+
+    #[test]
+    fn whole_controller_feedforward_f32(seq in proptest::collection::vec(hostile(), 1000)) {
+        whole_controller(f32_config(), Setup::FeedForward, &seq)?;
+    }
+
+    #[test]
+    fn whole_controller_crane_loop_f32(seq in proptest::collection::vec(hostile(), 1000)) {
+        whole_controller(f32_config(), Setup::CraneLoop, &seq)?;
+    }
+
+    #[test]
+    fn whole_controller_anti_sway_f32(seq in proptest::collection::vec(hostile(), 1000)) {
+        whole_controller(f32_config(), Setup::AntiSway, &seq)?;
     }
 }
 

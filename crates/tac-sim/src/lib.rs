@@ -33,8 +33,8 @@ mod validate;
 pub use error::SimError;
 pub use plant::{CraneServo, Motors};
 pub use record::{
-    CraneMetrics, ErrorStats, Metrics, MetricsRecorder, RunLabel, SERIES_BUDGET_BYTES, Series,
-    SeriesRecorder, SimResult,
+    CraneMetrics, ErrorStats, FollowingBound, Metrics, MetricsRecorder, RunLabel,
+    SERIES_BUDGET_BYTES, Series, SeriesRecorder, SimResult,
 };
 pub use run::{simulate, simulate_until};
 pub use scenario::{

@@ -63,6 +63,11 @@ pub struct Metrics {
     /// Ticks whose reference lay outside the hull or whose command left the joint range (must
     /// be 0).
     pub unreachable_commands: u64,
+    /// Time the controller claimed to compensate (mode compensating, no `TRACKING` flag)
+    /// while a joint had been off its reference for longer than the tracking supervision's
+    /// `following_time`, judged here on the true joint angles (must be 0: compensation that is
+    /// not happening must not be reported as compensation), s.
+    pub untracked_time: f64,
     /// Vessel motion (true, at the origin of {b}): heave RMS m, roll and pitch RMS degrees.
     pub heave_rms: f64,
     /// Roll RMS, degrees.
@@ -107,6 +112,19 @@ pub struct CraneMetrics {
     pub over_limit: u64,
 }
 
+/// The controller's tracking-supervision bound (tac-control's `FaultLimits`
+/// `max_following_error`, `following_time`, and its motor model's T_DC), by which
+/// [`Metrics::untracked_time`] judges its claim to compensate.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FollowingBound {
+    /// Error allowed beyond the lag, rad.
+    pub max_error: f64,
+    /// The motor model's time constant: the lag T_DC |alpha_dot_ref| is allowed too, s.
+    pub t_dc: f64,
+    /// Ticks beyond the bound that make a joint off its reference.
+    pub ticks: u64,
+}
+
 /// The labels of a run's metrics: the scenario's name, sea, heading and seed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunLabel {
@@ -139,6 +157,10 @@ pub struct MetricsRecorder {
     not_compensating: u64,
     non_finite: u64,
     unreachable: u64,
+    following: FollowingBound,
+    /// Per joint, consecutive ticks beyond the following bound.
+    off_reference: [u64; 3],
+    untracked: u64,
     min_margin: f64,
     /// The crane's rate and acceleration limits (rad/s, rad/s^2) when it is in the loop.
     crane_limits: Option<([f64; 3], [f64; 3])>,
@@ -158,12 +180,14 @@ struct LoadAccumulators {
 
 impl MetricsRecorder {
     /// Metrics of ticks `settle_tick` on, at the control period `dt` (s); `crane_limits` the
-    /// crane's rate and acceleration limits (rad/s, rad/s^2) when it is in the loop.
+    /// crane's rate and acceleration limits (rad/s, rad/s^2) when it is in the loop;
+    /// `following` the controller's tracking-supervision bound.
     pub fn new(
         label: RunLabel,
         dt: f64,
         settle_tick: u64,
         crane_limits: Option<([f64; 3], [f64; 3])>,
+        following: FollowingBound,
     ) -> Self {
         Self {
             label,
@@ -180,6 +204,9 @@ impl MetricsRecorder {
             not_compensating: 0,
             non_finite: 0,
             unreachable: 0,
+            following,
+            off_reference: [0; 3],
+            untracked: 0,
             min_margin: f64::INFINITY,
             crane_limits,
             crane: CraneMetrics {
@@ -194,10 +221,21 @@ impl MetricsRecorder {
 
     /// Takes one tick into account (ticks before `settle_tick` are ignored).
     pub fn record(&mut self, k: &Tick) {
+        let fb = self.following;
+        let mut off = false;
+        for (j, n) in self.off_reference.iter_mut().enumerate() {
+            let bound = fb.max_error + fb.t_dc * k.alpha_dot_ref[j].abs();
+            let within = (k.alpha_ref[j] - k.alpha[j]).abs() <= bound;
+            *n = if within { 0 } else { *n + 1 };
+            off |= *n > fb.ticks;
+        }
         if k.k < self.settle_tick {
             return;
         }
         let st = &k.status;
+        let claimed =
+            st.mode == Mode::Compensating && !st.faults.contains(tac_control::Faults::TRACKING);
+        self.untracked += u64::from(claimed && off);
         for i in 0..3 {
             self.e_c[i].add(k.e_c_n[i]);
             self.e_s[i].add(k.e_s_n[i]);
@@ -290,6 +328,7 @@ impl MetricsRecorder {
             not_compensating_time: time(self.not_compensating),
             non_finite_commands: self.non_finite,
             unreachable_commands: self.unreachable,
+            untracked_time: time(self.untracked),
             heave_rms: rms(self.heave),
             roll_rms_deg: rms(self.roll).to_degrees(),
             pitch_rms_deg: rms(self.pitch).to_degrees(),

@@ -13,7 +13,7 @@ use crate::error::SimError;
 use crate::load::LoadRig;
 use crate::mru_link::MruLink;
 use crate::plant::{CraneServo, Motors};
-use crate::record::{MetricsRecorder, RunLabel, SeriesRecorder};
+use crate::record::{FollowingBound, MetricsRecorder, RunLabel, SeriesRecorder};
 use crate::scenario::Scenario;
 use crate::sensors::{Encoders, Mru, SwaySensor};
 use crate::setup::{crane_at, motion_source};
@@ -35,6 +35,10 @@ pub struct Tick {
     pub eta: [f64; 6],
     /// TCP reference p_ref^t after saturation, m.
     pub p_ref_t: [f64; 3],
+    /// Joint reference alpha_ref (eq. 51), rad.
+    pub alpha_ref: [f64; 3],
+    /// Joint-rate reference alpha_dot_ref (eq. 56), rad/s.
+    pub alpha_dot_ref: [f64; 3],
     /// TCP p_c^t (FPK of the joint angles), m.
     pub p_c_t: [f64; 3],
     /// TCP p_c^n, m.
@@ -288,7 +292,14 @@ impl Simulation {
                 c.accel_limit_deg_s2.map(f64::to_radians),
             )
         });
-        MetricsRecorder::new(label, self.dt, (sc.settle / self.dt).round() as u64, limits)
+        let cfg = self.controller.config();
+        let following = FollowingBound {
+            max_error: cfg.faults.max_following_error,
+            t_dc: cfg.motor.t_dc,
+            ticks: (cfg.faults.following_time / self.dt).ceil() as u64,
+        };
+        let settle = (sc.settle / self.dt).round() as u64;
+        MetricsRecorder::new(label, self.dt, settle, limits, following)
     }
 
     /// A series recorder at the scenario's `output.series_hz` (none at 0).
@@ -450,6 +461,8 @@ impl Simulation {
             t,
             eta,
             p_ref_t: out.p_ref_t,
+            alpha_ref: out.alpha_ref,
+            alpha_dot_ref: out.alpha_dot_ref,
             p_c_t,
             p_c_n,
             p_s_n,

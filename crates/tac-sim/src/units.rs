@@ -23,7 +23,7 @@ const fn m(key: &'static str, unit: &'static str, description: &'static str) -> 
 }
 
 /// Every metric key (or prefix of a statistic's keys), in the order of [`crate::Metrics`].
-pub const METRIC_UNITS: [MetricUnit; 31] = [
+pub const METRIC_UNITS: [MetricUnit; 32] = [
     m("name", "", "scenario name"),
     m("hs", "m", "significant wave height"),
     m("tp", "s", "peak period"),
@@ -85,6 +85,11 @@ pub const METRIC_UNITS: [MetricUnit; 31] = [
         "unreachable_commands",
         "1",
         "ticks with an unreachable command (must be 0)",
+    ),
+    m(
+        "untracked_time",
+        "s",
+        "time claimed compensating while a joint was off its reference (must be 0)",
     ),
     m("heave_rms", "m", "vessel heave RMS at the origin of {b}"),
     m("roll_rms_deg", "degree", "vessel roll RMS"),

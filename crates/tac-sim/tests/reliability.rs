@@ -108,3 +108,76 @@ fn runs_stop_when_asked() {
         start.elapsed()
     );
 }
+
+/// Regression (issue 31): the integrator latched after the encoder dropout, leaving the TCP
+/// 0.5-0.9 m off its reference for the remaining 120 s with the mode "compensating" (e_c RMS
+/// 543 mm). Outside each fault's window and its documented way back (reacquire + recover
+/// ticks, the ramp, and the joint loop's settling, `following_time`), e_c's RMS is within 1.2x
+/// of the same scenario without faults; the controller never claims compensation with a joint
+/// off its reference (`untracked_time` 0). The 3-degree slip, which no sensor here can see, runs
+/// to the end and is left out with its window.
+#[test]
+fn encoder_faults_leave_compensation_as_it_was() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/encoder-faults.toml");
+    let faulty = Scenario::from_file(&path).unwrap();
+    let mut clean = faulty.clone();
+    clean.faults.clear();
+    let f = &faulty.control.faults;
+    let dt = 1.0 / faulty.control.rate_hz;
+    let way_back = f64::from(f.reacquire_ticks + f.recover_ticks) * dt
+        + faulty.control.ramp_time
+        + f.following_time;
+    let windows: Vec<(f64, f64)> = faulty
+        .faults
+        .iter()
+        .map(|f| (f.start, f.start + f.duration + way_back))
+        .collect();
+    let outside = |t: f64| t >= faulty.settle && !windows.iter().any(|&(a, b)| (a..b).contains(&t));
+    let e_c_outside = |s: &Scenario| {
+        let mut sim = s.resolve().unwrap();
+        let mut m = sim.metrics_recorder();
+        let (mut sum, mut n) = (0.0, 0u32);
+        while let Some(tick) = sim.step().unwrap() {
+            m.record(&tick);
+            if outside(tick.t) {
+                sum += tick.e_c * tick.e_c;
+                n += 1;
+            }
+        }
+        ((sum / f64::from(n)).sqrt(), f64::from(n) * dt, m.finish())
+    };
+    let (faulty_rms, span, mf) = e_c_outside(&faulty);
+    let (clean_rms, _, mc) = e_c_outside(&clean);
+    println!(
+        "e_c RMS outside the fault windows ({span:.0} s): {:.2} mm with faults, {:.2} mm without",
+        faulty_rms * 1e3,
+        clean_rms * 1e3
+    );
+    assert!(span > 60.0, "only {span} s outside the windows");
+    assert!(
+        faulty_rms <= 1.2 * clean_rms,
+        "{faulty_rms} against {clean_rms}"
+    );
+    assert_eq!((mf.untracked_time, mc.untracked_time), (0.0, 0.0));
+}
+
+/// Every example scenario runs without the controller claiming compensation while a joint is
+/// off its reference (issue 31), and without a non-finite or unreachable command.
+#[test]
+fn no_example_claims_compensation_it_does_not_do() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
+    let mut n = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "toml") {
+            continue;
+        }
+        let mut s = Scenario::from_file(&path).unwrap();
+        s.output.series_hz = 0.0;
+        let m = simulate(&s, &mut |_| {}).unwrap().metrics;
+        assert_eq!(m.untracked_time, 0.0, "{}", path.display());
+        assert_eq!((m.non_finite_commands, m.unreachable_commands), (0, 0));
+        n += 1;
+    }
+    assert!(n >= 8, "{n} scenarios");
+}
