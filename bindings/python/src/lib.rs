@@ -50,6 +50,15 @@ pub(crate) fn err<E: core::fmt::Display>(e: E) -> PyErr {
     TacError::new_err(e.to_string())
 }
 
+/// A text file: `OSError` when the OS refuses it, `TacError` (with the file and line) when it
+/// is not UTF-8 text.
+pub(crate) fn read_text(path: &std::path::Path) -> PyResult<String> {
+    tac_sea::read_text(path).map_err(|e| match e {
+        tac_sea::TextFileError::Io { .. } => pyo3::exceptions::PyOSError::new_err(e.to_string()),
+        tac_sea::TextFileError::NotText(p) => err(p),
+    })
+}
+
 /// Runs `work` on a thread of its own while the calling (Python) thread waits without the
 /// GIL, looking for signals every 20 ms: when a signal handler raises (Ctrl-C:
 /// KeyboardInterrupt), `stop` is set, the work (which must look at `stop`) is awaited and the

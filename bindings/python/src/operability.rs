@@ -65,8 +65,7 @@ impl ScatterDiagram {
     #[staticmethod]
     fn from_csv(path: std::path::PathBuf) -> PyResult<Self> {
         let name = path.display().to_string();
-        let text = std::fs::read_to_string(&path)
-            .map_err(|e| pyo3::exceptions::PyOSError::new_err(format!("{name}: {e}")))?;
+        let text = crate::read_text(&path)?;
         Core::from_csv(&name, &text)
             .map(|d| Self { d })
             .map_err(err)

@@ -200,9 +200,7 @@ impl RaoTable {
     fn from_file(path: std::path::PathBuf, ulen: Option<f64>, speed: f64) -> PyResult<Self> {
         let read = |p: &std::path::Path| {
             let name = p.display().to_string();
-            std::fs::read_to_string(p)
-                .map(|text| (name.clone(), text))
-                .map_err(|e| pyo3::exceptions::PyOSError::new_err(format!("{name}: {e}")))
+            crate::read_text(p).map(|text| (name.clone(), text))
         };
         let (name, text) = read(&path)?;
         let ulen = match (ulen, gdf_beside(&path)) {

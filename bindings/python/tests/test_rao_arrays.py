@@ -68,3 +68,14 @@ def test_wamit_needs_its_length_scale(tmp_path):
     (tmp_path / "fpso.gdf").write_text("FPSO hull\n ULEN GRAV\n")
     with pytest.raises(tac.TacError, match="fpso.gdf:2"):
         tac.RaoTable.from_file(four)
+
+
+def test_a_file_that_is_not_text_is_a_tac_error_with_its_line(tmp_path):
+    # Regression (issue 31): a 0xFF byte in a .re1 raised OSError("stream did not contain
+    # valid UTF-8") with no file or line.
+    bad = tmp_path / "ship.re1"
+    bad.write_bytes(b"VERES\nline two\nab\xffcd\n")
+    with pytest.raises(tac.TacError, match=r"ship\.re1:3: byte 0xFF at column 3"):
+        tac.RaoTable.from_file(bad)
+    with pytest.raises(OSError):
+        tac.RaoTable.from_file(tmp_path / "absent.re1")

@@ -50,6 +50,10 @@ def test_an_exception_in_progress_ends_the_run_and_propagates():
     ids=["simulate", "sweep", "saturation_onset", "Workspace.build"],
 )
 def test_ctrl_c_stops_long_calls_within_a_second(call):
+    # The handler this test relies on is set here, not inherited: a suite started with SIGINT
+    # ignored (a background job of a non-interactive shell, nohup) would otherwise never see
+    # the KeyboardInterrupt (regression, issue 31).
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     timer = interrupt_after(0.5)
     start = time.monotonic()
     try:
@@ -57,6 +61,7 @@ def test_ctrl_c_stops_long_calls_within_a_second(call):
             call()
     finally:
         timer.cancel()
+        signal.signal(signal.SIGINT, previous)
     waited = time.monotonic() - start - 0.5
     assert waited < 1.5, f"stopped {waited:.2f} s after Ctrl-C"
 

@@ -64,7 +64,7 @@ fn scatter(arg: &str) -> Res<ScatterDiagram> {
     if arg == NORTH_ATLANTIC {
         return north_atlantic();
     }
-    let text = std::fs::read_to_string(arg).map_err(|e| format!("read {arg}: {e}"))?;
+    let text = tac_sea::read_text(std::path::Path::new(arg))?;
     Ok(ScatterDiagram::from_csv(arg, &text)?)
 }
 

@@ -146,7 +146,7 @@ impl RunDir {
             // Made beside it with its note, then renamed into place: never without a marker.
             let parent = out.parent().filter(|p| !p.as_os_str().is_empty());
             if let Some(parent) = parent {
-                op("create folder", parent, || fs::create_dir_all(parent))?;
+                op("create folder", out, || fs::create_dir_all(parent))?;
             }
             let name = out
                 .file_name()

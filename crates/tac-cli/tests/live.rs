@@ -128,6 +128,62 @@ fn scenario(dir: &Path, protocol: &str, extra: &str) -> (PathBuf, Scenario) {
     (path.clone(), Scenario::from_file(&path).unwrap())
 }
 
+/// Why a live run cannot be compared with the offline one, from what the runner and the rig
+/// report: the runner says it did not keep its deadlines (the system refused it what it asked
+/// for, or more than one tick in a thousand was missed or overran), the rig was refused what
+/// it asked for or missed more than one deadline in a thousand, or the rig went without a new
+/// command on more than 1 % of its ticks. `None`: both held.
+fn not_held(run: &serde_json::Value, rig: &serde_json::Value) -> Option<String> {
+    let mut why = Vec::new();
+    for (who, r) in [("runner", run), ("rig", rig)] {
+        for (k, v) in r["realtime"].as_object().into_iter().flatten() {
+            if v["ok"] != true {
+                why.push(format!("{who}: {k}: {}", v["what"]));
+            }
+        }
+    }
+    if run["kept_deadlines"] != true {
+        why.push(format!(
+            "runner: {} of {} ticks missed (first at {} s), {} overruns",
+            run["missed_ticks"], run["ticks"], run["missed_at_s"][0], run["overruns"]
+        ));
+    }
+    let count = |key: &str| rig[key].as_u64().unwrap_or(u64::MAX);
+    let ticks = rig["ticks"].as_u64().unwrap_or(0);
+    if count("missed_deadlines").saturating_mul(1000) > ticks {
+        why.push(format!(
+            "rig: {} of {ticks} deadlines missed (first at {} s)",
+            rig["missed_deadlines"], rig["missed_at_s"][0]
+        ));
+    }
+    if count("ticks_without_new_command").saturating_mul(100) > ticks {
+        why.push(format!(
+            "rig: {} of {ticks} ticks without a new command (first at {} s)",
+            rig["ticks_without_new_command"], rig["without_new_command_at_s"][0]
+        ));
+    }
+    (!why.is_empty()).then(|| why.join("; "))
+}
+
+/// Where a live test that could not be judged says so, for the test command to print: a
+/// passing test's output is not shown, and such a pass must not be silent.
+fn report_not_judged(test: &str, why: &str) {
+    let line = format!("{test}: not judged: the host did not hold the deadlines: {why}\n");
+    eprint!("{line}");
+    let path = Path::new(env!("CARGO_TARGET_TMPDIR")).join("live-not-judged.txt");
+    let mut f = std::fs::OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(path)
+        .unwrap();
+    use std::io::Write;
+    f.write_all(line.as_bytes()).unwrap();
+}
+
+/// The runner against the rig, judged by what they report (issue 31: the verdict depended on
+/// how busy the machine was). Both ask for locked memory, SCHED_FIFO and a CPU each and wait
+/// on absolute deadlines; when they say they held them, e_c must be within 1.2x of the offline
+/// simulation; when they say they did not, the test says precisely why and does not judge.
 #[test]
 fn runner_against_rig_matches_the_offline_simulation() {
     let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
@@ -138,24 +194,29 @@ fn runner_against_rig_matches_the_offline_simulation() {
         let (rig, run, _) = live(&dir, &path, &[]);
         let e_c = rig["e_c_rms_m"].as_f64().unwrap();
         eprintln!(
-            "{protocol}: e_c RMS live {:.2} mm, offline {:.2} mm ({:.3}x); runner late p99 {} us, {} ticks missed, {} overruns; rig {} ticks without a new command",
+            "{protocol}: e_c RMS live {:.2} mm, offline {:.2} mm ({:.3}x); runner late p99 {} us, {} ticks missed, {} overruns; rig {} ticks without a new command, {} deadlines missed",
             e_c * 1e3,
             offline * 1e3,
             e_c / offline,
             run["lateness_us"]["p99"],
             run["missed_ticks"],
             run["overruns"],
-            rig["ticks_without_new_command"]
-        );
-        assert!(
-            e_c <= 1.2 * offline && e_c >= offline / 1.2,
-            "{protocol}: {e_c} against {offline}"
+            rig["ticks_without_new_command"],
+            rig["missed_deadlines"]
         );
         assert!(rig["ticks"].as_u64().unwrap() >= 60_000, "60 s evaluated");
         assert_eq!(run["mru_bad_frames"], 0);
         assert!(
             run["mru_frames"].as_u64().unwrap() >= 6900,
             "an MRU frame every 10 ms"
+        );
+        if let Some(why) = not_held(&run, &rig) {
+            report_not_judged(&format!("runner_against_rig ({protocol})"), &why);
+            continue;
+        }
+        assert!(
+            e_c <= 1.2 * offline && e_c >= offline / 1.2,
+            "{protocol}: {e_c} against {offline} with the deadlines held"
         );
     }
 }

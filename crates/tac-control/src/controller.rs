@@ -4,6 +4,7 @@
 //! [`Controller`]. The tick itself, stage by stage, is in `step.rs`.
 
 use crate::config::ControllerConfig;
+use crate::crane_loop::CraneShare;
 use crate::encoder::JointWatch;
 use crate::error::ConfigError;
 use crate::io::{Command, Inputs, Mode, Outputs};
@@ -94,6 +95,8 @@ pub struct State<T: Real = f64> {
     pub(crate) encoders: [JointWatch<T>; 3],
     /// The crane joint-rate command of the last tick, rad/s (zero without the crane loop).
     pub(crate) beta_dot_cmd: [T; 3],
+    /// What the crane is asked for and does, for its share of the compensation.
+    pub(crate) crane_share: CraneShare<T>,
     /// The anti-sway offset of the TCP target.
     pub(crate) sway: SwayState<T>,
     pub(crate) mru: Staleness,
@@ -262,6 +265,7 @@ impl<'a, T: Real> Prepared<'a, T> {
             last_u: u0,
             encoders: alpha_now.map(JointWatch::at),
             beta_dot_cmd: [T::zero(); 3],
+            crane_share: CraneShare::new(),
             sway: SwayState::new(),
             mru: Staleness::default(),
             encoder: Staleness::default(),

@@ -26,6 +26,25 @@
 //! three TCP coordinates; here the crane alone is square (3 joints, 3 coordinates), so the
 //! split is by dynamics, not by null space.
 //!
+//! **The crane helps or stands aside.** A crane asked for more than it can do makes things
+//! worse, not better: limited in rate and above all in acceleration, or lagging behind its
+//! commands (its hydraulic servo), it moves out of phase with the vessel, and the TAC must then
+//! compensate the vessel's motion *and* the crane's wrong one (regression: with rate limits
+//! 3/2/3 deg/s and accelerations 1.5/1/1.5 deg/s^2 at H_s 4.5 m, 40.1 s saturated and e_c RMS
+//! 137 mm against 25.7 s and 87.4 mm with the TAC alone). So the crane is asked for a share
+//! k in [0, 1] of the wanted rates, `k = k_limits k_follow`, both from running statistics over
+//! `SHARE_MEMORY` s ([`CraneShare`]):
+//! - `k_limits`: the largest share whose rates and accelerations stay within the joints'
+//!   limits at `PEAK_FACTOR` times their RMS, `min_j min(1, r_j / (c rms(w_j)),
+//!   a_j / (c rms(w_dot_j)))`: the crane takes the part of the motion it can follow in phase,
+//!   not a clipped and distorted version of all of it;
+//! - `k_follow`: how much of what it is asked the crane really does in phase, the least-squares
+//!   gain `<m . c> / <m . m>` of the measured joint rates m against the rates c it was asked
+//!   for (k times the wanted rates, before the limiter; each joint in units of its rate limit),
+//!   clamped to [0, 1]: for a servo of gain g and lag phi it is cos(phi) / g, the share that
+//!   leaves the TAC the least to do, and it falls as the crane's own tracking error grows,
+//!   whether from its servo or from the limiter cutting what it was asked.
+//!
 //! J_h is inverted by damped least squares near the straight-arm singularity, and each joint
 //! brakes before the angle limits given for the loop (which keep the crane on its elbow
 //! branch: crossing the straight arm would flip it). Degrades safely: without live vessel and
@@ -118,6 +137,103 @@ pub struct CraneCommand<T> {
     pub limited: bool,
 }
 
+/// Time constant of the crane-share statistics, s: a sea state's worth of wave groups.
+const SHARE_MEMORY: f64 = 60.0;
+
+/// The wanted rates' RMS times this must fit within the limits for the crane to take all.
+const PEAK_FACTOR: f64 = 2.0;
+
+/// Time constant of the low-pass through which the wanted rates are differentiated, s (the
+/// MRU's samples step the wanted rate; the waves are ten times slower).
+const ACCEL_FILTER: f64 = 0.2;
+
+/// Running statistics of what the crane is asked for and what it does (exponential means
+/// over [`SHARE_MEMORY`], bias-corrected from the first tick), for its share k (crate docs).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub(crate) struct CraneShare<T> {
+    /// Sum of the means' weights (1 - d^n).
+    weight: T,
+    /// Mean square of the wanted rates, per joint, rad^2/s^2.
+    rate_sq: [T; 3],
+    /// Mean square of the low-passed wanted rates' derivatives, per joint, rad^2/s^4.
+    accel_sq: [T; 3],
+    /// The low-passed wanted rates, rad/s (None before the first).
+    filtered: Option<[T; 3]>,
+    /// Mean of m . c and of m . m (measured and asked rates in units of the limits).
+    followed: T,
+    measured_sq: T,
+    /// The rates asked for last tick (k times the wanted ones), rad/s.
+    asked: [T; 3],
+}
+
+impl<T: Real> CraneShare<T> {
+    pub(crate) fn new() -> Self {
+        let z = T::zero();
+        Self {
+            weight: z,
+            rate_sq: [z; 3],
+            accel_sq: [z; 3],
+            filtered: None,
+            followed: z,
+            measured_sq: z,
+            asked: [z; 3],
+        }
+    }
+
+    /// Takes this tick's wanted rates `wanted` and the measured rates `measured` (rad/s);
+    /// returns the share k and remembers what it asks for.
+    fn update(
+        &mut self,
+        act: &CraneActuators<T>,
+        wanted: &Vector3<T>,
+        measured: &[T; 3],
+        dt: T,
+    ) -> T {
+        let c = |x: f64| convert::<f64, T>(x);
+        let a = dt / (c(SHARE_MEMORY) + dt);
+        let lp = dt / (c(ACCEL_FILTER) + dt);
+        self.weight += a * (T::one() - self.weight);
+        let prev = self.filtered.unwrap_or_else(|| (*wanted).into());
+        let mut filtered = prev;
+        let (mut mc, mut mm) = (T::zero(), T::zero());
+        let mut k_limits = T::one();
+        let peak = c(PEAK_FACTOR);
+        for j in 0..3 {
+            filtered[j] = prev[j] + lp * (wanted[j] - prev[j]);
+            let w_dot = (filtered[j] - prev[j]) / dt;
+            self.rate_sq[j] += a * (wanted[j] * wanted[j] - self.rate_sq[j]);
+            self.accel_sq[j] += a * (w_dot * w_dot - self.accel_sq[j]);
+            let rate_rms = (self.rate_sq[j] / self.weight).sqrt();
+            let accel_rms = (self.accel_sq[j] / self.weight).sqrt();
+            for (limit, rms) in [(act.rate_max[j], rate_rms), (act.accel_max[j], accel_rms)] {
+                if peak * rms > limit {
+                    k_limits = k_limits.min(limit / (peak * rms));
+                }
+            }
+            let r2 = act.rate_max[j] * act.rate_max[j];
+            mc += measured[j] * self.asked[j] / r2;
+            mm += measured[j] * measured[j] / r2;
+        }
+        self.filtered = Some(filtered);
+        self.followed += a * (mc - self.followed);
+        self.measured_sq += a * (mm - self.measured_sq);
+        // A crane at rest has shown nothing yet: it is trusted with its share.
+        let tiny: T = c(1e-12);
+        let k_follow = if self.measured_sq > tiny {
+            (self.followed / self.measured_sq)
+                .max(T::zero())
+                .min(T::one())
+        } else {
+            T::one()
+        };
+        let k = k_limits * k_follow;
+        let k = if k.is_finite() { k } else { T::zero() };
+        self.asked = (*wanted * k).into();
+        k
+    }
+}
+
 /// The crane's forward kinematics and Jacobian at the measured joints.
 pub(crate) type CraneKinematics<T> = (Transform<T>, SMatrix<T, 6, 3>);
 
@@ -149,6 +265,13 @@ impl<T: Real> Prepared<'_, T> {
         };
         let wanted = view.and_then(|v| self.crane_wanted(&cl, state, inp, &v));
         let active = wanted.is_some();
+        // The crane's share of what it is wanted to do (the crate docs: helps or stands aside).
+        let wanted = wanted.map(|w| {
+            let k = state
+                .crane_share
+                .update(&cl.actuators, &w, &inp.beta_dot, self.cfg.dt);
+            w * k
+        });
         let (beta_dot, limited) = limit(
             &cl.actuators,
             &beta,

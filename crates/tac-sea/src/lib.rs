@@ -39,7 +39,7 @@ pub use scatter::{
 };
 pub use spectrum::{CosTwoS, SeaStateError, Spectrum, dnv_gamma};
 pub use speeds::RaoSpeeds;
-pub use table_text::ParseError;
+pub use table_text::{ParseError, TextFileError, read_text, text_of};
 pub use tabulated::{DirectionalTable, SpectrumTable};
 pub use veres::{VeresParticulars, parse_re1};
 pub use wamit::parse_4;

@@ -260,3 +260,26 @@ fn wamit_ulen_is_required_and_scales_rotations_only() {
         .to_string();
     assert!(e.starts_with("fpso.gdf:2:"), "{e}");
 }
+
+/// Regression (issue 31): a 0xFF byte in a `.re1` gave "stream did not contain valid UTF-8",
+/// with no file or line. The error names both, and the byte's column.
+#[test]
+fn a_byte_that_is_not_text_is_named_with_its_line() {
+    let dir = std::env::temp_dir().join(format!("tac-not-text-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("ship.re1");
+    std::fs::write(&path, b"VERES\nline two\nab\xFFcd\n").unwrap();
+    let e = tac_sea::read_text(&path).unwrap_err();
+    let msg = e.to_string();
+    assert!(
+        msg.starts_with(&format!("{}:3: byte 0xFF at column 3", path.display())),
+        "{msg}"
+    );
+    assert!(matches!(e, tac_sea::TextFileError::NotText(ref p) if p.line == 3));
+    let missing = tac_sea::read_text(&dir.join("absent.re1")).unwrap_err();
+    assert!(
+        matches!(missing, tac_sea::TextFileError::Io { .. }),
+        "{missing}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

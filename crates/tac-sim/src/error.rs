@@ -4,7 +4,7 @@ use crate::validate::ScenarioError;
 use tac_control::ConfigError;
 use tac_kinematics::KinematicsError;
 use tac_kinematics::crane::CraneError;
-use tac_sea::{ParseError, RaoError, SeaStateError};
+use tac_sea::{ParseError, RaoError, SeaStateError, TextFileError};
 
 /// Why a simulation could not run. File errors name the file (and the line).
 #[derive(Debug, thiserror::Error)]
@@ -24,7 +24,8 @@ pub enum SimError {
     /// An RAO file was refused.
     #[error(transparent)]
     Rao(#[from] RaoError),
-    /// A recorded-motion file was refused.
+    /// A recorded-motion file was refused, or a file named by the scenario is not text
+    /// (file and line).
     #[error(transparent)]
     MotionFile(#[from] ParseError),
     /// The sea state was refused.
@@ -79,5 +80,17 @@ impl SimError {
     pub fn crane(context: impl Into<String>) -> impl FnOnce(CraneError) -> Self {
         let context = context.into();
         move |source| SimError::Crane { context, source }
+    }
+}
+
+impl From<TextFileError> for SimError {
+    fn from(e: TextFileError) -> Self {
+        match e {
+            TextFileError::Io { file, source } => SimError::Io {
+                path: file,
+                error: source,
+            },
+            TextFileError::NotText(p) => SimError::MotionFile(p),
+        }
     }
 }

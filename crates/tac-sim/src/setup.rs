@@ -15,10 +15,7 @@ use tac_sea::{
 
 fn read(sc: &Scenario, file: &str) -> Result<(String, String), SimError> {
     let path = sc.base_dir.join(file);
-    let text = std::fs::read_to_string(&path).map_err(|error| SimError::Io {
-        path: path.display().to_string(),
-        error,
-    })?;
+    let text = tac_sea::read_text(&path)?;
     Ok((path.display().to_string(), text))
 }
 
@@ -39,10 +36,7 @@ pub fn rao_table(sc: &Scenario) -> Result<RaoTable, SimError> {
         (Some(u), _) => Some(u),
         (None, Some(gdf)) => {
             let gdf_name = gdf.display().to_string();
-            let gdf_text = std::fs::read_to_string(&gdf).map_err(|error| SimError::Io {
-                path: gdf_name.clone(),
-                error,
-            })?;
+            let gdf_text = tac_sea::read_text(&gdf)?;
             Some(gdf_ulen(&gdf_name, &gdf_text)?)
         }
         (None, None) => None,

@@ -145,8 +145,19 @@ fn range(key: &str, v: f64, lo: f64, hi: f64) -> Result<(), ScenarioError> {
     } else {
         Err(ScenarioError::new(
             key,
-            format!("{v} is outside [{lo}, {hi}]"),
+            format!("{} is outside [{}, {}]", num(v), num(lo), num(hi)),
         ))
+    }
+}
+
+/// A number for a message: plain where that is short, else in exponent form (regression:
+/// `rate_hz = -5` printed its bounds as 300 digits each).
+pub(crate) fn num(x: f64) -> String {
+    let a = x.abs();
+    if x == 0.0 || !x.is_finite() || (1e-4..1e9).contains(&a) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
     }
 }
 
@@ -185,10 +196,7 @@ impl Scenario {
 
     /// Reads and validates a TOML file; relative file paths in it start from its folder.
     pub fn from_file(path: &Path) -> Result<Self, crate::SimError> {
-        let text = std::fs::read_to_string(path).map_err(|error| crate::SimError::Io {
-            path: path.display().to_string(),
-            error,
-        })?;
+        let text = tac_sea::read_text(path)?;
         let mut s = Self::from_toml(&path.display().to_string(), &text)?;
         s.base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
         Ok(s)
@@ -270,7 +278,19 @@ impl Scenario {
         let count =
             |key: &str, v: usize, lo: usize, hi: usize| range(key, v as f64, lo as f64, hi as f64);
         range("duration", self.duration, 0.0, 1e6)?;
-        range("settle", self.settle, 0.0, self.duration)?;
+        range("settle", self.settle, 0.0, 1e6)?;
+        if self.settle > self.duration {
+            // Regression (issue 31): `--duration 5` blamed `settle`, a key never set.
+            return Err(ScenarioError::new(
+                "duration",
+                format!(
+                    "{} s is shorter than the settle time, {} s (`settle`: the time before the \
+                     metrics start); give a longer duration or a shorter settle",
+                    num(self.duration),
+                    num(self.settle)
+                ),
+            ));
+        }
         let sea = &self.sea;
         range("sea.heading_deg", sea.heading_deg, -360.0, 360.0)?;
         let v = &self.vessel;
@@ -348,7 +368,15 @@ impl Scenario {
         let c = &self.control;
         // Bounds of rate_hz itself are the controller's (its dt); it must be positive here
         // because the sensors and the output are set against it.
-        range("control.rate_hz", c.rate_hz, f64::MIN_POSITIVE, f64::MAX)?;
+        if !(c.rate_hz.is_finite() && c.rate_hz > 0.0) {
+            return Err(ScenarioError::new(
+                "control.rate_hz",
+                format!(
+                    "{} Hz: the control rate must be a positive number",
+                    num(c.rate_hz)
+                ),
+            ));
+        }
         let m = &self.motor;
         if let Some(r) = m.rate_limit {
             range("motor.rate_limit", r, 1e-3, 1e3)?;

@@ -76,3 +76,55 @@ fn crane_in_the_loop_compensates_hs_4_5() {
     assert!(ff.e_c.norm.rms < 0.010, "{}", ff.e_c.norm.rms);
     assert!(!alone.crane.in_loop && alone.crane.rate_use == [0.0; 3]);
 }
+
+/// Regression (issue 31): a slow crane in the loop was worse than no crane (rate 3/2/3 deg/s,
+/// acceleration 1.5/1/1.5 deg/s^2 at H_s 4.5 m: 40.1 s saturated and e_c RMS 137 mm against
+/// 25.7 s and 87.4 mm alone). The crane now helps or stands aside: over a grid of its limits,
+/// rates 1 to 12 deg/s and accelerations 0.5 to 12 deg/s^2, at H_s 3 and 4.5 m in the paper's
+/// sea, the crane in the loop is never worse than the TAC alone in saturated time or e_c RMS
+/// (within 2 %).
+#[test]
+fn the_crane_helps_or_stands_aside() {
+    let mut cases = Vec::new();
+    for hs in [3.0, 4.5] {
+        let mut s = Scenario::paper();
+        s.sea.hs = hs;
+        s.output.series_hz = 0.0;
+        cases.push(s.clone());
+        for rate in [1.0, 3.0, 6.0, 12.0] {
+            for accel in [0.5, 2.0, 6.0, 12.0] {
+                let mut c = s.clone();
+                c.crane.in_loop = true;
+                c.crane.rate_limit_deg_s = [rate; 3];
+                c.crane.accel_limit_deg_s2 = [accel; 3];
+                cases.push(c);
+            }
+        }
+    }
+    let stop = std::sync::atomic::AtomicBool::new(false);
+    let ms: Vec<Metrics> = run_all(&cases, &|_, _| {}, &stop).unwrap();
+    for (s, m) in cases.iter().zip(&ms) {
+        if !s.crane.in_loop {
+            continue;
+        }
+        let alone = ms
+            .iter()
+            .zip(&cases)
+            .find(|(_, c)| !c.crane.in_loop && c.sea.hs == s.sea.hs)
+            .unwrap()
+            .0;
+        let what = format!(
+            "Hs {} rate {:?} accel {:?}: e_c RMS {:.2} mm, {:.2} s saturated; alone {:.2} mm, {:.2} s",
+            s.sea.hs,
+            s.crane.rate_limit_deg_s,
+            s.crane.accel_limit_deg_s2,
+            m.e_c.norm.rms * 1e3,
+            m.saturated_time,
+            alone.e_c.norm.rms * 1e3,
+            alone.saturated_time
+        );
+        println!("{what}");
+        assert!(m.e_c.norm.rms <= 1.02 * alone.e_c.norm.rms, "{what}");
+        assert!(m.saturated_time <= 1.02 * alone.saturated_time, "{what}");
+    }
+}

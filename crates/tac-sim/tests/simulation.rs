@@ -460,3 +460,40 @@ fn wamit_ulen_from_the_scenario_or_the_gdf() {
     assert!((roll(&one) / roll(&from_gdf) - 100.0).abs() < 1e-9);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Regressions (issue 31): messages that name what is wrong, in a line one can read.
+#[test]
+fn messages_name_the_cause() {
+    // A negative rate: 738 characters with both bounds in full decimal before.
+    let e = Scenario::from_toml("neg.toml", "name = \"x\"\n[control]\nrate_hz = -5\n")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("`control.rate_hz`: -5 Hz: the control rate must be a positive"),
+        "{e}"
+    );
+    assert!(e.len() < 150, "{} characters: {e}", e.len());
+    // A duration shorter than the settle time blamed `settle`, a key the user never set.
+    let e = Scenario::from_toml("short.toml", "name = \"x\"\nduration = 5.0\n")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("`duration`: 5 s is shorter than the settle time"),
+        "{e}"
+    );
+    // A short motion-CSV line said "not a number".
+    let header = "t,x,y,z,phi,theta,psi,u,v,w,p,q,r\n";
+    let text = format!("{header}0,0,0,0,0,0,0,0,0,0,0,0,0\n1,0,0\n");
+    let e = tac_sea::RecordedMotion::parse("m.csv", &text)
+        .unwrap_err()
+        .to_string();
+    assert!(e.starts_with("m.csv:3: column `z` missing"), "{e}");
+    let text = format!("{header}0,0,0,abc,0,0,0,0,0,0,0,0,0\n");
+    let e = tac_sea::RecordedMotion::parse("m.csv", &text)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("m.csv:2: column `z`: `abc` is not a number"),
+        "{e}"
+    );
+}

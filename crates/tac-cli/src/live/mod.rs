@@ -3,6 +3,7 @@
 //! interface). What they share: absolute deadlines, per-tick statistics, byte sources read on
 //! their own threads.
 
+pub mod realtime;
 pub mod rig;
 pub mod run;
 
@@ -18,8 +19,22 @@ use std::time::{Duration, Instant};
 /// ones after it.
 pub struct Ticker {
     start: Instant,
+    /// The start on `CLOCK_MONOTONIC` (the clock `Instant` reads on Linux), s.
+    #[cfg(target_os = "linux")]
+    start_monotonic: f64,
     dt: f64,
     k: u64,
+}
+
+/// How long before a deadline the wait stops sleeping and spins, s: a sleep's wake-up is late
+/// by tens of microseconds on a loaded machine, a short spin is not.
+const SPIN: f64 = 50e-6;
+
+#[cfg(target_os = "linux")]
+fn monotonic() -> f64 {
+    use nix::time::{ClockId, clock_gettime};
+    clock_gettime(ClockId::CLOCK_MONOTONIC)
+        .map_or(0.0, |t| t.tv_sec() as f64 + t.tv_nsec() as f64 * 1e-9)
 }
 
 impl Ticker {
@@ -27,6 +42,8 @@ impl Ticker {
     pub fn new(dt: f64) -> Self {
         Self {
             start: Instant::now(),
+            #[cfg(target_os = "linux")]
+            start_monotonic: monotonic(),
             dt,
             k: 0,
         }
@@ -42,20 +59,44 @@ impl Ticker {
         self.start.elapsed().as_secs_f64()
     }
 
-    /// Sleeps until the next deadline. If it wakes so late that later deadlines have passed
-    /// too, those ticks are missed: the next deadline is the first still ahead. Returns how
-    /// late it woke for the newest passed deadline (s) and how many deadlines it missed.
-    ///
-    /// Missing ticks instead of running them in a burst: a burst would run the controller
-    /// several times on the same sensor data within microseconds. On this project's shared
-    /// virtual machines the host stalls both processes for milliseconds now and then (p99
-    /// lateness 2 ms even under SCHED_FIFO, p50 30-90 us); spinning instead of sleeping made
-    /// it worse (p99 3.3-3.9 ms).
-    pub fn wait(&mut self) -> (f64, u64) {
-        let deadline = self.k as f64 * self.dt;
-        let ahead = deadline - self.now();
+    /// Sleeps until `SPIN` before `deadline` (s since the start) on the absolute clock.
+    #[cfg(target_os = "linux")]
+    fn sleep_until(&self, deadline: f64) {
+        use nix::sys::time::TimeSpec;
+        use nix::time::{ClockId, ClockNanosleepFlags, clock_nanosleep};
+        let at = self.start_monotonic + deadline - SPIN;
+        let secs = at.floor();
+        let wake = TimeSpec::new(secs as _, ((at - secs) * 1e9) as _);
+        // EINTR (a signal) only shortens the sleep: the spin below still waits the rest.
+        let _ = clock_nanosleep(
+            ClockId::CLOCK_MONOTONIC,
+            ClockNanosleepFlags::TIMER_ABSTIME,
+            &wake,
+        );
+    }
+
+    #[cfg(not(target_os = "linux"))]
+    fn sleep_until(&self, deadline: f64) {
+        let ahead = deadline - SPIN - self.now();
         if ahead > 0.0 {
             std::thread::sleep(Duration::from_secs_f64(ahead));
+        }
+    }
+
+    /// Waits for the next deadline: asleep on the absolute clock until `SPIN` before it, then
+    /// spinning. If it wakes so late that later deadlines have passed too, those ticks are
+    /// missed: the next deadline is the first still ahead. Returns how late it woke for the
+    /// newest passed deadline (s) and how many deadlines it missed.
+    ///
+    /// Missing ticks instead of running them in a burst: a burst would run the controller
+    /// several times on the same sensor data within microseconds.
+    pub fn wait(&mut self) -> (f64, u64) {
+        let deadline = self.k as f64 * self.dt;
+        if deadline - self.now() > SPIN {
+            self.sleep_until(deadline);
+        }
+        while self.now() < deadline {
+            std::hint::spin_loop();
         }
         let now = self.now();
         let passed = ((now - deadline) / self.dt).floor().max(0.0) as u64;
@@ -73,6 +114,43 @@ impl Ticker {
     pub fn next_deadline(&self) -> f64 {
         self.k as f64 * self.dt
     }
+}
+
+/// The times (s) of up to [`Moments::KEPT`] events and how many there were, for a report
+/// that names every missed deadline without growing without bound.
+#[derive(Debug, Clone, Default, Serialize, PartialEq)]
+pub struct Moments {
+    /// How many.
+    pub count: u64,
+    /// The first [`Moments::KEPT`] of them, s since the start.
+    pub at_s: Vec<f64>,
+}
+
+impl Moments {
+    /// How many times are kept.
+    pub const KEPT: usize = 1000;
+
+    /// `n` events at `t` (s).
+    pub fn add(&mut self, t: f64, n: u64) {
+        self.count += n;
+        for _ in 0..n {
+            if self.at_s.len() < Self::KEPT {
+                self.at_s.push(t);
+            }
+        }
+    }
+}
+
+/// The real-time options `tac run` and `tac rig` share.
+#[derive(clap::Args, Debug, Clone)]
+pub struct RealTimeArgs {
+    /// SCHED_FIFO priority of the loop's thread (1-99).
+    #[arg(long, default_value_t = 50)]
+    pub priority: u8,
+    /// The CPU to pin the loop to (absent: `tac run` the last one it may use, `tac rig` the
+    /// first).
+    #[arg(long)]
+    pub cpu: Option<usize>,
 }
 
 /// p50, p99 and the largest of a set of per-tick values, in the unit they are scaled to.

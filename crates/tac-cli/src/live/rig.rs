@@ -11,7 +11,8 @@
 //! first command arrives, so that rig and offline simulation see the same waves. At the end:
 //! e_c and e_s (eq. 61) over t >= `settle`, in `metrics.json`.
 
-use super::{Spread, Ticker};
+use super::realtime::{self, RealTime};
+use super::{Moments, RealTimeArgs, Spread, Ticker};
 use crate::outdir::RunDir;
 use serde::Serialize;
 use std::net::{SocketAddr, UdpSocket};
@@ -52,6 +53,8 @@ pub struct RigArgs {
     /// Output folder.
     #[arg(long, default_value = "out/rig")]
     pub out: PathBuf,
+    #[command(flatten)]
+    pub realtime: RealTimeArgs,
 }
 
 /// What `metrics.json` holds.
@@ -70,8 +73,14 @@ struct RigMetrics {
     bad_datagrams: u64,
     /// Ticks run on the previous tick's (or an older) command.
     ticks_without_new_command: u64,
+    /// When (the first 1000), s.
+    without_new_command_at_s: Vec<f64>,
     /// Deadlines passed while the rig was late (their plant ticks ran at the next wake).
     missed_deadlines: u64,
+    /// When (the first 1000), s.
+    missed_at_s: Vec<f64>,
+    /// What the system granted the rig's loop.
+    realtime: RealTime,
     /// How late the rig's ticks woke, us.
     lateness_us: Spread,
     /// Why it stopped.
@@ -147,6 +156,8 @@ pub fn rig_cmd(a: &RigArgs) -> Res<()> {
         }
         std::thread::sleep(std::time::Duration::from_millis(10));
     };
+    let rt = realtime::enter(a.realtime.priority, a.realtime.cpu.or(Some(0)));
+    println!("tac rig: real time: {}", rt.summary());
     let mut ticker = Ticker::new(dt);
     let mut lateness = Vec::new();
     let mut sensed = first;
@@ -155,7 +166,7 @@ pub fn rig_cmd(a: &RigArgs) -> Res<()> {
     let stopped = 'run: loop {
         let (late, missed) = ticker.wait();
         lateness.push(late);
-        m.missed += missed;
+        m.missed.add(ticker.now(), missed);
         // The plant keeps the wall clock: ticks missed by a late wake still run, on the last
         // command; the sensors are sent once, for the newest tick.
         for i in 0..=missed {
@@ -167,7 +178,7 @@ pub fn rig_cmd(a: &RigArgs) -> Res<()> {
                         cmd = c;
                         last_command = ticker.now();
                     }
-                    None => m.stale += 1,
+                    None => m.stale.add(ticker.now(), 1),
                 }
                 if ticker.now() - last_command > a.idle_exit {
                     break 'run format!("no command for {} s", a.idle_exit);
@@ -183,7 +194,7 @@ pub fn rig_cmd(a: &RigArgs) -> Res<()> {
             }
         }
     };
-    let metrics = m.finish(&sc, name, Spread::of(&mut lateness, 1e6), stopped);
+    let metrics = m.finish(&sc, name, Spread::of(&mut lateness, 1e6), stopped, &rt);
     println!(
         "tac rig: e_c RMS {:.2} mm (max {:.2} mm), e_s RMS {:.1} mm over {:.1} s ({}); {} MRU frames, {} commands ({} ticks without a new one, {} bad datagrams, {} deadlines missed); late p50 {:.0} us, p99 {:.0} us, max {:.0} us",
         metrics.e_c_rms_m * 1e3,
@@ -238,8 +249,8 @@ struct Stats {
     mru_frames: u64,
     commands: u64,
     bad: u64,
-    stale: u64,
-    missed: u64,
+    stale: Moments,
+    missed: Moments,
 }
 
 impl Stats {
@@ -257,6 +268,7 @@ impl Stats {
         protocol: &'static str,
         lateness_us: Spread,
         stopped: String,
+        realtime: &RealTime,
     ) -> RigMetrics {
         let n = self.n.max(1) as f64;
         RigMetrics {
@@ -271,8 +283,11 @@ impl Stats {
             mru_frames_sent: self.mru_frames,
             commands_received: self.commands,
             bad_datagrams: self.bad,
-            ticks_without_new_command: self.stale,
-            missed_deadlines: self.missed,
+            ticks_without_new_command: self.stale.count,
+            without_new_command_at_s: self.stale.at_s.clone(),
+            missed_deadlines: self.missed.count,
+            missed_at_s: self.missed.at_s.clone(),
+            realtime: realtime.clone(),
             lateness_us,
             stopped,
         }

@@ -18,7 +18,8 @@
 //! `tac run` again. The runner stops by itself at `--duration`, or when no readings have come
 //! for `--idle-exit` s.
 
-use super::{Endpoint, Source, Spread, Ticker};
+use super::realtime::{self, RealTime};
+use super::{Endpoint, Moments, RealTimeArgs, Source, Spread, Ticker};
 use crate::outdir::RunDir;
 use serde::Serialize;
 use std::io::Write as _;
@@ -67,6 +68,8 @@ pub struct RunArgs {
     /// Output folder.
     #[arg(long, default_value = "out/run")]
     pub out: PathBuf,
+    #[command(flatten)]
+    pub realtime: RealTimeArgs,
 }
 
 /// What `report.json` holds.
@@ -87,6 +90,14 @@ struct Report {
     /// Deadlines passed while the runner was late: those ticks were not run (the next tick
     /// runs on the newest data instead of a burst on the same data).
     missed_ticks: u64,
+    /// When each was missed (the first 1000), s.
+    missed_at_s: Vec<f64>,
+    /// What the system granted the loop (memory lock, SCHED_FIFO, CPU).
+    realtime: RealTime,
+    /// Whether the runner held its deadlines: everything it asked of the system granted, and
+    /// at most one tick in a thousand missed or overrun (a virtual machine's host stalls
+    /// both processes for milliseconds now and then, even under SCHED_FIFO).
+    kept_deadlines: bool,
     /// Age of the newest MRU bytes at each tick, ms.
     mru_age_ms: Spread,
     /// Age of the newest readings at each tick, ms.
@@ -132,6 +143,9 @@ pub fn run_cmd(a: &RunArgs) -> Res<()> {
         .ok_or("sensors.protocol = \"ideal\": the runner reads a real protocol (--protocol)")?;
     let protocol = sc.sensors.protocol.as_str();
     let mut input = MotionInput::new(wire.decoder(), mounting, pcfg, sc.sensors.predictor);
+    // Before the byte sources' threads start, so that they inherit the scheduling class.
+    let rt = realtime::enter(a.realtime.priority, a.realtime.cpu);
+    println!("tac run: real time: {}", rt.summary());
     let mut ticker = Ticker::new(dt);
     let mru = Source::open(&a.mru, ticker.start())?;
     let readings = Source::open(&Endpoint::Udp(a.readings_on), ticker.start())?;
@@ -175,16 +189,17 @@ pub fn run_cmd(a: &RunArgs) -> Res<()> {
     let (mut lateness, mut compute, mut mru_age, mut readings_age, mut horizon) =
         (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let mut mode_ticks = [0u64; 6];
-    let (mut overruns, mut episodes, mut k, mut missed_ticks) = (0u64, 0u64, 0u64, 0u64);
+    let (mut overruns, mut episodes, mut k) = (0u64, 0u64, 0u64);
+    let mut missed = Moments::default();
     let mut mru_at = f64::NEG_INFINITY;
     let mut live_ticks = 0usize;
     let mut fault_since: Option<f64> = None;
     let mut off = false;
     let mut line = String::new();
     let stopped = loop {
-        let (late, missed) = ticker.wait();
-        missed_ticks += missed;
+        let (late, passed) = ticker.wait();
         let t = ticker.now();
+        missed.add(t, passed);
         for (ta, bytes) in mru.drain() {
             input.receive(ta, &bytes);
             mru_at = ta;
@@ -321,7 +336,10 @@ pub fn run_cmd(a: &RunArgs) -> Res<()> {
         lateness_us: Spread::of(&mut lateness, 1e6),
         compute_us: Spread::of(&mut compute, 1e6),
         overruns,
-        missed_ticks,
+        missed_ticks: missed.count,
+        kept_deadlines: rt.granted() && (missed.count + overruns) * 1000 <= k,
+        missed_at_s: missed.at_s,
+        realtime: rt,
         mru_age_ms: Spread::of(&mut mru_age, 1e3),
         readings_age_ms: Spread::of(&mut readings_age, 1e3),
         horizon_ms: Spread::of(&mut horizon, 1e3),
