@@ -20,7 +20,15 @@ step "cargo doc (warnings are errors)"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked
 
 step "cargo test (workspace)"
+# The live tests judge e_c only when the runner and the rig say they held their deadlines;
+# when they did not, they write why here, and it is printed: a pass is never silent.
+not_judged=target/tmp/live-not-judged.txt
+rm -f "$not_judged"
 cargo test --workspace --locked
+if [ -s "$not_judged" ]; then
+    echo "NOTE: live tests not judged on this host (they passed without comparing e_c):"
+    cat "$not_judged"
+fi
 
 step "firmware link check: #![no_std] #![no_main] binary on the host, no allocator"
 # Links only without std/alloc; with panic-never, only if no panic path survives in the calls.
