@@ -204,8 +204,17 @@ impl KmBinary {
             self.buf.get(p..p + n) == HEADER.get(..n)
         };
         let at = (from..len).find(|&p| starts_here(p)).unwrap_or(len);
-        self.buf.copy_within(at..len, 0);
-        self.len = len - at;
+        // Element by element: no slice operation that could panic (the firmware link check).
+        let mut kept = 0;
+        for i in at..len {
+            if let Some(b) = self.buf.get(i).copied()
+                && let Some(slot) = self.buf.get_mut(kept)
+            {
+                *slot = b;
+                kept += 1;
+            }
+        }
+        self.len = kept;
         at
     }
 }
