@@ -8,7 +8,7 @@ use tac_kinematics::Real;
 /// What [`MotionInput::tick`] gives the controller.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Motion<T> {
-    /// eta, m and rad (NaN while the sensor says its data are not valid).
+    /// eta, m and rad.
     pub eta: [T; 6],
     /// nu, m/s and rad/s.
     pub nu: [T; 6],
@@ -28,7 +28,7 @@ pub struct MotionInput<T> {
     /// Predict to the tick (true) or give the filtered motion at the newest sample (false).
     predict: bool,
     sequence: u32,
-    invalid: bool,
+    invalid: u32,
 }
 
 impl<T: Real> MotionInput<T> {
@@ -46,12 +46,18 @@ impl<T: Real> MotionInput<T> {
             predictor: Predictor::new(cfg),
             predict,
             sequence: 0,
-            invalid: false,
+            invalid: 0,
         }
     }
 
     /// Feeds bytes received at `t_arrival` (s, the clock of [`MotionInput::tick`]; f64 for
     /// every T, see [`Predictor::update`]).
+    ///
+    /// A sample the sensor marks not valid (or that has no attitude) is not a measurement: it
+    /// is not taken and the sample counter does not move, so while the sensor says its data
+    /// are not valid the controller's staleness check (`stale_ticks`) holds it, and a single
+    /// such sample between valid ones (one flipped status bit) costs nothing (regression: it
+    /// gave the controller NaN, a fault hold and a recovery blend of `ramp_time`, each time).
     pub fn receive(&mut self, t_arrival: f64, bytes: &[u8]) {
         for &b in bytes {
             let Some(sample) = self.decoder.push(b) else {
@@ -61,17 +67,16 @@ impl<T: Real> MotionInput<T> {
                 Some(m) => {
                     if self.predictor.update(t_arrival, &m.eta, &m.eta_dot) {
                         self.sequence = self.sequence.wrapping_add(1);
-                        self.invalid = false;
                     }
                 }
-                None => {
-                    // The sensor says its data are not valid (or sent no attitude): the
-                    // controller gets NaN and holds (MRU_NON_FINITE) until valid data return.
-                    self.sequence = self.sequence.wrapping_add(1);
-                    self.invalid = true;
-                }
+                None => self.invalid = self.invalid.saturating_add(1),
             }
         }
+    }
+
+    /// Samples the sensor marked not valid so far.
+    pub fn invalid_samples(&self) -> u32 {
+        self.invalid
     }
 
     /// The motion at `t_now` (s).
@@ -81,15 +86,9 @@ impl<T: Real> MotionInput<T> {
         } else {
             self.predictor.latest()
         };
-        let (eta, nu) = if self.invalid {
-            let nan: T = nalgebra::convert(f64::NAN);
-            ([nan; 6], [nan; 6])
-        } else {
-            (e.eta, e.nu())
-        };
         Motion {
-            eta,
-            nu,
+            eta: e.eta,
+            nu: e.nu(),
             sequence: self.sequence,
             horizon: e.horizon,
         }

@@ -26,19 +26,24 @@
 //! buffers. Fossen (2011, sec. 11.3) uses the same wave model in DP wave filters.
 //!
 //! Outlier gate: every measurement is tested against the filter's own prediction before it is
-//! used, by its normalised innovation squared nu^2 / S (S = P + R, one degree of freedom):
-//! above `gate` (default 25, five standard deviations; a Gaussian innovation exceeds it once
-//! in 1.7 million) it is refused, counted ([`Predictor::rejected`]), and changes nothing: the
-//! channel keeps its state, the mean and variances of the fit are not updated, and its
-//! prediction goes on from its last accepted sample (capped at `max_horizon` as always). A
-//! flipped bit that leaves a value inside the decoders' physical envelope
-//! ([`crate::envelope`]) therefore moves eta by nothing, not by the tens of metres it did. The
-//! way back from a real step in the data (a sensor re-zeroed, a position fix that jumps): a
-//! channel whose measurements have all been refused for `reacquire_time` starts afresh at the
-//! next one ([`Predictor::resets`]), so consistent data are followed again at most
-//! `reacquire_time` plus one sample period after they begin. A sample none of whose channels
-//! was accepted is not a new sample ([`Predictor::update`] returns false): the controller's
-//! staleness check then sees the stream as stopped and holds.
+//! used, by its normalised innovation squared nu^2 / S, one degree of freedom, where S is the
+//! larger of the filter's own innovation variance P + R and the running mean of the innovations
+//! it accepted (the one-mode model is not consistent on an irregular sea: with a precise sensor
+//! such as KM Binary, P + R alone puts ordinary prediction errors at tens of standard
+//! deviations): above `gate` (default 25, five standard deviations; a Gaussian innovation
+//! exceeds it once in 1.7 million) it is refused; the first `GATE_AFTER` measurements of a
+//! channel, before that mean means anything, are not gated. A refused measurement is counted
+//! ([`Predictor::rejected`]) and changes nothing: the channel keeps its state, the mean and
+//! variances of the fit are not updated, and its prediction goes on from its last accepted
+//! sample (capped at `max_horizon` as always). A flipped bit that leaves a value inside the
+//! decoders' physical envelope ([`crate::envelope`]) therefore moves eta by centimetres at
+//! most, not by the tens of metres it did. The way back from a real step in the data (a sensor
+//! re-zeroed, a position fix that jumps): a channel whose measurements have all been refused
+//! for `reacquire_time` starts its state afresh at the next one, keeping its fit and its gate
+//! ([`Predictor::resets`]), so consistent data are followed again at most `reacquire_time`
+//! plus one sample period after they begin. A sample none of whose channels was accepted is not
+//! a new sample ([`Predictor::update`] returns false): the controller's staleness check then
+//! sees the stream as stopped and holds.
 //!
 //! Fixed work: [`Predictor::update`] (at the sensor's rate) and [`Predictor::predict`] (every
 //! tick) run the same operations whatever the data; no allocation; no panics.
@@ -52,6 +57,49 @@ use tac_kinematics::frames::{euler_rate_matrix, euler_rate_matrix_inverse, r_b_n
 /// (tests/predictor.rs) between 0.5 and 500: 5 halves the prediction error of 0.5 with
 /// TSS1's resolution; larger values gain little and pass more measurement noise to the rates.
 const Q_SCALE: f64 = 5.0;
+
+/// Measurements of a channel taken before its outlier gate applies (its running mean of the
+/// innovations needs a few).
+const GATE_AFTER: u32 = 20;
+
+/// Running mean of the squared innovations of one measurement, bias-corrected from the first
+/// (exponential, over the predictor's `memory`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Innovations<T> {
+    mean_sq: T,
+    weight: T,
+    count: u32,
+}
+
+impl<T: Real> Innovations<T> {
+    fn new() -> Self {
+        Self {
+            mean_sq: T::zero(),
+            weight: T::zero(),
+            count: 0,
+        }
+    }
+
+    /// Whether `innovation` with the filter's variance `s` passes `gate`.
+    fn pass(&self, innovation: T, s: T, gate: T) -> bool {
+        if self.count < GATE_AFTER {
+            return true;
+        }
+        let seen = if self.weight > T::zero() {
+            self.mean_sq / self.weight
+        } else {
+            T::zero()
+        };
+        innovation * innovation <= gate * s.max(seen)
+    }
+
+    /// Takes an accepted innovation, with the mean's step `a`.
+    fn take(&mut self, innovation: T, a: T) {
+        self.mean_sq += a * (innovation * innovation - self.mean_sq);
+        self.weight += a * (T::one() - self.weight);
+        self.count = self.count.saturating_add(1);
+    }
+}
 
 /// How the predictor is set up.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -124,6 +172,8 @@ struct Channel<T> {
     /// Time from the channel's state to the predictor's newest sample, s: nonzero while its
     /// measurements are refused.
     lag: T,
+    /// The position's and the rate's accepted innovations, for the gate.
+    seen: [Innovations<T>; 2],
 }
 
 /// What became of one channel's measurement.
@@ -160,6 +210,7 @@ impl<T: Real> Channel<T> {
             last_unwrapped: z,
             measured: false,
             lag: z,
+            seen: [Innovations::new(); 2],
         }
     }
 
@@ -174,14 +225,29 @@ impl<T: Real> Channel<T> {
         self.measured = true;
     }
 
-    /// Scalar measurement `z` of state component `k` with variance `r`, if its normalised
-    /// innovation squared is within `gate`; true when taken.
-    fn measure(&mut self, k: usize, z: T, r: T, gate: T) -> bool {
+    /// Starts the state afresh at measurement `y` (its raw value `raw`) after `reacquire_time`
+    /// of refusals, keeping what the fit has learnt of the motion (its mean level is moved to
+    /// `y`; the frequency, the variances and the innovations' statistics stay, so the gate
+    /// goes on applying: an ungated restart took garbage that happened to arrive then).
+    fn reacquire(&mut self, y: T, raw: T, rate: Option<T>, r0: T) {
+        self.mean = y;
+        self.x = [T::zero(), rate.unwrap_or(T::zero())];
+        let v = self.var_v.max(r0);
+        self.p = [[r0, T::zero()], [T::zero(), v]];
+        self.last_raw = raw;
+        self.last_unwrapped = y;
+        self.lag = T::zero();
+    }
+
+    /// Scalar measurement `z` of state component `k` with variance `r`, if it passes the
+    /// outlier gate; true when taken. `a`: the innovations' mean's step.
+    fn measure(&mut self, k: usize, z: T, r: T, gate: T, a: T) -> bool {
         let s = self.p[k][k] + r;
         let innovation = z - self.x[k];
-        if !(s > T::zero() && innovation * innovation <= gate * s) {
+        if !(s > T::zero() && self.seen[k & 1].pass(innovation, s, gate)) {
             return false;
         }
+        self.seen[k & 1].take(innovation, a);
         let gain = [self.p[0][k] / s, self.p[1][k] / s];
         let pk = [self.p[k][0], self.p[k][1]];
         for (i, g) in gain.iter().enumerate() {
@@ -254,9 +320,9 @@ impl<T: Real> Channel<T> {
         // the predicted xi + mean (the running mean's shift below cancels out of it).
         let innovation = y - self.mean - x[0];
         let s = p[0][0] + r.0;
-        if !(s > T::zero() && innovation * innovation <= cfg.gate * s) {
+        if !(s > T::zero() && self.seen[0].pass(innovation, s, cfg.gate)) {
             if dt > cfg.reacquire_time {
-                self.start(y, raw, rate, r.0);
+                self.reacquire(y, raw, rate, r.0);
                 return Outcome::Reset;
             }
             self.lag = dt;
@@ -272,9 +338,9 @@ impl<T: Real> Channel<T> {
         let shift = a * (y - self.mean);
         self.mean += shift;
         self.x[0] -= shift;
-        let accepted = self.measure(0, y - self.mean, r.0, cfg.gate);
+        let accepted = self.measure(0, y - self.mean, r.0, cfg.gate, a);
         // A rate that fails the gate is dropped alone (the position was good).
-        let rate_ok = rate.is_none_or(|v| self.measure(1, v, r.1, cfg.gate));
+        let rate_ok = rate.is_none_or(|v| self.measure(1, v, r.1, cfg.gate, a));
         let xi = y - self.mean;
         self.var_xi += a * (xi * xi - self.var_xi);
         self.var_v += a * (self.x[1] * self.x[1] - self.var_v);

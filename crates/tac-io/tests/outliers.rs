@@ -43,8 +43,7 @@ fn frame(wire: &Wire, m: &Mounting, t: f64) -> Vec<u8> {
 }
 
 /// Ticks at 100 Hz between frames; the largest |eta_a - eta_b| over them, position (m) and
-/// angles (rad). A NaN in `a` is the sensor's own "not valid" (a flipped status bit): the
-/// controller holds on it (MRU_NON_FINITE), so it moves nothing.
+/// angles (rad).
 fn deviation(a: &MotionInput<f64>, b: &MotionInput<f64>, t: f64) -> (f64, f64) {
     let (mut dp, mut da) = (0.0f64, 0.0f64);
     for j in 0..5 {
@@ -120,9 +119,9 @@ fn one_flipped_bit_moves_the_vessel_estimate_by_at_most_the_gate() {
             worst_p * 1e3,
             worst_a.to_degrees()
         );
-        // Measured: TSS1 and EM3000 28.9 mm (their 1 cm heave: a flip within the gate's five
-        // standard deviations of the prediction passes), 0.32 and 0.11 deg; the NMEA sentences
-        // (checksummed) 0.4 mm and 0.0015 deg; KM Binary 15.7 mm and 0.058 deg.
+        // Measured: TSS1 and EM3000 27.2 mm (their 1 cm heave: a flip within the gate's five
+        // standard deviations passes), 0.32 and 0.11 deg; the NMEA sentences (checksummed)
+        // 1.6 mm and 0.0017 deg; KM Binary 16.0 mm and 0.058 deg.
         assert!(
             worst_p <= 0.04,
             "{wire:?}: a flipped bit moved eta by {worst_p} m"

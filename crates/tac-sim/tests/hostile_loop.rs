@@ -149,6 +149,59 @@ impl Loop {
     }
 }
 
+/// e_c RMS (m) from `from_s` on, of a loop on `sc` whose MRU frame k is hit by `hit(k)`.
+fn e_c_rms(sc: &Scenario, from_s: f64, hit: impl Fn(usize) -> FrameHit) -> f64 {
+    let mut l = Loop::new(sc);
+    let dt = 1.0 / sc.control.rate_hz;
+    let (mut sum, mut n) = (0.0, 0u32);
+    for k in 0..(sc.duration / dt) as usize - 2 {
+        let fh = if k % 10 == 0 {
+            hit(k / 10)
+        } else {
+            FrameHit::Keep
+        };
+        l.tick(fh, EncoderHit::Keep);
+        if l.sensed.t >= from_s {
+            sum += l.sensed.e_c_n().norm_squared();
+            n += 1;
+        }
+    }
+    (sum / f64::from(n)).sqrt()
+}
+
+/// 10^4 flipped bits on the live link (issue 31): over 600 s of the paper's sea at H_s 2 m,
+/// one of every six MRU frames at 100 Hz has one bit flipped (its byte and bit drawn afresh);
+/// e_c RMS stays within 1.2x of the clean link's. Before the envelope and the
+/// predictor's gate one flipped digit moved the vessel estimate by 88 m.
+#[test]
+fn ten_thousand_flipped_bits_leave_compensation_as_it_was() {
+    for protocol in ["tss1", "kmbinary"] {
+        let text = format!(
+            "name = \"flips\"\nduration = 600.0\nsettle = 0.0\n[sea]\nhs = 2.0\n[sensors]\nmru_rate_hz = 100.0\ndelay = 0.01\npredictor = true\nprotocol = \"{protocol}\"\n"
+        );
+        let sc = Scenario::from_toml("flips.toml", &text).unwrap();
+        let clean = e_c_rms(&sc, 10.0, |_| FrameHit::Keep);
+        let flipped = e_c_rms(&sc, 10.0, |k| {
+            if k % 6 != 0 {
+                return FrameHit::Keep;
+            }
+            // A fixed hash of the frame number: the byte and the bit.
+            let h = (k as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 32;
+            FrameHit::Flip((h % 997) as usize, (h / 997 % 8) as u8)
+        });
+        println!(
+            "{protocol}: e_c RMS {:.2} mm with 10^4 flipped bits, {:.2} mm clean ({:.3}x)",
+            flipped * 1e3,
+            clean * 1e3,
+            flipped / clean
+        );
+        assert!(
+            flipped <= 1.2 * clean,
+            "{protocol}: {flipped} against {clean}"
+        );
+    }
+}
+
 /// The paper's sea at H_s 2 m, a KM Binary MRU at 100 Hz 10 ms late with the predictor, the
 /// setup's options.
 fn scenario(setup: &Setup) -> Scenario {
