@@ -18,6 +18,16 @@ pub struct Granted {
     pub what: String,
 }
 
+impl Granted {
+    /// What was granted (`Ok`), or why not (`Err`).
+    fn of(r: Result<String, String>) -> Self {
+        match r {
+            Ok(what) => Self { ok: true, what },
+            Err(what) => Self { ok: false, what },
+        }
+    }
+}
+
 /// What the loop was given.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct RealTime {
@@ -64,21 +74,13 @@ pub fn enter(priority: u8, cpu: Option<usize>) -> RealTime {
         RealtimeThreadSchedulePolicy, ThreadPriority, ThreadSchedulePolicy,
         set_thread_priority_and_policy, thread_native_id,
     };
-    let memory_locked = match mlockall(MlockAllFlags::MCL_CURRENT | MlockAllFlags::MCL_FUTURE) {
-        Ok(()) => Granted {
-            ok: true,
-            what: "memory locked".into(),
-        },
-        Err(e) => Granted {
-            ok: false,
-            what: format!("mlockall: {e}"),
-        },
-    };
+    let memory_locked = mlockall(MlockAllFlags::MCL_CURRENT | MlockAllFlags::MCL_FUTURE)
+        .map(|()| "memory locked".to_string())
+        .map_err(|e| format!("mlockall: {e}"));
     let fifo = ThreadSchedulePolicy::Realtime(RealtimeThreadSchedulePolicy::Fifo);
     let scheduler = priority
         .clamp(1, 99)
         .try_into()
-        .map_err(|e: String| e)
         .and_then(|p| {
             set_thread_priority_and_policy(
                 thread_native_id(),
@@ -86,17 +88,9 @@ pub fn enter(priority: u8, cpu: Option<usize>) -> RealTime {
                 fifo,
             )
             .map_err(|e| format!("{e:?}"))
-        });
-    let scheduler = match scheduler {
-        Ok(()) => Granted {
-            ok: true,
-            what: format!("SCHED_FIFO priority {priority}"),
-        },
-        Err(e) => Granted {
-            ok: false,
-            what: format!("SCHED_FIFO: {e}"),
-        },
-    };
+        })
+        .map(|()| format!("SCHED_FIFO priority {priority}"))
+        .map_err(|e| format!("SCHED_FIFO: {e}"));
     let me = Pid::from_raw(0);
     let allowed: Vec<usize> = sched_getaffinity(me)
         .map(|set| {
@@ -105,29 +99,20 @@ pub fn enter(priority: u8, cpu: Option<usize>) -> RealTime {
                 .collect()
         })
         .unwrap_or_default();
-    let cpu = match cpu.or(allowed.last().copied()) {
-        None => Granted {
-            ok: false,
-            what: "sched_getaffinity gave no CPU".into(),
-        },
-        Some(c) => {
+    let cpu = cpu
+        .or(allowed.last().copied())
+        .ok_or_else(|| "sched_getaffinity gave no CPU".to_string())
+        .and_then(|c| {
             let mut set = CpuSet::new();
-            match set.set(c).and_then(|()| sched_setaffinity(me, &set)) {
-                Ok(()) => Granted {
-                    ok: true,
-                    what: format!("pinned to CPU {c}"),
-                },
-                Err(e) => Granted {
-                    ok: false,
-                    what: format!("CPU {c}: {e}"),
-                },
-            }
-        }
-    };
+            set.set(c)
+                .and_then(|()| sched_setaffinity(me, &set))
+                .map(|()| format!("pinned to CPU {c}"))
+                .map_err(|e| format!("CPU {c}: {e}"))
+        });
     RealTime {
-        memory_locked,
-        scheduler,
-        cpu,
+        memory_locked: Granted::of(memory_locked),
+        scheduler: Granted::of(scheduler),
+        cpu: Granted::of(cpu),
     }
 }
 

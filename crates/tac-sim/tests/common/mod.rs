@@ -14,7 +14,14 @@ pub fn short(hs: f64, duration: f64) -> Scenario {
     s
 }
 
-/// Runs it to the end.
+/// Runs it to the end; the controller never claims compensation while a joint is off its
+/// reference (issue 31: every test shows `untracked_time` zero).
 pub fn run(s: &Scenario) -> SimResult {
-    simulate(s, &mut |_| {}).unwrap()
+    let r = simulate(s, &mut |_| {}).unwrap();
+    assert_eq!(
+        r.metrics.untracked_time, 0.0,
+        "{}: claimed but not compensating",
+        s.name
+    );
+    r
 }
