@@ -124,8 +124,8 @@ pub struct PredictorConfig<T> {
     pub sigma_rate: T,
     /// Largest normalised innovation squared (nu^2 / S) of an accepted measurement.
     pub gate: T,
-    /// After this long (s) with every measurement of a channel refused, the channel starts
-    /// afresh at the next one.
+    /// After this long (s) with every measurement of a channel refused, the channel's state
+    /// starts afresh at the next one (its fit and gate kept).
     pub reacquire_time: T,
 }
 
@@ -182,7 +182,7 @@ enum Outcome {
     Accepted,
     /// Refused by the gate; the channel unchanged.
     Refused,
-    /// Refused for `reacquire_time`: the channel started afresh at this measurement.
+    /// Refused for `reacquire_time`: the channel's state started afresh at this measurement.
     Reset,
 }
 
