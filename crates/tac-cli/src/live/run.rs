@@ -107,6 +107,11 @@ struct Report {
     mru_frames: u32,
     mru_bad_frames: u32,
     mru_skipped_bytes: u32,
+    /// Samples the sensor marked not valid (not taken).
+    mru_invalid_samples: u32,
+    /// Measurements the predictor's outlier gate refused, and channels it re-acquired.
+    predictor_rejected: u32,
+    predictor_resets: u32,
     bad_datagrams: u64,
     fault_episodes: u64,
     /// Fraction of ticks per mode.
@@ -346,6 +351,9 @@ pub fn run_cmd(a: &RunArgs) -> Res<()> {
         mru_frames: counters.frames,
         mru_bad_frames: counters.bad_frames,
         mru_skipped_bytes: counters.skipped_bytes,
+        mru_invalid_samples: input.invalid_samples(),
+        predictor_rejected: input.predictor().rejected(),
+        predictor_resets: input.predictor().resets(),
         bad_datagrams,
         fault_episodes: episodes,
         mode_share: Mode::ALL
@@ -358,7 +366,7 @@ pub fn run_cmd(a: &RunArgs) -> Res<()> {
     };
     let _ = std::io::stdout().flush();
     println!(
-        "tac run: {} ticks in {:.1} s ({}); late p50 {:.0} us, p99 {:.0} us, max {:.0} us; compute p50 {:.1} us, p99 {:.1} us; {} overruns, {} ticks missed; MRU age p50 {:.1} ms, p99 {:.1} ms; {} MRU frames ({} bad); {} fault episodes",
+        "tac run: {} ticks in {:.1} s ({}); late p50 {:.0} us, p99 {:.0} us, max {:.0} us; compute p50 {:.1} us, p99 {:.1} us; {} overruns, {} ticks missed; MRU age p50 {:.1} ms, p99 {:.1} ms; {} MRU frames ({} bad, {} refused by the predictor's gate); {} fault episodes",
         report.ticks,
         report.run_s,
         report.stopped,
@@ -373,6 +381,7 @@ pub fn run_cmd(a: &RunArgs) -> Res<()> {
         report.mru_age_ms.p99,
         report.mru_frames,
         report.mru_bad_frames,
+        report.predictor_rejected,
         report.fault_episodes
     );
     dir.write("report.json", serde_json::to_string_pretty(&report)?)?;
