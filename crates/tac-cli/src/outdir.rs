@@ -382,6 +382,7 @@ mod tests {
                 fs::remove_dir_all(&root).unwrap();
                 n += 1;
             }
+            println!("previous run {previous}: stopped before each of {n} file operations");
             assert!(n >= 10, "only {n} file operations were tried");
         }
     }
