@@ -63,7 +63,9 @@ def test_scatter_diagram_checks_and_normalises():
 def test_scatter_csv_errors_name_file_and_line(tmp_path):
     p = tmp_path / "site.csv"
     p.write_text("hs_m,tp_s,occurrence\n1.0,8.0,3\n1.0,8.0,x\n")
-    with pytest.raises(tac.TacError, match=r"site.csv:3: not a number"):
+    with pytest.raises(
+        tac.TacError, match=r"site.csv:3: column `occurrence`: `x` is not a number"
+    ):
         tac.ScatterDiagram.from_csv(p)
     d = tac.ScatterDiagram.dnv_north_atlantic()
     p.write_text(d.to_csv())
