@@ -4,12 +4,14 @@
 //! analytic velocity reference (eq. 56), not from differencing alpha_ref, so a jump of the set
 //! point does not kick the derivative; alpha_dot is the measured angle differenced and low-pass
 //! filtered. Anti-windup by conditional integration: the integral does not grow while the
-//! command is held at a command limit (u_min, u_max) in the direction the error pushes it, and
-//! is bounded in any case. The rate limit is not a reason to stop integrating: it only delays
-//! the command by a few ticks, and judging the integral against it froze the integrator for
-//! good whenever K_i e dt alone exceeded the rate clip (|e| above about 0.05 rad with Table 4's
-//! gains), leaving a joint off its reference while the mode said "compensating" (regression
-//! test `the_integrator_unwinds_after_a_large_error` in tests/controller.rs).
+//! command, without this tick's increment, is already held at a limit (u_min, u_max, or the
+//! rate window) in the direction the error pushes it, and is bounded in any case. Judging the
+//! command *with* the increment froze the integrator for good whenever K_i e dt alone exceeded
+//! the rate window (|e| above about 0.05 rad with Table 4's gains), leaving a joint off its
+//! reference while the mode said "compensating" (regression tests in tests/controller.rs and
+//! tac-sim's `encoder_faults_leave_compensation_as_it_was`); judging against u_min/u_max only
+//! let sensor noise that keeps the rate window busy wind the integral (rough-sensors.toml:
+//! e_c RMS 45.1 -> 53.2 mm).
 
 use crate::io::PidTerms;
 use tac_kinematics::Real;
@@ -87,12 +89,15 @@ impl<T: Real> JointPid<T> {
             -p.integral_limit,
             p.integral_limit,
         );
-        let u_with = pt + candidate + dt_term + input.ff;
-        // Conditional integration: keep the new integral unless it pushes further into a
-        // command limit (not the rate limit: see the module docs).
-        let pushes_out = (u_with > p.u_max && e > T::zero()) || (u_with < p.u_min && e < T::zero());
+        // Conditional integration: the new integral is kept unless the command is already
+        // held at a limit (a command limit or this tick's rate window) without it, in the
+        // direction the error pushes. Judged on the command *before* this tick's increment:
+        // judged after it, an increment K_i e dt larger than the rate window itself (|e| above
+        // about 0.05 rad) always "pushed out", and the integrator never moved again.
         let lo = p.u_min.max(u_prev - p.du_max);
         let hi = p.u_max.min(u_prev + p.du_max);
+        let u_without = pt + self.integral + dt_term + input.ff;
+        let pushes_out = (u_without >= hi && e > T::zero()) || (u_without <= lo && e < T::zero());
         if !pushes_out {
             self.integral = candidate;
         }
