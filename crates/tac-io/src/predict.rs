@@ -240,11 +240,13 @@ impl<T: Real> Channel<T> {
     }
 
     /// Scalar measurement `z` of state component `k` with variance `r`, if it passes the
-    /// outlier gate; true when taken. `a`: the innovations' mean's step.
-    fn measure(&mut self, k: usize, z: T, r: T, gate: T, a: T) -> bool {
+    /// outlier `gate` (`None`: already judged by the caller); true when taken. `a`: the
+    /// innovations' mean's step.
+    fn measure(&mut self, k: usize, z: T, r: T, gate: Option<T>, a: T) -> bool {
         let s = self.p[k][k] + r;
         let innovation = z - self.x[k];
-        if !(s > T::zero() && self.seen[k & 1].pass(innovation, s, gate)) {
+        let passes = gate.is_none_or(|g| self.seen[k & 1].pass(innovation, s, g));
+        if !(s > T::zero() && passes) {
             return false;
         }
         self.seen[k & 1].take(innovation, a);
@@ -338,9 +340,10 @@ impl<T: Real> Channel<T> {
         let shift = a * (y - self.mean);
         self.mean += shift;
         self.x[0] -= shift;
-        let accepted = self.measure(0, y - self.mean, r.0, cfg.gate, a);
+        // The position passed the gate above (its innovation is the same after the shift).
+        let accepted = self.measure(0, y - self.mean, r.0, None, a);
         // A rate that fails the gate is dropped alone (the position was good).
-        let rate_ok = rate.is_none_or(|v| self.measure(1, v, r.1, cfg.gate, a));
+        let rate_ok = rate.is_none_or(|v| self.measure(1, v, r.1, Some(cfg.gate), a));
         let xi = y - self.mean;
         self.var_xi += a * (xi * xi - self.var_xi);
         self.var_v += a * (self.x[1] * self.x[1] - self.var_v);
