@@ -95,9 +95,6 @@ impl MotionSample {
     pub fn plausible(&self) -> bool {
         use envelope as e;
         let within = |x: Option<f64>, bound: f64| x.is_none_or(|v| v.abs() <= bound);
-        let all_within = |x: Option<&[f64]>, bound: f64| {
-            x.is_none_or(|v| v.iter().all(|v| v.is_nan() || v.abs() <= bound))
-        };
         let velocity_ok = self.velocity_ned.is_none_or(|[n, e_, d]| {
             n.abs() <= e::VELOCITY_HORIZONTAL
                 && e_.abs() <= e::VELOCITY_HORIZONTAL
@@ -114,7 +111,9 @@ impl MotionSample {
                 .heading
                 .is_none_or(|h| (0.0..=360.0 * DEG).contains(&h))
             && within(self.accel_up, e::ACCEL)
-            && all_within(self.rates.as_ref().map(|r| &r[..]), e::RATE)
+            && self
+                .rates
+                .is_none_or(|r| r.iter().all(|v| v.abs() <= e::RATE))
             && velocity_ok
             && lat_lon_ok
             && self.time_of_day.is_none_or(f64::is_finite)
