@@ -9,7 +9,7 @@ use crate::outdir::{RunDir, StagedFile};
 use crate::output::series_rows;
 use std::fs::File;
 use std::sync::Arc;
-use tac_sim::{Quantity, SERIES, Scenario, Series, Values};
+use tac_sim::{Column, SERIES, Scenario, Series, Values};
 
 type Res<T> = Result<T, Box<dyn std::error::Error>>;
 
@@ -121,7 +121,7 @@ fn parquet_schema() -> String {
 fn units_json() -> String {
     let units: serde_json::Map<String, serde_json::Value> = SERIES
         .iter()
-        .flat_map(|q: &Quantity| {
+        .flat_map(|q: &Column| {
             let cols = q.columns();
             (0..cols.len())
                 .map(|i| {

@@ -27,7 +27,7 @@ fn decimals(unit: &str) -> usize {
 /// numbers at the resolution of [`decimals`]).
 pub fn series_rows(s: &Series) -> String {
     let mut out = String::with_capacity(s.len() * 400);
-    let columns: Vec<(Values<'_>, &tac_sim::Quantity)> =
+    let columns: Vec<(Values<'_>, &tac_sim::Column)> =
         SERIES.iter().map(|q| ((q.values)(s), q)).collect();
     // Fixed decimals, trailing zeros dropped ("0", "-20.620831", "0.0127"); -0 is written 0.
     let num = |out: &mut String, sep: &str, x: f64, unit: &str| {

@@ -17,7 +17,7 @@ type Res<T> = Result<T, Box<dyn core::error::Error>>;
 
 /// Prints the scenario's steepness warning, if any, to stderr (with its H_s and T_p).
 pub(crate) fn warn_steep(sc: &Scenario) {
-    if let Some(w) = sc.sea.steepness_warning() {
+    if let Some(w) = sc.steepness_warning() {
         eprintln!("warning: H_s {} m, T_p {} s: {w}", sc.sea.hs, sc.sea.tp);
     }
 }

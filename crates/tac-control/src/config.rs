@@ -1,7 +1,7 @@
 //! Validated controller configuration.
 
 use crate::crane_loop::CraneLoop;
-use crate::error::ConfigError;
+use crate::error::{ConfigError, CraneLoopField};
 use crate::sway::SwayDamping;
 use nalgebra::{Vector3, convert};
 use tac_kinematics::crane::ElbowCrane;
@@ -350,26 +350,30 @@ impl<T: Real> CraneLoop<T> {
     /// +-2 pi with min < max, the rate damping in [0, 10] and the recentring time in
     /// [0.05, 600] s.
     pub fn validate(&self) -> Result<(), ConfigError> {
-        // The names of a per-joint field's three entries (static: the error holds them).
-        macro_rules! per_joint {
-            ($f:literal) => {
-                [concat!($f, "[0]"), concat!($f, "[1]"), concat!($f, "[2]")]
-            };
-        }
-        const RATE: [&str; 3] = per_joint!("crane_loop.rate_max");
-        const ACCEL: [&str; 3] = per_joint!("crane_loop.accel_max");
-        const MIN: [&str; 3] = per_joint!("crane_loop.beta_min");
-        const MAX: [&str; 3] = per_joint!("crane_loop.beta_max");
+        use CraneLoopField as F;
+        let check = |field: F, v: T, min: f64, max: f64| {
+            let value = v.to_subset().unwrap_or(f64::NAN);
+            if value.is_finite() && value >= min && value <= max {
+                Ok(())
+            } else {
+                Err(ConfigError::CraneLoop {
+                    field,
+                    value,
+                    min,
+                    max,
+                })
+            }
+        };
         let a = &self.actuators;
         let two_pi = 2.0 * core::f64::consts::PI;
         for k in 0..3 {
-            range(RATE[k], a.rate_max[k], 1e-6, 1.0)?;
-            range(ACCEL[k], a.accel_max[k], 1e-6, 10.0)?;
-            range(MIN[k], a.beta_min[k], -two_pi, two_pi)?;
+            check(F::RateMax(k), a.rate_max[k], 1e-6, 1.0)?;
+            check(F::AccelMax(k), a.accel_max[k], 1e-6, 10.0)?;
+            check(F::BetaMin(k), a.beta_min[k], -two_pi, two_pi)?;
             let lo = a.beta_min[k].to_subset().unwrap_or(-two_pi);
-            range(MAX[k], a.beta_max[k], lo + 1e-6, two_pi)?;
+            check(F::BetaMax(k), a.beta_max[k], lo + 1e-6, two_pi)?;
         }
-        range("crane_loop.rate_damping", self.rate_damping, 0.0, 10.0)?;
-        range("crane_loop.recentre_time", self.recentre_time, 0.05, 600.0)
+        check(F::RateDamping, self.rate_damping, 0.0, 10.0)?;
+        check(F::RecentreTime, self.recentre_time, 0.05, 600.0)
     }
 }

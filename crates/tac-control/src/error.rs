@@ -22,6 +22,18 @@ pub enum ConfigError {
         /// Largest allowed value.
         max: f64,
     },
+    /// A setting of the crane loop (`CraneLoop`) is non-finite (`value` NaN or infinite) or
+    /// outside its range, in the unit it is stored in (rad, rad/s, rad/s^2, s).
+    CraneLoop {
+        /// Which setting.
+        field: CraneLoopField,
+        /// The value given.
+        value: f64,
+        /// Smallest allowed value.
+        min: f64,
+        /// Largest allowed value.
+        max: f64,
+    },
     /// The home point [x_d, 0, 0] is not inside the workspace hull.
     HomeOutsideHull {
         /// x_d given, m.
@@ -41,6 +53,14 @@ impl fmt::Display for ConfigError {
             } => {
                 write!(f, "{field} = {value} is outside [{min}, {max}]")
             }
+            ConfigError::CraneLoop {
+                field,
+                value,
+                min,
+                max,
+            } => {
+                write!(f, "crane_loop.{field} = {value} is outside [{min}, {max}]")
+            }
             ConfigError::HomeOutsideHull { x_d } => {
                 write!(
                     f,
@@ -52,3 +72,45 @@ impl fmt::Display for ConfigError {
 }
 
 impl core::error::Error for ConfigError {}
+
+/// A setting of the crane loop, as a typed path: a caller that stores the setting under
+/// another name or in another unit (a scenario's `crane.rate_limit_deg_s[1]`) maps it with a
+/// `match`, never by editing the message.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CraneLoopField {
+    /// `actuators.rate_max[joint]`, rad/s.
+    RateMax(usize),
+    /// `actuators.accel_max[joint]`, rad/s^2.
+    AccelMax(usize),
+    /// `actuators.beta_min[joint]`, rad.
+    BetaMin(usize),
+    /// `actuators.beta_max[joint]`, rad.
+    BetaMax(usize),
+    /// `rate_damping`, 1.
+    RateDamping,
+    /// `recentre_time`, s.
+    RecentreTime,
+}
+
+impl CraneLoopField {
+    /// Whether the setting is an angle or an angular rate or acceleration (radians in it).
+    pub fn is_angular(self) -> bool {
+        !matches!(
+            self,
+            CraneLoopField::RateDamping | CraneLoopField::RecentreTime
+        )
+    }
+}
+
+impl fmt::Display for CraneLoopField {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            CraneLoopField::RateMax(j) => write!(f, "rate_max[{j}]"),
+            CraneLoopField::AccelMax(j) => write!(f, "accel_max[{j}]"),
+            CraneLoopField::BetaMin(j) => write!(f, "beta_min[{j}]"),
+            CraneLoopField::BetaMax(j) => write!(f, "beta_max[{j}]"),
+            CraneLoopField::RateDamping => f.write_str("rate_damping"),
+            CraneLoopField::RecentreTime => f.write_str("recentre_time"),
+        }
+    }
+}

@@ -53,6 +53,7 @@ pub struct Inputs<T> {
 /// The controller's mode after a step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[repr(u8)]
 pub enum Mode {
     /// Not compensating; commands hold the joints.
     Idle,
@@ -79,6 +80,17 @@ impl Mode {
         Mode::Recovering,
     ];
 
+    /// The mode's code in labelled outputs and datagrams: its place in [`Mode::ALL`]
+    /// (0 = idle).
+    pub const fn code(self) -> u8 {
+        self as u8
+    }
+
+    /// The mode of a code ([`Mode::code`]); `None` past the last.
+    pub fn from_code(code: u8) -> Option<Mode> {
+        Mode::ALL.get(usize::from(code)).copied()
+    }
+
     /// The mode's name in snake case, as written in series files and given to Python:
     /// `idle`, `engaging`, `compensating`, `disengaging`, `fault_hold`, `recovering`.
     pub const fn as_str(self) -> &'static str {
@@ -92,6 +104,15 @@ impl Mode {
         }
     }
 }
+
+// Every mode's code is its place in `Mode::ALL` (checked when the crate compiles).
+const _: () = {
+    let mut i = 0;
+    while i < Mode::ALL.len() {
+        assert!(Mode::ALL[i].code() as usize == i);
+        i += 1;
+    }
+};
 
 /// One joint's PID contributions (eq. 57), rad of command.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

@@ -80,7 +80,7 @@ pub use crane_loop::{
     CRANE_ACCEL_DEG_S2, CRANE_LOOP_MAX_DEG, CRANE_LOOP_MIN_DEG, CRANE_RATE_DEG_S, CraneActuators,
     CraneCommand, CraneLoop, home_point_jacobian, limit,
 };
-pub use error::ConfigError;
+pub use error::{ConfigError, CraneLoopField};
 pub use faults::Faults;
 pub use io::{Command, Inputs, Mode, Outputs, PidTerms, Status};
 pub use reference::{reference, reference_moving, tcp_in_n};

@@ -38,7 +38,7 @@ use tac_kinematics::frames::rot_z;
 use tac_kinematics::vessel::tac_base_motion;
 use tac_kinematics::workspace::table4;
 use tac_sea::{C64, G, RaoTable};
-use tac_sim::{Scenario, SimError};
+use tac_sim::{Scenario, ScenarioError, SimError};
 
 /// The linear model of one scenario (its sea ignored: supplied per cell).
 #[derive(Debug, Clone)]
@@ -192,7 +192,9 @@ impl LinearModel {
         let every = u32::try_from(sc.mru_every()).unwrap_or(u32::MAX);
         let spreading = sc
             .sea
-            .sea_state()?
+            .build()
+            .map_err(ScenarioError::from)?
+            .0
             .spreading
             .map(|s| (s, sc.sea.directions));
         let mut model = Self {

@@ -18,7 +18,7 @@ use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::sync::atomic::AtomicBool;
 use tac_sea::{ScatterDiagram, Spectrum};
-use tac_sim::{Metrics, Scenario, SimError, run_all};
+use tac_sim::{Metrics, Scenario, ScenarioError, SimError, run_all};
 
 /// What to study.
 #[derive(Debug, Clone, PartialEq)]
@@ -125,7 +125,7 @@ impl Study {
                 format!(
                     "sea.spectrum = \"{}\": a study sets H_s and T_p per cell, which needs \
                      jonswap, pierson-moskowitz or torsethaugen",
-                    base.sea.kind_name()
+                    base.sea.spectrum.as_str()
                 ),
             ));
         }
@@ -197,7 +197,10 @@ impl Study {
                 let (_, i, _) = self.cell_indices(c);
                 let mut sea = self.base.sea.clone();
                 (sea.hs, sea.tp) = (self.scatter.hs[i], tp[c]);
-                Ok(sea.sea_state().map_err(SimError::from)?.spectrum)
+                let (state, _) = sea
+                    .build()
+                    .map_err(|e| SimError::from(ScenarioError::from(e)))?;
+                Ok(state.spectrum)
             })
             .collect::<Result<_, SimError>>()?;
         let (lo, hi) = spectra.iter().fold((f64::INFINITY, 0.0f64), |(a, b), sp| {

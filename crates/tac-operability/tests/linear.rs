@@ -20,7 +20,7 @@ fn predicted(s: &Scenario) -> tac_operability::Prediction {
     let model = LinearModel::new(s).unwrap();
     let grid = log_grid(0.1, 8.0, 0.002);
     let rel = (s.sea.heading_deg - s.vessel.heading_deg).to_radians();
-    let sea = s.sea.sea_state().unwrap();
+    let (sea, _) = s.sea.build().unwrap();
     model.predict(
         &model.transfer(rel, &grid),
         sea.spectrum.band(0.5, 4.0),

@@ -18,6 +18,7 @@ mod rao;
 mod rao_rows;
 mod recorded;
 mod scatter;
+mod settings;
 mod spectrum;
 mod speeds;
 mod table_text;
@@ -36,6 +37,10 @@ pub use rao::{C64, MIRROR, RaoError, RaoTable};
 pub use recorded::{COLUMNS, RecordedMotion};
 pub use scatter::{
     DnvJointModel, PeriodKind, ScatterDiagram, ScatterError, tp_from_tz, tz_over_tp,
+};
+pub use settings::{
+    OchiHubblePeaks, SeaSettings, SeaSettingsError, SpectrumKind, SpectrumTableSettings,
+    SteepnessCheck,
 };
 pub use spectrum::{CosTwoS, SeaStateError, Spectrum, dnv_gamma};
 pub use speeds::RaoSpeeds;

@@ -1,6 +1,6 @@
 //! Why a simulation could not be set up or run.
 
-use crate::validate::ScenarioError;
+use crate::scenario::ScenarioError;
 use tac_control::ConfigError;
 use tac_kinematics::KinematicsError;
 use tac_kinematics::crane::CraneError;

@@ -12,42 +12,30 @@
 //! (`tac-cli`) and the Python module's work.
 
 mod error;
-pub mod load;
-mod mru_link;
-mod plant;
+pub mod plant;
 mod record;
-mod run;
+mod resolve;
 mod scenario;
-mod scenario_sensors;
-mod sea_state;
-mod sensors;
-mod series;
-mod setup;
+mod simulate;
 mod simulation;
-mod source;
-mod stats;
 mod sweep;
-mod units;
-mod validate;
+mod tick;
 
 pub use error::SimError;
-pub use plant::{CraneServo, Motors};
+pub use plant::load;
+pub use plant::{CraneServo, Encoders, MotionSource, Motors, Mru, Pose, Reading};
 pub use record::{
-    CraneMetrics, ErrorStats, FollowingBound, Metrics, MetricsRecorder, RunLabel,
-    SERIES_BUDGET_BYTES, Series, SeriesRecorder, SimResult,
+    Accumulator, Column, CraneMetrics, ErrorStats, FollowingBound, LoadMetrics, METRIC_UNITS,
+    MetricUnit, Metrics, MetricsRecorder, Part, RunLabel, SERIES, SERIES_BUDGET_BYTES, Series,
+    SeriesRecorder, SimResult, Stat, Value, Values, column, metric_unit,
 };
-pub use run::{simulate, simulate_until};
+pub use resolve::{motion_source, rao_table};
 pub use scenario::{
-    Control, Crane, CranePoint, EtaChannel, Fault, FaultKind, Load, Motor, MruProtocol, Noise,
-    OchiHubble, Output, Scenario, Sea, Sensors, SpectrumKind, SpectrumTableSpec, SteepnessCheck,
-    Vessel,
+    Built, Control, Crane, CranePoint, EtaChannel, Fault, FaultKind, Load, Motor, MruProtocol,
+    Noise, OchiHubblePeaks, Output, Scenario, ScenarioError, SeaSettings, Sensors, SpectrumKind,
+    SpectrumTableSettings, SteepnessCheck, Vessel,
 };
-pub use sensors::{Encoders, Mru, Reading};
-pub use series::{Quantity, SERIES, Values, quantity};
-pub use setup::{motion_source, rao_table};
-pub use simulation::{Sensed, Simulation, Tick};
-pub use source::{MotionSource, Pose};
-pub use stats::{Accumulator, Stat};
+pub use simulate::{simulate, simulate_until};
+pub use simulation::Simulation;
 pub use sweep::{Onset, SweepSpec, run_all, saturation_onset, thread_pool};
-pub use units::{METRIC_UNITS, MetricUnit, metric_unit};
-pub use validate::ScenarioError;
+pub use tick::{LoadTick, Sensed, Tick};

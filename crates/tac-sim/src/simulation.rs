@@ -10,247 +10,66 @@
 //! pose along a path (`Command::Follow`, with its velocity from the crane Jacobian).
 
 use crate::error::SimError;
-use crate::load::LoadRig;
-use crate::mru_link::MruLink;
-use crate::plant::{CraneServo, Motors};
-use crate::record::{FollowingBound, MetricsRecorder, RunLabel, SeriesRecorder};
-use crate::scenario::Scenario;
-use crate::sensors::{Encoders, Mru, SwaySensor};
-use crate::setup::{crane_at, motion_source};
-use crate::source::MotionSource;
+use crate::plant::load::LoadRig;
+use crate::plant::{
+    CranePath, CraneServo, Encoders, MotionSource, Motors, Mru, MruLink, SwaySensor,
+};
+use crate::record::{MetricsRecorder, SeriesRecorder};
+use crate::scenario::Load;
+use crate::tick::{LoadTick, Sensed, Tick};
 use nalgebra::{Matrix3, Vector3};
-use tac_control::{Command, Inputs, LoadInput, Prepared, State, Status};
+use tac_control::{Command, Inputs, LoadInput, Prepared, State};
 use tac_kinematics::Transform;
 use tac_kinematics::frames::r_b_n;
-use tac_kinematics::workspace::table4;
-
-/// Everything one tick produced, SI, frames in the names.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Tick {
-    /// Tick number k.
-    pub k: u64,
-    /// Time t_k = k dt, s.
-    pub t: f64,
-    /// True vessel eta, m and rad.
-    pub eta: [f64; 6],
-    /// TCP reference p_ref^t after saturation, m.
-    pub p_ref_t: [f64; 3],
-    /// Joint reference alpha_ref (eq. 51), rad.
-    pub alpha_ref: [f64; 3],
-    /// Joint-rate reference alpha_dot_ref (eq. 56), rad/s.
-    pub alpha_dot_ref: [f64; 3],
-    /// TCP p_c^t (FPK of the joint angles), m.
-    pub p_c_t: [f64; 3],
-    /// TCP p_c^n, m.
-    pub p_c_n: [f64; 3],
-    /// Uncompensated TCP p_s^n (joints at home), m.
-    pub p_s_n: [f64; 3],
-    /// Target p_d^n, m.
-    pub p_d_n: [f64; 3],
-    /// p_d^n - p_c^n, m.
-    pub e_c_n: [f64; 3],
-    /// p_d^n - p_s^n, m.
-    pub e_s_n: [f64; 3],
-    /// e_c = |p_d^n - p_c^n| (eq. 61), m.
-    pub e_c: f64,
-    /// e_s = |p_d^n - p_s^n| (eq. 61), m.
-    pub e_s: f64,
-    /// Joint angles alpha, rad.
-    pub alpha: [f64; 3],
-    /// Motor commands u_alpha, rad.
-    pub u: [f64; 3],
-    /// Crane joint angles beta (slew, luff, jib), rad.
-    pub beta: [f64; 3],
-    /// Crane joint rates, rad/s.
-    pub beta_dot: [f64; 3],
-    /// Crane joint-rate commands (zero unless the crane is in the loop), rad/s.
-    pub beta_dot_cmd: [f64; 3],
-    /// Largest |crane joint acceleration| during the step that led here, rad/s^2.
-    pub beta_ddot: [f64; 3],
-    /// The hanging load, if there is one.
-    pub load: Option<LoadTick>,
-    /// The controller's status.
-    pub status: Status<f64>,
-    /// Whether the command and the reference were finite.
-    pub finite: bool,
-    /// Whether the reference lay in the hull and the command in the joint range.
-    pub reachable: bool,
-}
-
-/// The plant's half of a tick ([`Simulation::sense`]): the truth and the controller's inputs.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Sensed {
-    /// Tick number k.
-    pub k: u64,
-    /// Time t_k = k dt, s.
-    pub t: f64,
-    /// True vessel eta, m and rad.
-    pub eta: [f64; 6],
-    /// TCP p_c^t (FPK of the joint angles), m.
-    pub p_c_t: [f64; 3],
-    /// TCP p_c^n, m.
-    pub p_c_n: [f64; 3],
-    /// Uncompensated TCP p_s^n, m.
-    pub p_s_n: [f64; 3],
-    /// Target p_d^n, m.
-    pub p_d_n: [f64; 3],
-    /// True TAC joint angles, rad.
-    pub alpha: [f64; 3],
-    /// What the sensors give the controller this tick.
-    pub inputs: Inputs<f64>,
-}
-
-impl Sensed {
-    /// p_d^n - p_c^n, m.
-    pub fn e_c_n(&self) -> Vector3<f64> {
-        Vector3::from(self.p_d_n) - Vector3::from(self.p_c_n)
-    }
-
-    /// p_d^n - p_s^n, m.
-    pub fn e_s_n(&self) -> Vector3<f64> {
-        Vector3::from(self.p_d_n) - Vector3::from(self.p_s_n)
-    }
-}
-
-/// The load's part of a tick.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct LoadTick {
-    /// Load position x^n, m.
-    pub x_n: [f64; 3],
-    /// Load position against where it should hang (straight below the target p_d^n by the
-    /// wire length), m in {n}.
-    pub error_n: [f64; 3],
-    /// The wire's angle from the vertical, rad.
-    pub sway: f64,
-}
 
 /// RK4 substeps of the load per control tick.
 const LOAD_SUBSTEPS: u32 = 2;
 
-impl Tick {
-    /// Whether the reference was moved back into the workspace.
-    pub fn saturated(&self) -> bool {
-        self.status.saturated_by > 0.0
-    }
-}
-
 /// A resolved scenario, ready to run or to step: the motion source, the controller, the plant
-/// and the sensors built once from a validated [`Scenario`].
+/// and the sensors built once from a validated [`Scenario`](crate::Scenario)
+/// ([`Scenario::resolve`](crate::Scenario::resolve)); it keeps no scenario and converts no
+/// units in the tick.
 #[derive(Debug, Clone)]
 pub struct Simulation {
-    scenario: Scenario,
-    source: MotionSource,
-    controller: Prepared<'static, f64>,
-    state: State<f64>,
-    motors: Motors,
-    mru: Mru,
+    /// The run's duration, s.
+    pub(crate) duration: f64,
+    pub(crate) source: MotionSource,
+    pub(crate) controller: Prepared<'static, f64>,
+    pub(crate) state: State<f64>,
+    pub(crate) motors: Motors,
+    pub(crate) mru: Mru,
     /// The MRU's protocol and the predictor between it and the controller.
-    mru_link: MruLink,
-    encoders: Encoders,
+    pub(crate) mru_link: MruLink,
+    pub(crate) encoders: Encoders,
     /// The crane's joints when it is in the loop.
-    crane_servo: Option<CraneServo>,
-    /// The hanging load and its wire-angle sensor, once the run has started.
-    load: Option<(LoadRig, SwaySensor)>,
-    home_t: Vector3<f64>,
+    pub(crate) crane_servo: Option<CraneServo>,
+    /// The crane's parked pose and path.
+    pub(crate) path: CranePath,
+    /// The hanging load's settings and its wire-angle sensor, if there is a load.
+    pub(crate) load_settings: Option<(Load, SwaySensor)>,
+    /// The hanging load, once the run has started.
+    pub(crate) load: Option<LoadRig>,
+    /// A fresh metrics recorder for the run (label, settle, the crane's limits).
+    pub(crate) metrics: MetricsRecorder,
+    /// Ticks between series samples (none: no series).
+    pub(crate) series_every: Option<u64>,
+    pub(crate) home_t: Vector3<f64>,
     /// The radius of the largest ball about the home inside the controller's hull (m): a
     /// reference within it needs no plane-by-plane check.
-    home_ball: f64,
-    r_calm: Matrix3<f64>,
+    pub(crate) home_ball: f64,
+    pub(crate) r_calm: Matrix3<f64>,
     /// The crane's actual pose (moving with the crane in the loop).
-    t_t_b: Transform<f64>,
+    pub(crate) t_t_b: Transform<f64>,
     /// The crane's parked or path pose: where the uncompensated TCP p_s is.
-    t_t_b_nominal: Transform<f64>,
-    p_d_n: Vector3<f64>,
-    v_d_n: Vector3<f64>,
-    dt: f64,
-    k: u64,
-    ticks: u64,
-}
-
-impl Scenario {
-    /// Validates the scenario once, reads its files (relative to `base_dir`) and builds the
-    /// simulation.
-    pub fn resolve(&self) -> Result<Simulation, SimError> {
-        self.validate()?;
-        let source = motion_source(self)?;
-        let controller = self.controller()?;
-        let dt = controller.config().dt;
-        let (geometry, crane) = (controller.config().geometry, controller.config().crane);
-        let home_t = controller.config().home(table4::X_D)?;
-        let alpha_home: [f64; 3] = geometry
-            .ipk(&home_t)
-            .map_err(SimError::kinematics("home point"))?
-            .into();
-        let state = controller.state_at(alpha_home)?;
-        let m = &self.motor;
-        let motors = Motors::new(
-            alpha_home,
-            m.model.k_dc,
-            m.model.t_dc,
-            dt,
-            m.substeps,
-            m.rate_limit,
-            m.angle_limits
-                .then_some((geometry.alpha_min(), geometry.alpha_max())),
-        );
-        let mru = Mru::new(
-            self.mru_every(),
-            (self.sensors.delay / dt).round() as usize,
-            &self.sensors.noise,
-            self.seed,
-            &self.faults,
-        );
-        let encoders = Encoders::new(alpha_home, self.seed, &self.faults);
-        let beta_0 = crane_at(self, 0.0).0;
-        let t_t_b = crane
-            .forward(&beta_0)
-            .map_err(SimError::crane("crane pose"))?;
-        let c = &self.crane;
-        let deg = |v: [f64; 3]| v.map(f64::to_radians);
-        let crane_servo = c.in_loop.then(|| {
-            CraneServo::new(
-                beta_0.into(),
-                c.servo_time,
-                deg(c.rate_limit_deg_s),
-                deg(c.accel_limit_deg_s2),
-                dt,
-                m.substeps,
-            )
-        });
-        let r_calm = r_b_n(0.0, 0.0, self.vessel.heading_deg.to_radians());
-        // Inside, the plane distance is minus the distance to the nearest plane.
-        let home_ball = (-controller.config().hull.plane_distance(&home_t)).max(0.0);
-        Ok(Simulation {
-            p_d_n: r_calm * t_t_b.apply(&home_t),
-            v_d_n: Vector3::zeros(),
-            scenario: self.clone(),
-            source,
-            controller,
-            state,
-            motors,
-            mru,
-            mru_link: MruLink::new(&self.sensors, self.vessel.heading_deg.to_radians()),
-            encoders,
-            crane_servo,
-            load: None,
-            home_t,
-            home_ball,
-            r_calm,
-            t_t_b,
-            t_t_b_nominal: t_t_b,
-            dt,
-            k: 0,
-            ticks: (self.duration / dt).round() as u64,
-        })
-    }
+    pub(crate) t_t_b_nominal: Transform<f64>,
+    pub(crate) p_d_n: Vector3<f64>,
+    pub(crate) v_d_n: Vector3<f64>,
+    pub(crate) dt: f64,
+    pub(crate) k: u64,
+    pub(crate) ticks: u64,
 }
 
 impl Simulation {
-    /// The scenario it runs.
-    pub fn scenario(&self) -> &Scenario {
-        &self.scenario
-    }
-
     /// The target p_d^n now (m): the calm-water TCP of the crane's pose (fixed for a parked
     /// crane).
     pub fn target_n(&self) -> [f64; 3] {
@@ -269,54 +88,20 @@ impl Simulation {
 
     /// A metrics recorder for this run (from `settle` on).
     pub fn metrics_recorder(&self) -> MetricsRecorder {
-        let sc = &self.scenario;
-        // Ochi-Hubble and tables: H_s and the primary peak's T_p of the spectrum itself.
-        let (hs, tp) = match sc.sea.sea_state() {
-            Ok(st) if !sc.sea.parametric() => (
-                st.spectrum.hs(),
-                2.0 * core::f64::consts::PI / st.spectrum.omega_p(),
-            ),
-            _ => (sc.sea.hs, sc.sea.tp),
-        };
-        let label = RunLabel {
-            name: sc.name.clone(),
-            hs,
-            tp,
-            relative_heading_deg: (sc.sea.heading_deg - sc.vessel.heading_deg).rem_euclid(360.0),
-            seed: sc.seed,
-        };
-        let c = &sc.crane;
-        let limits = c.in_loop.then(|| {
-            (
-                c.rate_limit_deg_s.map(f64::to_radians),
-                c.accel_limit_deg_s2.map(f64::to_radians),
-            )
-        });
-        let cfg = self.controller.config();
-        let following = FollowingBound {
-            max_error: cfg.faults.max_following_error,
-            t_dc: cfg.motor.t_dc,
-            ticks: (cfg.faults.following_time / self.dt).ceil() as u64,
-        };
-        let settle = (sc.settle / self.dt).round() as u64;
-        MetricsRecorder::new(label, self.dt, settle, limits, following)
+        self.metrics.clone()
     }
 
     /// A series recorder at the scenario's `output.series_hz` (none at 0).
     pub fn series_recorder(&self) -> SeriesRecorder {
-        let sc = &self.scenario;
-        SeriesRecorder::new(
-            (sc.output.series_hz > 0.0)
-                .then(|| ((sc.control.rate_hz / sc.output.series_hz).round() as u64).max(1)),
-        )
+        SeriesRecorder::new(self.series_every)
     }
 
     /// The crane's pose (from its servos when in the loop, else parked or on its path) and the
     /// target p_d^n, v_d^n at t (the calm-water TCP of the path's pose).
     fn crane_and_target(&mut self, t: f64) -> Result<(Vector3<f64>, Vector3<f64>), SimError> {
-        let (beta_path, beta_dot_path) = crane_at(&self.scenario, t);
+        let (beta_path, beta_dot_path) = self.path.at(t);
         let crane = self.controller.config().crane;
-        if !self.scenario.crane.path.is_empty() {
+        if !self.path.is_empty() {
             let (tb, jac) = crane
                 .forward_and_jacobian(&beta_path)
                 .map_err(SimError::crane(format!("crane path at t = {t} s")))?;
@@ -341,16 +126,11 @@ impl Simulation {
     /// The load's step to this tick (hanging from the TCP at `p_c_n`, created on the first
     /// tick) and its sensors' reading.
     fn load_step(&mut self, p_c_n: &Vector3<f64>, r_t_n: &Matrix3<f64>) -> Option<LoadInput<f64>> {
-        let cfg = self.scenario.load?;
-        let (dt, delay) = (self.dt, self.scenario.sensors.sway_delay);
-        let (noise, seed) = (self.scenario.sensors.sway_noise_deg, self.scenario.seed);
-        let (rig, sensor) = self.load.get_or_insert_with(|| {
-            (
-                LoadRig::new(&cfg, *p_c_n),
-                SwaySensor::new(noise, (delay / dt).round() as usize, seed),
-            )
-        });
-        rig.advance(*p_c_n, dt, LOAD_SUBSTEPS);
+        let (settings, sensor) = self.load_settings.as_mut()?;
+        let rig = self
+            .load
+            .get_or_insert_with(|| LoadRig::new(settings, *p_c_n));
+        rig.advance(*p_c_n, self.dt, LOAD_SUBSTEPS);
         Some(LoadInput {
             angles: sensor.read(&(rig.pendulum.x - p_c_n), r_t_n),
             length: rig.winch.length,
@@ -375,7 +155,7 @@ impl Simulation {
         let (k, t) = (self.k, self.k as f64 * self.dt);
         let truth = self.source.at(t).ok_or(SimError::MotionSpan {
             record: (0.0, t),
-            duration: self.scenario.duration,
+            duration: self.duration,
         })?;
         let (beta, beta_dot) = self.crane_and_target(t)?;
         // True TCP and uncompensated TCP in {n}.
@@ -393,7 +173,7 @@ impl Simulation {
         let load_input = self.load_step(&p_c_n, &r_t_n);
         let reading = self.mru_link.process(t, self.mru.read(k, t, truth));
         let (alpha_read, encoder_sequence) = self.encoders.read(t, alpha);
-        let command = if self.scenario.crane.path.is_empty() {
+        let command = if self.path.is_empty() {
             Command::Track(self.p_d_n.into())
         } else {
             Command::Follow {
@@ -480,7 +260,7 @@ impl Simulation {
                 .crane_servo
                 .as_ref()
                 .map_or([0.0; 3], CraneServo::accel),
-            load: self.load.as_ref().map(|(rig, _)| {
+            load: self.load.as_ref().map(|rig| {
                 let x = rig.pendulum.x;
                 let hang = self.p_d_n + Vector3::new(0.0, 0.0, rig.winch.length);
                 LoadTick {

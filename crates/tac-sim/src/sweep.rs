@@ -5,8 +5,8 @@
 use super::scenario::Scenario;
 use crate::error::SimError;
 use crate::record::Metrics;
-use crate::run::simulate_until;
-use crate::validate::ScenarioError;
+use crate::scenario::ScenarioError;
+use crate::simulate::simulate_until;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
@@ -33,7 +33,7 @@ impl SweepSpec {
                 format!(
                     "\"{}\" is not set by hs and tp: a sweep over them needs jonswap, \
                      pierson-moskowitz or torsethaugen",
-                    base.sea.kind_name()
+                    base.sea.spectrum.as_str()
                 ),
             ));
         }

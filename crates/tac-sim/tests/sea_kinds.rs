@@ -58,15 +58,15 @@ fn missing_and_bad_tables_name_the_key() {
 #[test]
 fn steep_seas_warn_refuse_or_pass_as_asked() {
     let s = scenario("hs = 6.0\ntp = 6.0\n").unwrap();
-    assert!(s.sea.steepness_warning().unwrap().contains("steepness"));
+    assert!(s.steepness_warning().unwrap().contains("steepness"));
     let e = scenario("hs = 6.0\ntp = 6.0\nsteepness = \"error\"\n").unwrap_err();
     assert!(
         e.contains("`sea.steepness`") && e.contains("sea.toml:"),
         "{e}"
     );
     let s = scenario("hs = 6.0\ntp = 6.0\nsteepness = \"ignore\"\n").unwrap();
-    assert!(s.sea.steepness_warning().is_none());
-    assert!(Scenario::paper().sea.steepness_warning().is_none());
+    assert!(s.steepness_warning().is_none());
+    assert!(Scenario::paper().steepness_warning().is_none());
 }
 
 #[test]

@@ -7,15 +7,15 @@ use super::stacked::{BLUE, GREEN, GREY, Line, ORANGE, PURPLE, Panel, RED, Shade,
 use plotters::prelude::RGBColor;
 use std::path::Path;
 use tac_control::Mode;
-use tac_sim::{Metrics, Series, quantity};
+use tac_sim::{Metrics, Series, column};
 
-/// The paper's symbol of a series quantity as `$symbol$` (from the one series description,
+/// The paper's symbol of a series column as `$symbol$` (from the one series description,
 /// `tac_sim::SERIES`).
 fn sym(name: &'static str) -> String {
-    format!("${}$", quantity(name).map_or(name, |q| q.symbol))
+    format!("${}$", column(name).map_or(name, |q| q.symbol))
 }
 
-/// `$symbol$: description` of a series quantity, the symbols in the description (words with
+/// `$symbol$: description` of a series column, the symbols in the description (words with
 /// `_` or `^`, as `|p_d^n - p_c^n|`) marked too.
 fn legend(name: &'static str) -> String {
     let mark = |d: &str| {
@@ -31,7 +31,7 @@ fn legend(name: &'static str) -> String {
             .collect::<Vec<_>>()
             .join(" ")
     };
-    quantity(name).map_or_else(
+    column(name).map_or_else(
         || name.to_string(),
         |q| format!("${}$: {}", q.symbol, mark(q.description)),
     )

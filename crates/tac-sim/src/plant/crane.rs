@@ -1,65 +1,8 @@
-//! The joint motors of eq. (58): alpha / u = K_DC / (T_DC s + 1) per joint, a position servo
-//! (ERRATA item 9), with optional speed and angle limits; and the crane's hydraulic joints.
+//! The crane's motion: its hydraulic joints (slew, luff, jib) as velocity servos with rate and
+//! acceleration limits, driven by the crane loop's joint-rate commands, and its prescribed path.
 
-/// Three first-order motors, integrated exactly for a command held over each substep.
-#[derive(Debug, Clone)]
-pub struct Motors {
-    alpha: [f64; 3],
-    /// exp(-h / T_DC) for the substep h.
-    decay: f64,
-    k_dc: f64,
-    substeps: u32,
-    /// Largest change per substep, rad.
-    max_step: Option<f64>,
-    stops: Option<(f64, f64)>,
-}
-
-impl Motors {
-    /// Motors at `alpha` (rad); `dt` the control period, split into `substeps`; `rate_limit`
-    /// rad/s; `stops` the mechanical joint range (rad).
-    pub fn new(
-        alpha: [f64; 3],
-        k_dc: f64,
-        t_dc: f64,
-        dt: f64,
-        substeps: u32,
-        rate_limit: Option<f64>,
-        stops: Option<(f64, f64)>,
-    ) -> Self {
-        let substeps = substeps.max(1);
-        let h = dt / f64::from(substeps);
-        Self {
-            alpha,
-            decay: (-h / t_dc).exp(),
-            k_dc,
-            substeps,
-            max_step: rate_limit.map(|r| r * h),
-            stops,
-        }
-    }
-
-    /// The joint angles, rad.
-    pub fn alpha(&self) -> [f64; 3] {
-        self.alpha
-    }
-
-    /// Advances one control period with the command `u` (rad) held (eq. 58 under a zero-order
-    /// hold: alpha <- e^{-h/T} alpha + (1 - e^{-h/T}) K_DC u per substep).
-    pub fn step(&mut self, u: &[f64; 3]) {
-        for _ in 0..self.substeps {
-            for (a, &u) in self.alpha.iter_mut().zip(u) {
-                let mut next = self.decay * *a + (1.0 - self.decay) * self.k_dc * u;
-                if let Some(m) = self.max_step {
-                    next = next.clamp(*a - m, *a + m);
-                }
-                if let Some((lo, hi)) = self.stops {
-                    next = next.clamp(lo, hi);
-                }
-                *a = next;
-            }
-        }
-    }
-}
+use nalgebra::Vector3;
+use tac_control::smoothstep;
 
 /// The crane's three hydraulic joints (slew, luff, jib): per joint a first-order velocity
 /// servo, beta_ddot = (beta_dot_cmd - beta_dot) / T_s, clipped to the acceleration limit, the
@@ -131,5 +74,47 @@ impl CraneServo {
                 self.beta_dot[k] = next;
             }
         }
+    }
+}
+
+/// The crane's prescribed motion in radians: the parked pose, then the path's points blended
+/// by the controller's quintic smoothstep (converted from the scenario's degrees once).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CranePath {
+    parked: Vector3<f64>,
+    points: Vec<(f64, Vector3<f64>)>,
+}
+
+impl CranePath {
+    /// From the scenario's `[crane]` (`beta_deg` and `path`, degrees).
+    pub fn new(crane: &crate::scenario::Crane) -> Self {
+        let rad = |b: [f64; 3]| Vector3::from(b.map(f64::to_radians));
+        Self {
+            parked: rad(crane.beta_deg),
+            points: crane.path.iter().map(|p| (p.t, rad(p.beta_deg))).collect(),
+        }
+    }
+
+    /// Whether the crane stays parked.
+    pub fn is_empty(&self) -> bool {
+        self.points.is_empty()
+    }
+
+    /// beta(t) and beta_dot(t), rad and rad/s.
+    pub fn at(&self, t: f64) -> (Vector3<f64>, Vector3<f64>) {
+        let mut prev = (0.0, self.parked);
+        for &next in &self.points {
+            if t < next.0 {
+                let span = next.0 - prev.0;
+                if span <= 0.0 {
+                    return (next.1, Vector3::zeros());
+                }
+                let (s, ds) = smoothstep((t - prev.0) / span);
+                let d = next.1 - prev.1;
+                return (prev.1 + d * s, d * (ds / span));
+            }
+            prev = next;
+        }
+        (prev.1, Vector3::zeros())
     }
 }

@@ -4,102 +4,24 @@
 //! the scenario itself (duration, vessel, crane path, sensors, faults, output) is checked here.
 //! Every error names the dotted key (`sea.hs`, `control.gains.kp`, `faults[2].bias`).
 
-use crate::scenario::{Fault, FaultKind, Scenario};
+use super::error::num;
+use super::{Crane, Fault, FaultKind, Scenario, ScenarioError};
 use std::path::Path;
-use tac_control::{ConfigError, ControllerConfig, CraneActuators, CraneLoop, Prepared};
+use tac_control::{
+    ConfigError, ControllerConfig, CraneActuators, CraneLoop, CraneLoopField, Prepared,
+};
 use tac_kinematics::workspace::table4;
-use tac_sea::SeaStateError;
+use tac_sea::{Discretisation, SeaState};
 
-/// Why a scenario was refused: where (the file and line, when it came from one), the key
-/// (dotted path, e.g. `sea.hs`, `faults[2].bias`; empty for a syntax error) and what is wrong.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ScenarioError {
-    /// The scenario file, or empty for a scenario built in code.
-    pub file: String,
-    /// The 1-based line (and column) of the key in the file, when it is set there.
-    pub line: Option<(usize, usize)>,
-    /// The offending key; empty for a TOML syntax error.
-    pub key: String,
-    /// What is wrong, with the bound.
-    pub message: String,
-}
-
-impl core::fmt::Display for ScenarioError {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        match (self.file.is_empty(), self.line) {
-            (false, Some((l, c))) => write!(f, "{}:{l}:{c}: ", self.file)?,
-            (false, None) => write!(f, "{}: ", self.file)?,
-            (true, _) => {}
-        }
-        if self.key.is_empty() {
-            write!(f, "{}", self.message)
-        } else {
-            write!(f, "scenario key `{}`: {}", self.key, self.message)
-        }
-    }
-}
-
-impl std::error::Error for ScenarioError {}
-
-impl ScenarioError {
-    /// An error of the scenario key `key` (e.g. `sea.hs`), without a file position.
-    pub fn new(key: impl Into<String>, message: impl Into<String>) -> Self {
-        Self {
-            file: String::new(),
-            line: None,
-            key: key.into(),
-            message: message.into(),
-        }
-    }
-
-    /// The error placed in the file `name` of text `text`: at `span` if known, else where its
-    /// key is set (if it is).
-    fn at(mut self, name: &str, text: &str, span: Option<core::ops::Range<usize>>) -> Self {
-        self.file = name.to_string();
-        self.line = span
-            .map(|s| s.start)
-            .or_else(|| key_offset(text, &self.key))
-            .map(|o| line_col(text, o));
-        self
-    }
-}
-
-/// The byte offset where `key` (dotted, with `[i]` indices) is set in the TOML `text`, or,
-/// for a key that is missing, where the deepest table holding it is.
-fn key_offset(text: &str, key: &str) -> Option<usize> {
-    use toml::de::{DeTable, DeValue};
-    if key.is_empty() {
-        return None;
-    }
-    let root = DeTable::parse(text).ok()?;
-    let mut table = root.get_ref();
-    let mut offset = None;
-    let mut segments = key.split('.').peekable();
-    while let Some(seg) = segments.next() {
-        let (name, index) = match seg.split_once('[') {
-            Some((n, rest)) => (n, rest.trim_end_matches(']').parse::<usize>().ok()),
-            None => (seg, None),
-        };
-        let Some((k, mut v)) = table.iter().find(|(k, _)| k.get_ref().as_ref() == name) else {
-            return offset;
-        };
-        offset = Some(k.span().start);
-        if let Some(i) = index {
-            let DeValue::Array(a) = v.get_ref() else {
-                return offset;
-            };
-            let Some(item) = a.get(i) else {
-                return offset;
-            };
-            v = item;
-            offset = Some(v.span().start);
-        }
-        match v.get_ref() {
-            DeValue::Table(t) if segments.peek().is_some() => table = t,
-            _ => return offset,
-        }
-    }
-    offset
+/// A scenario's settings built into the typed parts a run needs ([`Scenario::build`]).
+#[derive(Debug, Clone)]
+pub struct Built {
+    /// The sea state (tac-sea's, checked by its constructors).
+    pub sea: SeaState,
+    /// Its discretisation into wave components.
+    pub discretisation: Discretisation,
+    /// The prepared controller.
+    pub controller: Prepared<'static, f64>,
 }
 
 /// The field a controller configuration error names ("" for none).
@@ -116,26 +38,70 @@ fn config_error(prefix: &str, e: ConfigError) -> ScenarioError {
 }
 
 /// The scenario key of a `ControllerConfig` field: dt comes from `control.rate_hz`, the motor
-/// model is the plant's `[motor.model]`, the rest sits under `[control]`.
+/// model is the plant's `[motor.model]`, the rest sits under `[control]` (the crane loop's
+/// errors are typed: [`Crane::loop_error`]).
 fn controller_key(field: &str) -> String {
-    let crane = |f: &str| {
-        f.replace("crane_loop.rate_max", "crane.rate_limit_deg_s")
-            .replace("crane_loop.accel_max", "crane.accel_limit_deg_s2")
-            .replace("crane_loop.beta_min", "crane.loop_min_deg")
-            .replace("crane_loop.beta_max", "crane.loop_max_deg")
-            .replace("crane_loop.", "crane.")
-    };
     match (field, field.strip_prefix("motor.")) {
         ("dt", _) => "control.rate_hz".into(),
         (_, Some(m)) => format!("motor.model.{m}"),
-        (f, None) if f.starts_with("crane_loop.") => crane(f),
         (f, None) => format!("control.{f}"),
     }
 }
 
-pub(crate) fn sea_error(prefix: &str, e: SeaStateError) -> ScenarioError {
-    let SeaStateError::OutOfRange { field, .. } = e;
-    ScenarioError::new(format!("{prefix}{field}"), e.to_string())
+impl Crane {
+    /// The crane loop's settings in tac-control's type and unit (rad, rad/s, rad/s^2).
+    pub fn loop_config(&self) -> CraneLoop<f64> {
+        CraneLoop {
+            actuators: CraneActuators {
+                rate_max: self.rate_limit_deg_s.map(f64::to_radians),
+                accel_max: self.accel_limit_deg_s2.map(f64::to_radians),
+                beta_min: self.loop_min_deg.map(f64::to_radians),
+                beta_max: self.loop_max_deg.map(f64::to_radians),
+            },
+            recentre_time: self.recentre_time,
+            rate_damping: self.rate_damping,
+            x_d: table4::X_D,
+        }
+    }
+
+    /// A crane-loop error of tac-control named by its `[crane]` key, with the value as given
+    /// there and the bounds in the key's unit (degrees for the `_deg` keys).
+    fn loop_error(&self, e: ConfigError) -> ScenarioError {
+        use CraneLoopField as F;
+        let ConfigError::CraneLoop {
+            field, min, max, ..
+        } = e
+        else {
+            return ScenarioError::new("crane", e.to_string());
+        };
+        let (key, value) = match field {
+            F::RateMax(j) => (format!("rate_limit_deg_s[{j}]"), self.rate_limit_deg_s[j]),
+            F::AccelMax(j) => (
+                format!("accel_limit_deg_s2[{j}]"),
+                self.accel_limit_deg_s2[j],
+            ),
+            F::BetaMin(j) => (format!("loop_min_deg[{j}]"), self.loop_min_deg[j]),
+            F::BetaMax(j) => (format!("loop_max_deg[{j}]"), self.loop_max_deg[j]),
+            F::RateDamping => ("rate_damping".into(), self.rate_damping),
+            F::RecentreTime => ("recentre_time".into(), self.recentre_time),
+        };
+        let unit = |x: f64| {
+            if field.is_angular() {
+                x.to_degrees()
+            } else {
+                x
+            }
+        };
+        ScenarioError::new(
+            format!("crane.{key}"),
+            format!(
+                "{} is outside [{}, {}]",
+                num(value),
+                num(unit(min)),
+                num(unit(max))
+            ),
+        )
+    }
 }
 
 /// `key` finite and within [lo, hi].
@@ -148,28 +114,6 @@ fn range(key: &str, v: f64, lo: f64, hi: f64) -> Result<(), ScenarioError> {
             format!("{} is outside [{}, {}]", num(v), num(lo), num(hi)),
         ))
     }
-}
-
-/// A number for a message: plain where that is short, else in exponent form (regression:
-/// `rate_hz = -5` printed its bounds as 300 digits each).
-pub(crate) fn num(x: f64) -> String {
-    let a = x.abs();
-    if x == 0.0 || !x.is_finite() || (1e-4..1e9).contains(&a) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
-    }
-}
-
-/// The line (1-based) and column of a byte offset.
-fn line_col(text: &str, offset: usize) -> (usize, usize) {
-    let before = &text[..offset.min(text.len())];
-    let line = before.matches('\n').count() + 1;
-    let col = before
-        .rfind('\n')
-        .map_or(before.len(), |i| before.len() - i - 1)
-        + 1;
-    (line, col)
 }
 
 impl Scenario {
@@ -219,7 +163,7 @@ impl Scenario {
     pub fn mru_wire(
         &self,
     ) -> Option<(tac_io::Wire, tac_io::Mounting, tac_io::PredictorConfig<f64>)> {
-        crate::mru_link::wire_setup(&self.sensors, self.vessel.heading_deg.to_radians())
+        crate::plant::wire_setup(&self.sensors, self.vessel.heading_deg.to_radians())
     }
 
     /// The controller of the scenario: Table 4 TAC, crane and committed hull with the
@@ -234,43 +178,51 @@ impl Scenario {
         cfg.limits = c.limits;
         cfg.faults = c.faults;
         cfg.sway = c.anti_sway.then_some(c.sway);
-        let cr = &self.crane;
-        cfg.crane_loop = cr.in_loop.then(|| CraneLoop {
-            actuators: CraneActuators {
-                rate_max: cr.rate_limit_deg_s.map(f64::to_radians),
-                accel_max: cr.accel_limit_deg_s2.map(f64::to_radians),
-                beta_min: cr.loop_min_deg.map(f64::to_radians),
-                beta_max: cr.loop_max_deg.map(f64::to_radians),
-            },
-            recentre_time: cr.recentre_time,
-            rate_damping: cr.rate_damping,
-            x_d: table4::X_D,
-        });
+        cfg.crane_loop = self.crane.in_loop.then(|| self.crane.loop_config());
         // The MRU's own sample interval is not staleness.
         let every = u32::try_from(self.mru_every()).unwrap_or(u32::MAX);
         cfg.faults.stale_ticks = cfg.faults.stale_ticks.max(every.saturating_mul(3));
-        cfg.prepare().map_err(|e| {
-            let key = controller_key(config_field(&e));
-            let message = if key == "control.rate_hz" {
-                format!("gives the controller's {e}")
-            } else {
-                e.to_string()
-            };
-            ScenarioError::new(key, message)
+        cfg.prepare().map_err(|e| match e {
+            ConfigError::CraneLoop { .. } => self.crane.loop_error(e),
+            e => {
+                let key = controller_key(config_field(&e));
+                let message = if key == "control.rate_hz" {
+                    format!("gives the controller's {e}")
+                } else {
+                    e.to_string()
+                };
+                ScenarioError::new(key, message)
+            }
         })
     }
 
-    /// Checks every value; the error names the first bad key and its bound.
-    pub fn validate(&self) -> Result<(), ScenarioError> {
+    /// Checks every value and builds the typed parts a run needs (the sea state, its
+    /// discretisation, the prepared controller): the one place a scenario's settings become
+    /// them. The error names the first bad key and its bound.
+    pub fn build(&self) -> Result<Built, ScenarioError> {
         self.validate_own()?;
-        self.sea.sea_state()?;
-        self.sea.discretisation()?;
+        let (sea, discretisation) = self.sea.build()?;
         self.motor
             .model
             .validate()
             .map_err(|e| config_error("motor.model.", e))?;
-        self.controller()?;
-        Ok(())
+        Ok(Built {
+            sea,
+            discretisation,
+            controller: self.controller()?,
+        })
+    }
+
+    /// Checks every value ([`Scenario::build`], its parts dropped).
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        self.build().map(drop)
+    }
+
+    /// A warning for a sea steeper than DNV's limit when `sea.steepness = "warn"` (none for
+    /// a scenario that does not build).
+    pub fn steepness_warning(&self) -> Option<String> {
+        let (state, _) = self.sea.build().ok()?;
+        self.sea.steepness_warning(&state)
     }
 
     /// The checks of the scenario's own keys (those no constructor elsewhere checks).
@@ -310,33 +262,10 @@ impl Scenario {
             range(&format!("crane.beta_deg[{j}]"), *b, -360.0, 360.0)?;
         }
         let cr = &self.crane;
+        // The loop's own bounds are tac-control's (`CraneLoop::validate`, in radians), checked
+        // whether or not the crane is in the loop; the parked pose must lie within them.
+        cr.loop_config().validate().map_err(|e| cr.loop_error(e))?;
         for j in 0..3 {
-            range(
-                &format!("crane.rate_limit_deg_s[{j}]"),
-                cr.rate_limit_deg_s[j],
-                1e-3,
-                57.0,
-            )?;
-            range(
-                &format!("crane.accel_limit_deg_s2[{j}]"),
-                cr.accel_limit_deg_s2[j],
-                1e-3,
-                570.0,
-            )?;
-        }
-        for j in 0..3 {
-            range(
-                &format!("crane.loop_min_deg[{j}]"),
-                cr.loop_min_deg[j],
-                -360.0,
-                360.0,
-            )?;
-            range(
-                &format!("crane.loop_max_deg[{j}]"),
-                cr.loop_max_deg[j],
-                cr.loop_min_deg[j] + 1e-3,
-                360.0,
-            )?;
             if cr.in_loop {
                 let b = self.crane.beta_deg[j];
                 range(
@@ -348,8 +277,6 @@ impl Scenario {
             }
         }
         range("crane.servo_time", cr.servo_time, 0.0, 10.0)?;
-        range("crane.recentre_time", cr.recentre_time, 0.05, 600.0)?;
-        range("crane.rate_damping", cr.rate_damping, 0.0, 10.0)?;
         self.validate_load()?;
         let mut last = f64::NEG_INFINITY;
         for (i, p) in self.crane.path.iter().enumerate() {

@@ -4,7 +4,16 @@
 //!
 //! Units are SI and radians inside; fields in degrees say so in their name (`heading_deg`).
 
-pub use crate::scenario_sensors::{MruProtocol, Noise, Sensors};
+pub use error::ScenarioError;
+pub use sensors::{MruProtocol, Noise, Sensors};
+pub use tac_sea::{
+    OchiHubblePeaks, SeaSettings, SpectrumKind, SpectrumTableSettings, SteepnessCheck,
+};
+pub use validate::Built;
+
+mod error;
+mod sensors;
+mod validate;
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 use tac_control::{
@@ -24,8 +33,8 @@ pub struct Scenario {
     pub seed: u64,
     /// Metrics are taken from this time on (after the engage blend), s.
     pub settle: f64,
-    /// The sea state.
-    pub sea: Sea,
+    /// The sea state: tac-sea's own settings, checked by tac-sea ([`SeaSettings::build`]).
+    pub sea: SeaSettings,
     /// The vessel and its motion source.
     pub vessel: Vessel,
     /// The crane carrying the TAC.
@@ -47,91 +56,6 @@ pub struct Scenario {
     /// working directory. Not part of the TOML.
     #[serde(skip)]
     pub base_dir: PathBuf,
-}
-
-/// Spectrum family.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum SpectrumKind {
-    /// JONSWAP (DNV-RP-C205 3.5.5).
-    Jonswap,
-    /// Pierson-Moskowitz (DNV-RP-C205 3.5.5).
-    PiersonMoskowitz,
-    /// Torsethaugen's wind sea and swell from `hs` and `tp` (DNV-RP-C205 3.5.6).
-    Torsethaugen,
-    /// Ochi-Hubble's two peaks, from `[sea.ochi_hubble]` (`hs`, `tp` unused).
-    OchiHubble,
-    /// A tabulated spectrum, from `[sea.table]` (`hs`, `tp`, heading and spreading unused for
-    /// a directional table).
-    Table,
-}
-
-/// Ochi-Hubble's two peaks (any order).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct OchiHubble {
-    /// H_s of each peak, m.
-    pub hs: [f64; 2],
-    /// T_p of each peak, s.
-    pub tp: [f64; 2],
-    /// Shape lambda of each peak.
-    pub lambda: [f64; 2],
-}
-
-/// A tabulated spectrum: S(omega), or with `theta_deg` a directional E(omega, theta).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SpectrumTableSpec {
-    /// Frequencies, rad/s, increasing.
-    pub omega: Vec<f64>,
-    /// Directions the waves travel towards in {n}, degrees, increasing in [0, 360) (absent:
-    /// a frequency spectrum spread by `spreading_s` about `heading_deg`).
-    pub theta_deg: Option<Vec<f64>>,
-    /// S(omega) in m^2 s / rad, or E(omega, theta) in m^2 s / rad^2 row by row (all the
-    /// directions of the first frequency, then the second's ...).
-    pub density: Vec<f64>,
-}
-
-/// What to do with a sea steeper than DNV's limit (see `tac_sea::Spectrum::steepness`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum SteepnessCheck {
-    /// Run, with a warning (stderr in the CLI, a `TacWarning` in Python).
-    Warn,
-    /// Refuse the scenario.
-    Error,
-    /// Run silently (e.g. an operability study's improbable cells).
-    Ignore,
-}
-
-/// The sea state.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct Sea {
-    /// Spectrum family.
-    pub spectrum: SpectrumKind,
-    /// Significant wave height H_s, m.
-    pub hs: f64,
-    /// Peak period T_p, s.
-    pub tp: f64,
-    /// JONSWAP peak enhancement; absent: the DNV rule from T_p / sqrt(H_s).
-    pub gamma: Option<f64>,
-    /// Direction the waves travel towards in {n}, degrees (0 north, 90 east). Relative to the
-    /// vessel, beta = heading_deg - vessel.heading_deg: 180 head sea, 90 waves running to
-    /// starboard (from port), 0 following sea.
-    pub heading_deg: f64,
-    /// cos-2s spreading exponent s; absent: long-crested.
-    pub spreading_s: Option<f64>,
-    /// Frequency components.
-    pub frequencies: usize,
-    /// Direction components (short-crested only).
-    pub directions: usize,
-    /// A sea steeper than DNV's limit: `warn` (the default), `error` or `ignore`.
-    pub steepness: SteepnessCheck,
-    /// The peaks of `spectrum = "ochi-hubble"`.
-    pub ochi_hubble: Option<OchiHubble>,
-    /// The table of `spectrum = "table"`.
-    pub table: Option<SpectrumTableSpec>,
 }
 
 /// The vessel.
@@ -391,12 +315,6 @@ impl Default for Scenario {
     }
 }
 
-impl Default for Sea {
-    fn default() -> Self {
-        Self::paper()
-    }
-}
-
 impl Default for Vessel {
     fn default() -> Self {
         Self {
@@ -465,44 +383,28 @@ impl Default for Output {
     }
 }
 
-impl Sea {
-    /// The paper's sea (section 10): JONSWAP, H_s 3.0 m. The paper gives neither the period nor
-    /// the direction. T_p = 9.7 s is the most probable modal period of sea state 5 in the open
-    /// ocean (Price & Bishop's North Atlantic table, reproduced by Fossen 2011, the paper's
-    /// source for "sea state 5"); it also lies at the DNV mean T_p(H_s) of wind seas and inside
-    /// the range where JONSWAP applies (3.6 < T_p / sqrt(H_s) < 5). Waves travel at 135 deg to
-    /// the vessel (bow-quartering seas from port): supply vessels at an installation keep the
-    /// weather within about 45 deg of the bow and work the crane on the lee side (here
-    /// starboard, where the eq. (60) crane points); bow-quartering seas excite heave, roll and
-    /// pitch together.
-    pub fn paper() -> Self {
-        Self {
-            spectrum: SpectrumKind::Jonswap,
-            hs: 3.0,
-            tp: 9.7,
-            gamma: None,
-            heading_deg: 135.0,
-            spreading_s: None,
-            frequencies: 200,
-            directions: 24,
-            steepness: SteepnessCheck::Warn,
-            ochi_hubble: None,
-            table: None,
-        }
-    }
-}
-
 impl Scenario {
     /// The paper's scenario (section 10): Table 4 TAC, crane and PID, the crane parked in the
-    /// eq. (60) pose, the built-in supply vessel at zero speed, [`Sea::paper`]; 20 minutes at a
-    /// 1 kHz control rate, ideal sensors (the paper neglects noise).
+    /// eq. (60) pose, the built-in supply vessel at zero speed, tac-sea's default sea (sea state
+    /// 5: JONSWAP, H_s 3.0 m, T_p 9.7 s); 20 minutes at a 1 kHz control rate, ideal sensors
+    /// (the paper neglects noise).
+    ///
+    /// The paper gives neither the period nor the direction of its sea. T_p = 9.7 s is the
+    /// most probable modal period of sea state 5 in the open ocean (Price & Bishop's North
+    /// Atlantic table, reproduced by Fossen 2011, the paper's source for "sea state 5"); it
+    /// also lies at the DNV mean T_p(H_s) of wind seas and inside the range where JONSWAP
+    /// applies (3.6 < T_p / sqrt(H_s) < 5). Waves travel at 135 deg to the vessel
+    /// (bow-quartering seas from port): supply vessels at an installation keep the weather
+    /// within about 45 deg of the bow and work the crane on the lee side (here starboard,
+    /// where the eq. (60) crane points); bow-quartering seas excite heave, roll and pitch
+    /// together.
     pub fn paper() -> Self {
         Self {
             name: "paper".into(),
             duration: 1200.0,
             seed: 2016,
             settle: 10.0,
-            sea: Sea::paper(),
+            sea: SeaSettings::default(),
             vessel: Vessel::default(),
             crane: Crane::default(),
             control: Control::default(),

@@ -13,8 +13,8 @@
 //!   stands in). A NaN sample (a NaN fault) is
 //!   not sent: the MRU falls silent and the controller's staleness check holds it.
 
+use super::Reading;
 use crate::scenario::{MruProtocol, Noise, Sensors};
-use crate::sensors::Reading;
 use tac_io::predict::eta_dot;
 use tac_io::{
     MAX_FRAME, MotionInput, Mounting, NmeaSettings, Predictor, PredictorConfig, RollConvention,

@@ -1,8 +1,8 @@
 //! The motion sensor (MRU) as the controller receives it: sampled at its own rate, delayed,
 //! noisy, and subject to injected faults (dropout, NaN burst, bias).
 
-use super::scenario::{Fault, FaultKind, Noise};
-use super::source::Pose;
+use super::Pose;
+use crate::scenario::{Fault, FaultKind, Noise};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::collections::VecDeque;
