@@ -181,7 +181,8 @@ impl SimResult {
 
 /// The description of every series quantity (`tac_sim::SERIES`): name, symbol, description,
 /// frame, components, units, CSV columns, the dimension its components span (`dim`), kind
-/// (scalar, vec3, vec6, mode, bits, flag).
+/// (scalar, vec3, vec6, mode, bits, flag), and its parts when its components mix units (eta:
+/// `name`, `dim`, `start`, `end`, `components`, `unit`, `description`).
 #[pyfunction]
 fn series_quantities<'py>(py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
     let empty = Series::default();
@@ -197,6 +198,22 @@ fn series_quantities<'py>(py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> 
             d.set_item("units", q.units.to_vec())?;
             d.set_item("columns", q.columns())?;
             d.set_item("dim", q.dim())?;
+            let parts = q
+                .parts
+                .iter()
+                .map(|p| {
+                    let pd = PyDict::new(py);
+                    pd.set_item("name", p.name)?;
+                    pd.set_item("dim", p.dim)?;
+                    pd.set_item("start", p.start)?;
+                    pd.set_item("end", p.end)?;
+                    pd.set_item("components", q.components[p.start..p.end].to_vec())?;
+                    pd.set_item("unit", p.unit)?;
+                    pd.set_item("description", p.description)?;
+                    Ok(pd)
+                })
+                .collect::<PyResult<Vec<_>>>()?;
+            d.set_item("parts", parts)?;
             let kind = match (q.values)(&empty) {
                 Values::Scalar(_) => "scalar",
                 Values::Vec3(_) => "vec3",

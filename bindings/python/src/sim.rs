@@ -12,11 +12,10 @@ use pyo3::types::PyDict;
 use std::path::PathBuf;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, Ordering};
-use tac_sea::Spectrum;
 use tac_sim::{
-    Metrics, MetricsRecorder, OchiHubble, Scenario as Core, SeriesRecorder,
-    Simulation as CoreSimulation, SpectrumKind, SpectrumTableSpec, SweepSpec, Tick, run_all,
-    saturation_onset as onset, simulate_until as run, thread_pool,
+    Metrics, MetricsRecorder, SERIES, Scenario as Core, SeriesRecorder,
+    Simulation as CoreSimulation, SweepSpec, Tick, Value, run_all, saturation_onset as onset,
+    simulate_until as run, thread_pool,
 };
 
 /// A simulation set-up (TOML keys as printed by `to_toml`; see the project README). Values
@@ -133,48 +132,7 @@ impl Scenario {
     /// steepness check stay the scenario's.
     fn with_sea(&self, sea: &SeaState) -> PyResult<Self> {
         let mut s = self.s.clone();
-        let st = &sea.s;
-        let o = &mut s.sea;
-        (o.gamma, o.ochi_hubble, o.table) = (None, None, None);
-        o.heading_deg = st.heading.to_degrees();
-        o.spreading_s = st.spreading.map(|c| c.s());
-        match &st.spectrum {
-            Spectrum::Jonswap { hs, tp, gamma } => {
-                (o.spectrum, o.hs, o.tp, o.gamma) = (SpectrumKind::Jonswap, *hs, *tp, Some(*gamma));
-            }
-            Spectrum::PiersonMoskowitz { hs, tp } => {
-                (o.spectrum, o.hs, o.tp) = (SpectrumKind::PiersonMoskowitz, *hs, *tp);
-            }
-            Spectrum::Torsethaugen { hs, tp } => {
-                (o.spectrum, o.hs, o.tp) = (SpectrumKind::Torsethaugen, *hs, *tp);
-            }
-            Spectrum::OchiHubble(p) => {
-                o.spectrum = SpectrumKind::OchiHubble;
-                o.ochi_hubble = Some(OchiHubble {
-                    hs: [p[0].hs, p[1].hs],
-                    tp: [p[0].tp, p[1].tp],
-                    lambda: [p[0].lambda, p[1].lambda],
-                });
-            }
-            Spectrum::Table(t) => {
-                o.spectrum = SpectrumKind::Table;
-                o.table = Some(SpectrumTableSpec {
-                    omega: t.omega().to_vec(),
-                    theta_deg: None,
-                    density: t.values().to_vec(),
-                });
-            }
-            Spectrum::Directional(t) => {
-                o.spectrum = SpectrumKind::Table;
-                o.heading_deg = 0.0;
-                o.spreading_s = None;
-                o.table = Some(SpectrumTableSpec {
-                    omega: t.omega().to_vec(),
-                    theta_deg: Some(t.theta().iter().map(|t| t.to_degrees()).collect()),
-                    density: t.values().to_vec(),
-                });
-            }
-        }
+        s.sea = s.sea.with_state(&sea.s);
         s.validate().map_err(err)?;
         Ok(Self { s })
     }
@@ -292,7 +250,7 @@ fn simulate(
 
 /// Warns (`tac.TacWarning`) when the scenario's sea is steeper than DNV's limit.
 fn steepness_warning(py: Python<'_>, s: &Core) -> PyResult<()> {
-    match s.sea.steepness_warning() {
+    match s.steepness_warning() {
         Some(w) => crate::warn(py, &format!("H_s {} m, T_p {} s: {w}", s.sea.hs, s.sea.tp)),
         None => Ok(()),
     }
@@ -409,21 +367,18 @@ pub struct Simulation {
 fn tick_dict<'py>(py: Python<'py>, k: &Tick) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("k", k.k)?;
-    d.set_item("t", k.t)?;
-    let arr = |v: &[f64]| Array1::from(v.to_vec()).into_pyarray(py);
-    d.set_item("eta", arr(&k.eta))?;
-    d.set_item("p_ref_t", arr(&k.p_ref_t))?;
-    d.set_item("p_c_t", arr(&k.p_c_t))?;
-    d.set_item("p_c_n", arr(&k.p_c_n))?;
-    d.set_item("p_s_n", arr(&k.p_s_n))?;
-    d.set_item("p_d_n", arr(&k.p_d_n))?;
-    d.set_item("e_c", k.e_c)?;
-    d.set_item("e_s", k.e_s)?;
-    d.set_item("alpha", arr(&k.alpha))?;
-    d.set_item("u", arr(&k.u))?;
-    d.set_item("mode", k.status.mode.as_str())?;
-    d.set_item("faults", k.status.faults.bits())?;
-    d.set_item("saturated", k.saturated())?;
+    for c in &SERIES {
+        let arr = |v: &[f64]| Array1::from(v.to_vec()).into_pyarray(py).into_any();
+        let v = match (c.value)(k) {
+            Value::Scalar(x) => x.into_pyobject(py)?.into_any(),
+            Value::Vec3(x) => arr(&x),
+            Value::Vec6(x) => arr(&x),
+            Value::Mode(m) => m.as_str().into_pyobject(py)?.into_any(),
+            Value::Bits(b) => b.into_pyobject(py)?.into_any(),
+            Value::Flag(f) => f.into_pyobject(py)?.to_owned().into_any(),
+        };
+        d.set_item(c.name, v)?;
+    }
     Ok(d)
 }
 

@@ -31,13 +31,6 @@ if TYPE_CHECKING:
 #: The crane joints (the `crane_joint` labels of the per-joint metrics).
 _CRANE_JOINTS = ("slew", "luff", "jib")
 
-#: eta mixes metres and radians: it is split into its position and its Euler angles.
-_ETA_PARTS = (
-    ("eta_position_n", slice(0, 3), "axis_n", ("x", "y", "z"), "m", "vessel position of {b} in {n}"),
-    ("eta_euler", slice(3, 6), "euler_zyx", ("phi", "theta", "psi"), "rad",
-     "vessel Euler angles (zyx: roll, pitch, yaw) of {b} in {n}"),
-)
-
 #: What each label dimension counts.
 _DIM_NAMES = {
     "axis_n": "axis of the Earth frame {n} (x north, y east, z down)",
@@ -95,11 +88,14 @@ def sim_to_xarray(result: SimResult) -> "xr.Dataset":
         name, kind, values = q["name"], q["kind"], series[q["name"]]
         if name == "t":
             continue
-        if kind == "vec6":
-            for var, cols, dim, comps, unit, long_name in _ETA_PARTS:
-                data[var] = (("time", dim), np.asarray(values)[:, cols],
-                             {"units": unit, "long_name": f"eta: {long_name}"})
-                coords[dim] = (dim, list(comps), {"long_name": _DIM_NAMES[dim]})
+        if q["parts"]:
+            # A column whose components mix units (eta) is labelled part by part.
+            for p in q["parts"]:
+                dim = p["dim"]
+                data[p["name"]] = (("time", dim), np.asarray(values)[:, p["start"]:p["end"]],
+                                   {"units": p["unit"],
+                                    "long_name": f"{name}: {p['description']}"})
+                coords[dim] = (dim, list(p["components"]), {"long_name": _DIM_NAMES[dim]})
         elif kind == "vec3":
             dim = q["dim"]
             coords[dim] = (dim, list(q["components"]), {"long_name": _DIM_NAMES[dim]})

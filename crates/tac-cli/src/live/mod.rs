@@ -4,8 +4,6 @@
 //! their own threads.
 
 pub mod realtime;
-pub mod rig;
-pub mod run;
 
 use serde::Serialize;
 use std::io::Read;

@@ -18,9 +18,9 @@
 //! `tac run` again. The runner stops by itself at `--duration`, or when no readings have come
 //! for `--idle-exit` s.
 
-use super::realtime::{self, RealTime};
-use super::{Endpoint, Moments, RealTimeArgs, Source, Spread, Ticker};
-use crate::outdir::RunDir;
+use crate::live::realtime::{self, RealTime};
+use crate::live::{Endpoint, Moments, RealTimeArgs, Source, Spread, Ticker};
+use crate::write::outdir::RunDir;
 use serde::Serialize;
 use std::io::Write as _;
 use std::net::{SocketAddr, UdpSocket};
@@ -240,13 +240,13 @@ pub fn run_cmd(a: &RunArgs) -> Res<()> {
             },
         );
         let mode = out.status.mode;
-        let mode_code = Mode::ALL.iter().position(|&m| m == mode).unwrap_or(0);
+        let mode_code = mode.code();
         let c = Commands {
             sequence: k as u32,
             t,
             u_alpha: out.u_alpha,
             beta_dot_cmd: out.beta_dot_cmd,
-            mode: mode_code as u8,
+            mode: mode_code,
             faults: out.status.faults.bits(),
         };
         // A lost datagram is the rig's (or the drives') to notice; the next tick sends anew.
@@ -260,7 +260,7 @@ pub fn run_cmd(a: &RunArgs) -> Res<()> {
         mru_age.push(t - mru_at);
         readings_age.push(t - readings_at);
         horizon.push(motion.horizon);
-        mode_ticks[mode_code] += 1;
+        mode_ticks[usize::from(mode_code)] += 1;
 
         // The fault contract: report episodes; a long one turns compensation off.
         let faults = out.status.faults;

@@ -5,8 +5,8 @@
 //! `long_name`, the scenario and version in the global attributes; written at the end, so the
 //! series is held in memory within the simulator's series budget).
 
-use crate::outdir::{RunDir, StagedFile};
-use crate::output::series_rows;
+use super::outdir::{RunDir, StagedFile};
+use super::text::series_rows;
 use std::fs::File;
 use std::sync::Arc;
 use tac_sim::{Column, SERIES, Scenario, Series, Values};
@@ -47,7 +47,7 @@ impl SeriesSink {
         Ok(match format {
             Format::Csv => {
                 let mut f = dir.create("series.csv")?;
-                f.write(format!("{}\n", crate::output::series_header()).as_bytes())?;
+                f.write(format!("{}\n", super::text::series_header()).as_bytes())?;
                 SeriesSink::Csv(f)
             }
             Format::Parquet => {
@@ -82,7 +82,7 @@ impl SeriesSink {
         match self {
             SeriesSink::Csv(f) => f.finish()?,
             SeriesSink::Parquet(p) => p.finish()?,
-            SeriesSink::Netcdf(n) => crate::netcdf::write(&n.path, &n.series, &n.scenario)?,
+            SeriesSink::Netcdf(n) => super::netcdf::write(&n.path, &n.series, &n.scenario)?,
         }
         Ok(())
     }
@@ -153,7 +153,7 @@ impl ParquetSink {
                 kv("units", units_json()),
             ]))
             .build();
-        let file = crate::outdir::at("create", path, File::create(path))?;
+        let file = super::outdir::at("create", path, File::create(path))?;
         let writer =
             parquet::file::writer::SerializedFileWriter::new(file, schema, Arc::new(props))?;
         Ok(Self {

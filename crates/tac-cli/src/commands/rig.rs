@@ -11,9 +11,9 @@
 //! first command arrives, so that rig and offline simulation see the same waves. At the end:
 //! e_c and e_s (eq. 61) over t >= `settle`, in `metrics.json`.
 
-use super::realtime::{self, RealTime};
-use super::{Moments, RealTimeArgs, Spread, Ticker};
-use crate::outdir::RunDir;
+use crate::live::realtime::{self, RealTime};
+use crate::live::{Moments, RealTimeArgs, Spread, Ticker};
+use crate::write::outdir::RunDir;
 use serde::Serialize;
 use std::net::{SocketAddr, UdpSocket};
 use std::path::PathBuf;

@@ -1,16 +1,14 @@
 //! The `operability` command: a scenario over a site's scatter diagram and wave headings,
 //! screened in the frequency domain and simulated near the limits (`tac-operability`).
 
-use crate::outdir::RunDir;
+use super::{Res, bar, values};
 use crate::plot::{operability_figure, polar_figure};
-use crate::sim::{bar, values};
+use crate::write::outdir::RunDir;
 use std::path::PathBuf;
 use std::sync::atomic::AtomicBool;
 use tac_operability::{Criterion, Study};
 use tac_sea::{DnvJointModel, ScatterDiagram};
 use tac_sim::{Scenario, thread_pool};
-
-type Res<T> = Result<T, Box<dyn core::error::Error>>;
 
 /// The built-in site: `dnv-north-atlantic`.
 pub const NORTH_ATLANTIC: &str = "dnv-north-atlantic";

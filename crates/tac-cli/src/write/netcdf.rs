@@ -1,7 +1,8 @@
 //! `series.nc`: the time series as netCDF-3 (64-bit offsets) through the `netcdf3` crate, in
 //! the layout of the Python module's `SimResult.to_xarray()` (`tac.labels`): a `time`
-//! dimension, one variable per quantity of `tac_sim::SERIES` over its axis dimension
-//! (`Quantity::dim`), eta split into `eta_position_n` (m) and `eta_euler` (rad), modes, fault
+//! dimension, one variable per column of `tac_sim::SERIES` over its axis dimension
+//! (`Column::dim`), a column that mixes units split into its parts (eta: `eta_position_n` in m,
+//! `eta_euler` in rad; `Column::parts`), modes (`Mode::code`), fault
 //! bits and flags as CF flag variables, `in_metrics` marking t >= settle, CF `units` and
 //! `long_name` on every variable, the scenario and version in the global attributes. The
 //! label coordinates (x, y, z; slew, luff, jib) are in each variable's `components` attribute.
@@ -50,21 +51,20 @@ fn variables(s: &Series, settle: f64) -> Vec<Var> {
         match (q.values)(s) {
             Values::Scalar(x) => out.push(var(q.name, "", q.unit(0), Data::F64(x.to_vec()))),
             Values::Vec3(x) => out.push(var(q.name, q.dim(), q.unit(0), Data::F64(rows(x, 0..3)))),
+            Values::Vec6(x) if q.parts.is_empty() => {
+                out.push(var(q.name, q.dim(), q.unit(0), Data::F64(rows(x, 0..6))))
+            }
             Values::Vec6(x) => {
-                let mut p = var("eta_position_n", "axis_n", "m", Data::F64(rows(x, 0..3)));
-                p.long_name = "eta: vessel position of {b} in {n}".into();
-                p.components = "x y z".into();
-                let mut e = var("eta_euler", "euler_zyx", "rad", Data::F64(rows(x, 3..6)));
-                e.long_name =
-                    "eta: vessel Euler angles (zyx: roll, pitch, yaw) of {b} in {n}".into();
-                e.components = "phi theta psi".into();
-                out.extend([p, e]);
+                // A column whose components mix units (eta) is labelled part by part.
+                out.extend(q.parts.iter().map(|p| {
+                    let mut v = var(p.name, p.dim, p.unit, Data::F64(rows(x, p.start..p.end)));
+                    v.long_name = format!("{}: {}", q.name, p.description);
+                    v.components = q.components[p.start..p.end].join(" ");
+                    v
+                }));
             }
             Values::Mode(x) => {
-                let codes = x
-                    .iter()
-                    .map(|m| Mode::ALL.iter().position(|a| a == m).unwrap_or(0) as i32)
-                    .collect();
+                let codes = x.iter().map(|m| i32::from(m.code())).collect();
                 out.push(var(q.name, "", "1", Data::I32(codes)));
             }
             Values::Bits(x) => {
