@@ -5,11 +5,13 @@
 mod operability;
 mod series;
 mod stacked;
+mod sweep;
 mod text;
 mod workspace;
 
 pub use operability::{operability_figure, polar_figure};
-pub use series::{run_title, series_figures, sweep_figure};
+pub use series::{run_title, series_figures};
+pub use sweep::sweep_figure;
 pub use workspace::workspace_figure;
 
 use core::fmt;

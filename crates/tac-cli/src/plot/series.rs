@@ -144,7 +144,8 @@ fn per_component(
 }
 
 /// Writes the five figures of a run into `dir` (fig08_vessel.png .. fig12_joints.png) for the
-/// time window [t0, t1] s, each titled with `run` (`run_title`); returns the paths.
+/// time window [t0, t1] s, each titled with `run` (`run_title`), and the crane's and the
+/// load's when they moved; returns the paths.
 pub fn series_figures(
     dir: &Path,
     s: &Series,
@@ -155,9 +156,8 @@ pub fn series_figures(
     let idx = window(s, t0, t1);
     let shades = run_shades(s, &idx);
     let mut written = Vec::new();
-    let axes = ["x", "y", "z"];
     // Every time panel gets the run's shaded intervals.
-    let mut out = |file: &str, what: String, panels: Vec<Panel>| -> Result<(), PlotError> {
+    let mut out = |file: &str, what: &str, panels: Vec<Panel>| -> Result<(), PlotError> {
         let path = dir.join(file);
         let panels: Vec<Panel> = panels
             .into_iter()
@@ -170,11 +170,68 @@ pub fn series_figures(
         written.push(path);
         Ok(())
     };
+    out(
+        "fig08_vessel.png",
+        "Fig. 8: vessel position and orientation $eta$ in {n}",
+        fig08_vessel(s, &idx),
+    )?;
+    out(
+        "fig09_tcp_t.png",
+        "Fig. 9: TCP $p_c^t$ and its reference $p_ref^t$ in {t}",
+        fig09_tcp_t(s, &idx),
+    )?;
+    out(
+        "fig10_tcp_n.png",
+        "Fig. 10: TCP in {n}, compensated $p_c^n$ against uncompensated $p_s^n$",
+        fig10_tcp_n(s, &idx),
+    )?;
+    out(
+        "fig11_error.png",
+        "Fig. 11: compensated $e_c$ against uncompensated $e_s$ (eq. 61)",
+        fig11_error(s, &idx),
+    )?;
+    out(
+        "fig12_joints.png",
+        "Fig. 12: joint angles $alpha$ and motor commands $u_alpha$",
+        fig12_joints(s, &idx),
+    )?;
+    // The crane's joints, when they moved (in the loop, or on a path).
+    if s.beta_dot.iter().any(|b| b.iter().any(|v| *v != 0.0)) {
+        out(
+            "fig13_crane.png",
+            "crane joint rates, their commands, and the joint angles",
+            fig13_crane(s, &idx),
+        )?;
+    }
+    // The load's path around where it should hang, from above and from the side.
+    if s.load_n.iter().any(|x| x.iter().any(|v| *v != 0.0)) {
+        let path = dir.join("fig14_load.png");
+        stacked(
+            &path,
+            &format!(
+                "the load around where it should hang (below the target), and the TCP   |   {run}"
+            ),
+            "east (top) / north (bottom), mm",
+            &fig14_load(s, &idx),
+        )?;
+        written.push(path);
+    }
+    Ok(written)
+}
 
-    // Fig. 8: eta.
+/// The axis names of a vector in {n} or {t}.
+const AXES: [&str; 3] = ["x", "y", "z"];
+
+/// "x (m)" for axis k.
+fn metres(k: usize) -> String {
+    format!("{} (m)", AXES[k])
+}
+
+/// Fig. 8: eta, a panel per component (angles in degrees).
+fn fig08_vessel(s: &Series, idx: &[usize]) -> Vec<Panel> {
     let names = ["x (m)", "y (m)", "z (m)", "φ (deg)", "θ (deg)", "ψ (deg)"];
     let comps = ["x", "y", "z", "phi", "theta", "psi"];
-    let panels = (0..6)
+    (0..6)
         .map(|k| {
             Panel::new(
                 names[k],
@@ -182,7 +239,7 @@ pub fn series_figures(
                     &format!("$eta_{}$", comps[k]),
                     BLUE,
                     false,
-                    pick(s, &idx, |i| {
+                    pick(s, idx, |i| {
                         if k >= 3 {
                             s.eta[i][k].to_degrees()
                         } else {
@@ -192,76 +249,66 @@ pub fn series_figures(
                 )],
             )
         })
-        .collect();
-    out(
-        "fig08_vessel.png",
-        "Fig. 8: vessel position and orientation $eta$ in {n}".into(),
-        panels,
-    )?;
+        .collect()
+}
 
-    // Fig. 9: p_c^t and p_ref^t.
-    let metres = |k: usize| format!("{} (m)", axes[k]);
-    let panels = per_component(
+/// Fig. 9: p_c^t and p_ref^t.
+fn fig09_tcp_t(s: &Series, idx: &[usize]) -> Vec<Panel> {
+    per_component(
         s,
-        &idx,
+        idx,
         3,
         metres,
         &[
             Curve {
-                label: &|k| format!("{} {}", sym("p_c_t"), axes[k]),
+                label: &|k| format!("{} {}", sym("p_c_t"), AXES[k]),
                 color: BLUE,
                 dashed: false,
                 value: &|i, k| s.p_c_t[i][k],
             },
             Curve {
-                label: &|k| format!("{} {}", sym("p_ref_t"), axes[k]),
+                label: &|k| format!("{} {}", sym("p_ref_t"), AXES[k]),
                 color: ORANGE,
                 dashed: true,
                 value: &|i, k| s.p_ref_t[i][k],
             },
         ],
-    );
-    out(
-        "fig09_tcp_t.png",
-        "Fig. 9: TCP $p_c^t$ and its reference $p_ref^t$ in {t}".into(),
-        panels,
-    )?;
+    )
+}
 
-    // Fig. 10: p_c^n and p_s^n.
-    let panels = per_component(
+/// Fig. 10: p_c^n and p_s^n, and the target p_d^n.
+fn fig10_tcp_n(s: &Series, idx: &[usize]) -> Vec<Panel> {
+    per_component(
         s,
-        &idx,
+        idx,
         3,
         metres,
         &[
             Curve {
-                label: &|k| format!("{} {} (uncompensated)", sym("p_s_n"), axes[k]),
+                label: &|k| format!("{} {} (uncompensated)", sym("p_s_n"), AXES[k]),
                 color: ORANGE,
                 dashed: false,
                 value: &|i, k| s.p_s_n[i][k],
             },
             Curve {
-                label: &|k| format!("{} {} (compensated)", sym("p_c_n"), axes[k]),
+                label: &|k| format!("{} {} (compensated)", sym("p_c_n"), AXES[k]),
                 color: BLUE,
                 dashed: false,
                 value: &|i, k| s.p_c_n[i][k],
             },
             Curve {
-                label: &|k| format!("{} {}", sym("p_d_n"), axes[k]),
+                label: &|k| format!("{} {}", sym("p_d_n"), AXES[k]),
                 color: GREY,
                 dashed: true,
                 value: &|i, k| s.p_d_n[i][k],
             },
         ],
-    );
-    out(
-        "fig10_tcp_n.png",
-        "Fig. 10: TCP in {n}, compensated $p_c^n$ against uncompensated $p_s^n$".into(),
-        panels,
-    )?;
+    )
+}
 
-    // Fig. 11: e_c and e_s, on a log scale (they differ a hundredfold), then e_c alone.
-    let panels = vec![
+/// Fig. 11: e_c and e_s, on a log scale (they differ a hundredfold), then e_c alone.
+fn fig11_error(s: &Series, idx: &[usize]) -> Vec<Panel> {
+    vec![
         Panel {
             log_y: true,
             ..Panel::new(
@@ -271,13 +318,13 @@ pub fn series_figures(
                         &legend("e_s"),
                         ORANGE,
                         false,
-                        pick(s, &idx, |i| s.e_s[i] * 1e3),
+                        pick(s, idx, |i| s.e_s[i] * 1e3),
                     ),
                     line(
                         &legend("e_c"),
                         BLUE,
                         false,
-                        pick(s, &idx, |i| s.e_c[i] * 1e3),
+                        pick(s, idx, |i| s.e_c[i] * 1e3),
                     ),
                 ],
             )
@@ -288,20 +335,17 @@ pub fn series_figures(
                 "$e_c$ (compensated)",
                 BLUE,
                 false,
-                pick(s, &idx, |i| s.e_c[i] * 1e3),
+                pick(s, idx, |i| s.e_c[i] * 1e3),
             )],
         ),
-    ];
-    out(
-        "fig11_error.png",
-        "Fig. 11: compensated $e_c$ against uncompensated $e_s$ (eq. 61)".into(),
-        panels,
-    )?;
+    ]
+}
 
-    // Fig. 12: alpha and u.
-    let panels = per_component(
+/// Fig. 12: alpha and u.
+fn fig12_joints(s: &Series, idx: &[usize]) -> Vec<Panel> {
+    per_component(
         s,
-        &idx,
+        idx,
         3,
         |k| format!("joint {} (deg)", k + 1),
         &[
@@ -318,205 +362,75 @@ pub fn series_figures(
                 value: &|i, k| s.u[i][k].to_degrees(),
             },
         ],
-    );
-    out(
-        "fig12_joints.png",
-        "Fig. 12: joint angles $alpha$ and motor commands $u_alpha$".into(),
-        panels,
-    )?;
-
-    // The crane's joints, when they moved (in the loop, or on a path).
-    let moved = s.beta_dot.iter().any(|b| b.iter().any(|v| *v != 0.0));
-    if moved {
-        let names = ["slew $beta_0$", "luff $beta_1$", "jib $beta_2$"];
-        let mut panels = per_component(
-            s,
-            &idx,
-            3,
-            |k| format!("{} (deg/s)", names[k]),
-            &[
-                Curve {
-                    label: &|k| format!("{} rate", names[k]),
-                    color: BLUE,
-                    dashed: false,
-                    value: &|i, k| s.beta_dot[i][k].to_degrees(),
-                },
-                Curve {
-                    label: &|k| format!("{} rate command", names[k]),
-                    color: ORANGE,
-                    dashed: true,
-                    value: &|i, k| s.beta_dot_cmd[i][k].to_degrees(),
-                },
-            ],
-        );
-        panels.push(Panel::new(
-            "angle change (deg)",
-            (0..3)
-                .map(|k| {
-                    let b0 = idx.first().map_or(0.0, |&i| s.beta[i][k]);
-                    line(
-                        names[k],
-                        [BLUE, ORANGE, GREEN][k],
-                        false,
-                        pick(s, &idx, |i| (s.beta[i][k] - b0).to_degrees()),
-                    )
-                })
-                .collect(),
-        ));
-        out(
-            "fig13_crane.png",
-            "crane joint rates, their commands, and the joint angles".into(),
-            panels,
-        )?;
-    }
-    // The load's path around where it should hang, from above and from the side.
-    let has_load = s.load_n.iter().any(|x| x.iter().any(|v| *v != 0.0));
-    if has_load {
-        let mm = |i: usize, k: usize| s.load_error_n[i][k] * 1e3;
-        let tcp = |i: usize, k: usize| (s.p_c_n[i][k] - s.p_d_n[i][k]) * 1e3;
-        // A view: the load's and the TCP's (horizontal axis, vertical axis) components.
-        let view = |y_label: &str, label: &str, (h, v): (usize, usize)| {
-            Panel::new(
-                y_label,
-                vec![
-                    Line {
-                        label: label.into(),
-                        color: BLUE,
-                        dashed: false,
-                        points: idx.iter().map(|&i| (mm(i, h), mm(i, v))).collect(),
-                    },
-                    Line {
-                        label: "TCP".into(),
-                        color: ORANGE,
-                        dashed: true,
-                        points: idx.iter().map(|&i| (tcp(i, h), tcp(i, v))).collect(),
-                    },
-                ],
-            )
-        };
-        let panels = vec![
-            view("north (mm)", "load, from above (x: east, mm)", (1, 0)),
-            view("down (mm)", "load, from the side (x: north, mm)", (0, 2)),
-        ];
-        let path = dir.join("fig14_load.png");
-        stacked(
-            &path,
-            &format!(
-                "the load around where it should hang (below the target), and the TCP   |   {run}"
-            ),
-            "east (top) / north (bottom), mm",
-            &panels,
-        )?;
-        written.push(path);
-    }
-    Ok(written)
+    )
 }
 
-/// The sweep figure against H_s. One (T_p, heading) group: errors (log scale), time saturated
-/// and the workspace margin, a curve per seed. Several: a panel of errors per group (a facet:
-/// its T_p and heading in the axis label), seeds as curves of the same colours, the H_s range
-/// where a run saturated shaded; no legend grows with the number of runs.
-pub fn sweep_figure(path: &Path, rows: &[Metrics], title: &str) -> Result<(), PlotError> {
-    let mut groups: Vec<((f64, f64), Vec<&Metrics>)> = Vec::new();
-    for m in rows {
-        let key = (m.tp, m.relative_heading_deg);
-        match groups.iter_mut().find(|g| g.0 == key) {
-            Some(g) => g.1.push(m),
-            None => groups.push((key, vec![m])),
-        }
-    }
-    let curves = |ms: &[&Metrics], f: &dyn Fn(&Metrics) -> f64, label: &str, color| {
-        let mut seeds: Vec<u64> = ms.iter().map(|m| m.seed).collect();
-        seeds.sort_unstable();
-        seeds.dedup();
-        seeds
-            .iter()
-            .enumerate()
-            .map(|(n, &seed)| {
-                let mut pts: Vec<(f64, f64)> = ms
-                    .iter()
-                    .filter(|m| m.seed == seed)
-                    .map(|m| (m.hs, f(m)))
-                    .collect();
-                pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-                let label = if n == 0 && seeds.len() > 1 {
-                    format!("{label} ({} seeds)", seeds.len())
-                } else if n == 0 {
-                    label.to_string()
-                } else {
-                    String::new()
-                };
-                line(&label, color, false, pts)
-            })
-            .collect::<Vec<_>>()
-    };
-    let errors = |ms: &[&Metrics]| {
-        let mut v = curves(ms, &|m| m.e_s.norm.rms, "$e_s$ RMS", ORANGE);
-        v.extend(curves(ms, &|m| m.e_c.norm.rms, "$e_c$ RMS", BLUE));
-        v.extend(curves(ms, &|m| m.e_c.norm.max, "$e_c$ max", GREY));
-        v
-    };
-    let saturated = |ms: &[&Metrics]| {
-        let hs: Vec<f64> = ms
-            .iter()
-            .filter(|m| m.saturated_time > 0.0)
-            .map(|m| m.hs)
-            .collect();
-        let lo = hs.iter().copied().fold(f64::INFINITY, f64::min);
-        let hi = ms.iter().map(|m| m.hs).fold(f64::NEG_INFINITY, f64::max);
-        if hs.is_empty() {
-            Vec::new()
-        } else {
-            vec![Shade {
-                from: lo,
-                to: hi,
-                color: RED,
-                label: "a run saturated",
-            }]
-        }
-    };
-    let panels = if groups.len() == 1 {
-        let ms = &groups[0].1;
-        vec![
-            Panel {
-                log_y: true,
-                markers: true,
-                shades: saturated(ms),
-                ..Panel::new("error (m)", errors(ms))
+/// The crane's joint rates, their commands, and the joint angles' change.
+fn fig13_crane(s: &Series, idx: &[usize]) -> Vec<Panel> {
+    let names = ["slew $beta_0$", "luff $beta_1$", "jib $beta_2$"];
+    let mut panels = per_component(
+        s,
+        idx,
+        3,
+        |k| format!("{} (deg/s)", names[k]),
+        &[
+            Curve {
+                label: &|k| format!("{} rate", names[k]),
+                color: BLUE,
+                dashed: false,
+                value: &|i, k| s.beta_dot[i][k].to_degrees(),
             },
-            Panel {
-                markers: true,
-                ..Panel::new(
-                    "saturated (% of time)",
-                    curves(
-                        ms,
-                        &|m| 100.0 * m.saturated_fraction,
-                        "time saturated",
-                        GREEN,
-                    ),
-                )
+            Curve {
+                label: &|k| format!("{} rate command", names[k]),
+                color: ORANGE,
+                dashed: true,
+                value: &|i, k| s.beta_dot_cmd[i][k].to_degrees(),
             },
-            Panel {
-                markers: true,
-                ..Panel::new(
-                    "min margin (m)",
-                    curves(ms, &|m| m.min_margin, "min workspace margin", GREEN),
-                )
-            },
-        ]
-    } else {
-        groups
-            .iter()
-            .map(|((tp, heading), ms)| Panel {
-                log_y: true,
-                markers: true,
-                shades: saturated(ms),
-                ..Panel::new(
-                    format!("Tp {tp} s, {heading:.0} deg: error (m)"),
-                    errors(ms),
+        ],
+    );
+    panels.push(Panel::new(
+        "angle change (deg)",
+        (0..3)
+            .map(|k| {
+                let b0 = idx.first().map_or(0.0, |&i| s.beta[i][k]);
+                line(
+                    names[k],
+                    [BLUE, ORANGE, GREEN][k],
+                    false,
+                    pick(s, idx, |i| (s.beta[i][k] - b0).to_degrees()),
                 )
             })
-            .collect()
+            .collect(),
+    ));
+    panels
+}
+
+/// The load's path around where it should hang (from above, from the side), and the TCP's.
+fn fig14_load(s: &Series, idx: &[usize]) -> Vec<Panel> {
+    let mm = |i: usize, k: usize| s.load_error_n[i][k] * 1e3;
+    let tcp = |i: usize, k: usize| (s.p_c_n[i][k] - s.p_d_n[i][k]) * 1e3;
+    // A view: the load's and the TCP's (horizontal axis, vertical axis) components.
+    let view = |y_label: &str, label: &str, (h, v): (usize, usize)| {
+        Panel::new(
+            y_label,
+            vec![
+                Line {
+                    label: label.into(),
+                    color: BLUE,
+                    dashed: false,
+                    points: idx.iter().map(|&i| (mm(i, h), mm(i, v))).collect(),
+                },
+                Line {
+                    label: "TCP".into(),
+                    color: ORANGE,
+                    dashed: true,
+                    points: idx.iter().map(|&i| (tcp(i, h), tcp(i, v))).collect(),
+                },
+            ],
+        )
     };
-    stacked(path, title, "significant wave height Hs (m)", &panels)
+    vec![
+        view("north (mm)", "load, from above (x: east, mm)", (1, 0)),
+        view("down (mm)", "load, from the side (x: north, mm)", (0, 2)),
+    ]
 }
