@@ -17,11 +17,11 @@ use crate::write::outdir::RunDir;
 use serde::Serialize;
 use std::net::{SocketAddr, UdpSocket};
 use std::path::PathBuf;
-use tac_io::MAX_FRAME;
+use tac_io::{MAX_FRAME, Mounting, Wire};
 use tac_io::datagram::{Commands, Readings};
-use tac_sim::{MruProtocol, Scenario};
+use tac_sim::{MruProtocol, Scenario, Sensed, Simulation};
 
-type Res<T> = Result<T, Box<dyn core::error::Error>>;
+use super::Res;
 
 /// `tac rig` options.
 #[derive(clap::Args)]
@@ -88,6 +88,56 @@ struct RigMetrics {
 }
 
 pub fn rig_cmd(a: &RigArgs) -> Res<()> {
+    let sc = scenario(a)?;
+    let (wire, mounting, _) = sc
+        .mru_wire()
+        .ok_or("sensors.protocol = \"ideal\": a rig sends a real protocol (--protocol)")?;
+    let name = sc.sensors.protocol.as_str();
+    // The plant's MRU model (rate, delay, noise, faults) gives the samples; the rig writes them.
+    let mut plant = sc.clone();
+    plant.sensors.protocol = MruProtocol::Ideal;
+    plant.sensors.predictor = false;
+    let mut sim = plant.resolve()?;
+    let dt = sim.dt();
+    let link = Link {
+        out: UdpSocket::bind("127.0.0.1:0")?,
+        commands: UdpSocket::bind(a.commands_on)?,
+        wire,
+        mounting,
+        mru_to: a.mru_to,
+        readings_to: a.readings_to,
+    };
+    link.commands.set_nonblocking(true)?;
+    let mut m = Stats::default();
+    let Some(first) = sim.sense()? else {
+        return Err("the scenario's duration is zero".into());
+    };
+    println!(
+        "tac rig: {} ({name} to {}, readings to {}, commands on {}); waiting for the first command",
+        sc.name, a.mru_to, a.readings_to, a.commands_on
+    );
+    let cmd = first_command(&link, &first, &mut m, a)?;
+    let rt = realtime::enter(a.realtime.priority, a.realtime.cpu.or(Some(0)));
+    println!("tac rig: real time: {}", rt.summary());
+    let mut lateness = Vec::new();
+    let stopped = run_plant(&mut sim, &link, (first, cmd), &mut m, &mut lateness, (&sc, a))?;
+    let metrics = m.finish(&sc, name, Spread::of(&mut lateness, 1e6), stopped, &rt);
+    print_summary(&metrics, dt);
+    let dir = RunDir::begin(&a.out)?;
+    dir.write("metrics.json", serde_json::to_string_pretty(&metrics)?)?;
+    let toml = sc.to_toml();
+    dir.write("scenario.toml", &toml)?;
+    dir.commit("rig", Some((&toml, sc.seed)))?;
+    println!(
+        "wrote {}/{{metrics.json, scenario.toml, manifest.json}}",
+        a.out.display()
+    );
+    Ok(())
+}
+
+/// The scenario of `a` (the paper's with TSS1 without a file), its duration and protocol
+/// overridden.
+fn scenario(a: &RigArgs) -> Res<Scenario> {
     let mut sc = match &a.file {
         Some(p) => Scenario::from_file(p)?,
         None => {
@@ -102,36 +152,27 @@ pub fn rig_cmd(a: &RigArgs) -> Res<()> {
     if let Some(p) = &a.protocol {
         sc.sensors.protocol = p.parse().map_err(|e| format!("--protocol: {e}"))?;
     }
-    let (wire, mounting, _) = sc
-        .mru_wire()
-        .ok_or("sensors.protocol = \"ideal\": a rig sends a real protocol (--protocol)")?;
-    let name = sc.sensors.protocol.as_str();
-    // The plant's MRU model (rate, delay, noise, faults) gives the samples; the rig writes them.
-    let mut plant = sc.clone();
-    plant.sensors.protocol = MruProtocol::Ideal;
-    plant.sensors.predictor = false;
-    let mut sim = plant.resolve()?;
-    let dt = sim.dt();
-    let out_sock = UdpSocket::bind("127.0.0.1:0")?;
-    let cmd_sock = UdpSocket::bind(a.commands_on)?;
-    cmd_sock.set_nonblocking(true)?;
-    let mut m = Stats::default();
-    let Some(first) = sim.sense()? else {
-        return Err("the scenario's duration is zero".into());
-    };
-    println!(
-        "tac rig: {} ({name} to {}, readings to {}, commands on {}); waiting for the first command",
-        sc.name, a.mru_to, a.readings_to, a.commands_on
-    );
-    let send = |s: &tac_sim::Sensed, m: &mut Stats, mru: bool| -> Res<()> {
+    Ok(sc)
+}
+
+/// The rig's sockets and the MRU's wire.
+struct Link {
+    out: UdpSocket,
+    commands: UdpSocket,
+    wire: Wire,
+    mounting: Mounting,
+    mru_to: SocketAddr,
+    readings_to: SocketAddr,
+}
+
+impl Link {
+    /// Sends the tick's readings, and with `mru` the MRU's frame of it.
+    fn send(&self, s: &Sensed, m: &mut Stats, mru: bool) -> Res<()> {
         if mru {
             let mut frame = [0u8; MAX_FRAME];
-            let n = wire.encode(
-                &mounting.sensor_view(&s.inputs.eta, &s.inputs.nu),
-                s.t,
-                &mut frame,
-            );
-            out_sock.send_to(&frame[..n], a.mru_to)?;
+            let view = self.mounting.sensor_view(&s.inputs.eta, &s.inputs.nu);
+            let n = self.wire.encode(&view, s.t, &mut frame);
+            self.out.send_to(&frame[..n], self.mru_to)?;
             m.mru_frames += 1;
         }
         let r = Readings {
@@ -141,39 +182,49 @@ pub fn rig_cmd(a: &RigArgs) -> Res<()> {
             beta: s.inputs.beta,
             beta_dot: s.inputs.beta_dot,
         };
-        out_sock.send_to(&r.encode(), a.readings_to)?;
+        self.out.send_to(&r.encode(), self.readings_to)?;
         Ok(())
-    };
-    // Waiting: the t = 0 pose every 10 ms, until a command comes.
+    }
+}
+
+/// Waiting: the t = 0 pose every 10 ms, until a command comes.
+fn first_command(link: &Link, first: &Sensed, m: &mut Stats, a: &RigArgs) -> Res<Commands> {
     let waited = std::time::Instant::now();
-    let mut cmd = loop {
-        send(&first, &mut m, true)?;
-        if let Some(c) = newest_command(&cmd_sock, &mut m, None) {
-            break c;
+    loop {
+        link.send(first, m, true)?;
+        if let Some(c) = newest_command(&link.commands, m, None) {
+            return Ok(c);
         }
         if waited.elapsed().as_secs_f64() > a.wait {
             return Err(format!("no command on {} within {} s", a.commands_on, a.wait).into());
         }
         std::thread::sleep(std::time::Duration::from_millis(10));
-    };
-    let rt = realtime::enter(a.realtime.priority, a.realtime.cpu.or(Some(0)));
-    println!("tac rig: real time: {}", rt.summary());
-    let mut ticker = Ticker::new(dt);
-    let mut lateness = Vec::new();
-    let mut sensed = first;
+    }
+}
+
+/// The plant in real time until the scenario ends or the commands stop; gives why it stopped.
+/// The plant keeps the wall clock: ticks missed by a late wake still run, on the last command;
+/// the sensors are sent once, for the newest tick.
+fn run_plant(
+    sim: &mut Simulation,
+    link: &Link,
+    (mut sensed, mut cmd): (Sensed, Commands),
+    m: &mut Stats,
+    lateness: &mut Vec<f64>,
+    (sc, a): (&Scenario, &RigArgs),
+) -> Res<String> {
+    let mut ticker = Ticker::new(sim.dt());
     let mut last_mru = u32::MAX;
     let mut last_command = ticker.now();
-    let stopped = 'run: loop {
+    loop {
         let (late, missed) = ticker.wait();
         lateness.push(late);
         m.missed.add(ticker.now(), missed);
-        // The plant keeps the wall clock: ticks missed by a late wake still run, on the last
-        // command; the sensors are sent once, for the newest tick.
         for i in 0..=missed {
             if i == missed {
-                send(&sensed, &mut m, sensed.inputs.mru_sequence != last_mru)?;
+                link.send(&sensed, m, sensed.inputs.mru_sequence != last_mru)?;
                 last_mru = sensed.inputs.mru_sequence;
-                match newest_command(&cmd_sock, &mut m, Some(cmd.sequence)) {
+                match newest_command(&link.commands, m, Some(cmd.sequence)) {
                     Some(c) => {
                         cmd = c;
                         last_command = ticker.now();
@@ -181,7 +232,7 @@ pub fn rig_cmd(a: &RigArgs) -> Res<()> {
                     None => m.stale.add(ticker.now(), 1),
                 }
                 if ticker.now() - last_command > a.idle_exit {
-                    break 'run format!("no command for {} s", a.idle_exit);
+                    return Ok(format!("no command for {} s", a.idle_exit));
                 }
             }
             if sensed.t >= sc.settle {
@@ -190,11 +241,14 @@ pub fn rig_cmd(a: &RigArgs) -> Res<()> {
             sim.actuate(&cmd.u_alpha, &cmd.beta_dot_cmd);
             match sim.sense()? {
                 Some(s) => sensed = s,
-                None => break 'run "the scenario's duration reached".to_string(),
+                None => return Ok("the scenario's duration reached".to_string()),
             }
         }
-    };
-    let metrics = m.finish(&sc, name, Spread::of(&mut lateness, 1e6), stopped, &rt);
+    }
+}
+
+/// The run's summary line on stdout.
+fn print_summary(metrics: &RigMetrics, dt: f64) {
     println!(
         "tac rig: e_c RMS {:.2} mm (max {:.2} mm), e_s RMS {:.1} mm over {:.1} s ({}); {} MRU frames, {} commands ({} ticks without a new one, {} bad datagrams, {} deadlines missed); late p50 {:.0} us, p99 {:.0} us, max {:.0} us",
         metrics.e_c_rms_m * 1e3,
@@ -211,19 +265,8 @@ pub fn rig_cmd(a: &RigArgs) -> Res<()> {
         metrics.lateness_us.p99,
         metrics.lateness_us.max
     );
-    let dir = RunDir::begin(&a.out)?;
-    dir.write("metrics.json", serde_json::to_string_pretty(&metrics)?)?;
-    let toml = sc.to_toml();
-    dir.write("scenario.toml", &toml)?;
-    dir.commit("rig", Some((&toml, sc.seed)))?;
-    println!(
-        "wrote {}/{{metrics.json, scenario.toml, manifest.json}}",
-        a.out.display()
-    );
-    Ok(())
 }
 
-/// The newest valid commands datagram waiting, newer than `after`.
 fn newest_command(sock: &UdpSocket, m: &mut Stats, after: Option<u32>) -> Option<Commands> {
     let mut buf = [0u8; 256];
     let mut newest: Option<Commands> = None;
