@@ -7,7 +7,7 @@ use crate::config::ControllerConfig;
 use crate::crane_loop::CraneShare;
 use crate::encoder::JointWatch;
 use crate::error::ConfigError;
-use crate::io::{Command, Inputs, Mode, Outputs};
+use crate::signals::{Command, Inputs, Mode, Outputs};
 use crate::pid::{JointPid, PidInput, PidParams, clamp};
 use crate::sway::SwayState;
 use nalgebra::Vector3;

@@ -52,7 +52,7 @@
 //! acceleration limit and the TAC carries on alone.
 
 use crate::controller::{Prepared, State, finite};
-use crate::io::Inputs;
+use crate::signals::Inputs;
 use nalgebra::{Matrix3, SMatrix, Vector3, convert};
 use tac_kinematics::Real;
 use tac_kinematics::Transform;

@@ -13,7 +13,7 @@
 //! let sensor noise that keeps the rate window busy wind the integral (rough-sensors.toml:
 //! e_c RMS 45.1 -> 53.2 mm).
 
-use crate::io::PidTerms;
+use crate::signals::PidTerms;
 use tac_kinematics::Real;
 
 /// The per-joint state.

@@ -13,7 +13,7 @@ use crate::controller::{Active, Prepared, State, finite};
 use crate::crane_loop::{CraneKinematics, CraneView};
 use crate::encoder::accepted;
 use crate::faults::Faults;
-use crate::io::{Command, Inputs, Mode, Outputs, PidTerms, Status};
+use crate::signals::{Command, Inputs, Mode, Outputs, PidTerms, Status};
 use crate::pid::{PidInput, clamp};
 use crate::reference::{reference_moving, tcp_in_n};
 use nalgebra::{Vector3, Vector6};

@@ -1,7 +1,7 @@
 //! The receiving side in one piece: bytes from the sensor in, the vessel's eta and nu for the
 //! controller out at every tick (decoder, [`Mounting`], [`Predictor`]).
 
-use crate::predict::{Estimate, Predictor, PredictorConfig};
+use crate::predict::{PredictedMotion, Predictor, PredictorConfig};
 use crate::{Counters, Decoder, Mounting, Protocol};
 use tac_kinematics::Real;
 
@@ -81,7 +81,7 @@ impl<T: Real> MotionInput<T> {
 
     /// The motion at `t_now` (s).
     pub fn tick(&self, t_now: f64) -> Motion<T> {
-        let e: Estimate<T> = if self.predict {
+        let e: PredictedMotion<T> = if self.predict {
             self.predictor.predict(t_now)
         } else {
             self.predictor.latest()

@@ -47,7 +47,7 @@ impl Default for Mounting {
 
 /// The vessel's motion channel by channel; `None` where the protocol does not carry it.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct VesselMotion<T = f64> {
+pub struct MotionChannels<T = f64> {
     /// eta = [x y z phi theta psi] in {n}, m and rad.
     pub eta: [Option<T>; 6],
     /// d eta / dt, m/s and rad/s.
@@ -107,7 +107,7 @@ impl Mounting {
     /// The vessel's motion from one sample with roll and pitch; `None` if the sample has no
     /// attitude or says it is not valid. The vessel's heading follows from the sample's if it
     /// has one, else it is [`Mounting::heading_fallback`].
-    pub fn vessel_motion(&self, s: &MotionSample) -> Option<VesselMotion> {
+    pub fn vessel_motion(&self, s: &MotionSample) -> Option<MotionChannels> {
         self.vessel_motion_as::<f64>(s)
     }
 
@@ -115,7 +115,7 @@ impl Mounting {
     /// the rotations computed in `T` (f32 on a Cortex-M4F, whose FPU has no double precision),
     /// but for latitude and longitude, whose differences from the reference point are taken
     /// in f64 (in f32 a latitude near 1 rad rounds by about 0.4 m).
-    pub fn vessel_motion_as<T: Real>(&self, s: &MotionSample) -> Option<VesselMotion<T>> {
+    pub fn vessel_motion_as<T: Real>(&self, s: &MotionSample) -> Option<MotionChannels<T>> {
         if s.quality == Quality::Invalid {
             return None;
         }
@@ -139,7 +139,7 @@ impl Mounting {
         };
         let r = Vector3::from(self.lever_arm_b.map(to_t));
         let arm_n = r_n * r;
-        let mut m = VesselMotion {
+        let mut m = MotionChannels {
             eta: [None; 6],
             eta_dot: [None; 6],
         };

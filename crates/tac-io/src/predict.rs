@@ -377,7 +377,7 @@ impl<T: Real> Channel<T> {
 
 /// The prediction at a tick.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Estimate<T> {
+pub struct PredictedMotion<T> {
     /// eta = [x y z phi theta psi] in {n} (eq. 35), m and rad; psi in [-pi, pi).
     pub eta: [T; 6],
     /// d eta / dt, m/s and rad/s.
@@ -386,7 +386,7 @@ pub struct Estimate<T> {
     pub horizon: T,
 }
 
-impl<T: Real> Estimate<T> {
+impl<T: Real> PredictedMotion<T> {
     /// nu = [u v w p q r] in {b} from eta_dot: R_b^n^T times the linear part, T(Theta)^-1
     /// times the Euler rates (eq. 53, Fossen 2011 eq. 2.41).
     pub fn nu(&self) -> [T; 6] {
@@ -398,7 +398,7 @@ impl<T: Real> Estimate<T> {
     }
 }
 
-/// eta_dot from eta and nu (eqs. 35, 53): the inverse of [`Estimate::nu`]; `None` at
+/// eta_dot from eta and nu (eqs. 35, 53): the inverse of [`PredictedMotion::nu`]; `None` at
 /// +-90 deg pitch.
 pub fn eta_dot<T: Real>(eta: &[T; 6], nu: &[T; 6]) -> Option<[T; 6]> {
     let r: Matrix3<T> = r_b_n(eta[3], eta[4], eta[5]);
@@ -501,14 +501,14 @@ impl<T: Real> Predictor<T> {
     }
 
     /// The filtered motion at the newest sample's time (no prediction).
-    pub fn latest(&self) -> Estimate<T> {
+    pub fn latest(&self) -> PredictedMotion<T> {
         self.predict(self.t_sample)
     }
 
     /// The motion at `t_now` (s, the clock of [`Predictor::update`]): each measured channel
     /// moved by its oscillator from the newest sample, at most `max_horizon` ahead; channels
     /// never measured are 0.
-    pub fn predict(&self, t_now: f64) -> Estimate<T> {
+    pub fn predict(&self, t_now: f64) -> PredictedMotion<T> {
         let ahead: T = nalgebra::convert(t_now - self.t_sample);
         let max = self.cfg.max_horizon;
         let horizon = ahead.clamp(T::zero(), max);
@@ -520,7 +520,7 @@ impl<T: Real> Predictor<T> {
             eta_dot[k] = v;
         }
         eta[5] = wrap_pi(eta[5]);
-        Estimate {
+        PredictedMotion {
             eta,
             eta_dot,
             horizon,

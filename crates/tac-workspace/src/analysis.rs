@@ -5,7 +5,7 @@ use super::boundary::boundary_samples;
 use super::conservative::{ConservativeHull, ConservativeParams, conservative_hull};
 use super::error::WorkspaceError;
 use super::grid::{GridHull, grid_hull, hull_planes, search_cube, volume};
-use super::montecarlo::{Estimate, reachable_volume, unreachable_inside};
+use super::montecarlo::{MonteCarloEstimate, reachable_volume, unreachable_inside};
 use core::fmt;
 use nalgebra::Vector3;
 use parry3d_f64::math::Vector3 as PVec;
@@ -52,7 +52,7 @@ pub struct HullRow {
     /// Hull volume, m^3.
     pub volume: f64,
     /// Fraction of the hull's volume that is unreachable (Monte Carlo in its bounding box).
-    pub unreachable: Estimate,
+    pub unreachable: MonteCarloEstimate,
     /// Wall-clock build time, s (single run, informative; benches measure properly).
     pub seconds: f64,
 }
@@ -61,7 +61,7 @@ pub struct HullRow {
 #[derive(Debug, Clone)]
 pub struct Analysis {
     /// Reachable volume inside the eq. (33) cube, m^3 (exact test, Monte Carlo).
-    pub reachable: Estimate,
+    pub reachable: MonteCarloEstimate,
     /// The paper's grid hulls, one per step.
     pub grid: Vec<HullRow>,
     /// The grid hulls themselves (for figures).

@@ -19,7 +19,7 @@ pub fn rust_tables(hull: &ConservativeHull, params: &ConservativeParams, command
     let _ = writeln!(w, "//!");
     let _ = writeln!(
         w,
-        "//! Regenerate with `{command}`; the test `committed_table4_hull_is_current` (tac-sim)"
+        "//! Regenerate with `{command}`; the test `committed_table4_hull_is_current` (tac-workspace)"
     );
     let _ = writeln!(
         w,
@@ -27,7 +27,7 @@ pub fn rust_tables(hull: &ConservativeHull, params: &ConservativeParams, command
     );
     let _ = writeln!(
         w,
-        "//! joint limits); see `tac_sim::workspace::conservative_hull` for the method."
+        "//! joint limits); see `tac_workspace::conservative_hull` for the method."
     );
     let _ = writeln!(w, "//!");
     let _ = writeln!(

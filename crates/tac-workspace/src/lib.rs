@@ -27,7 +27,7 @@ pub use error::WorkspaceError;
 pub use grid::{GridHull, grid_hull, search_cube};
 pub use home::{Home, home_on_axis};
 pub use montecarlo::{
-    Estimate, box_volume, fraction, reachable_volume, samples, unreachable_inside,
+    MonteCarloEstimate, box_volume, fraction, reachable_volume, samples, unreachable_inside,
 };
 pub use polytope::Polytope;
 pub use report::{GeometryReport, ReportError, axis_reach};

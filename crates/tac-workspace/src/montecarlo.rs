@@ -7,7 +7,7 @@ use tac_kinematics::TacGeometry;
 
 /// A Monte Carlo estimate and its standard error.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Estimate {
+pub struct MonteCarloEstimate {
     /// The estimate.
     pub value: f64,
     /// One standard error.
@@ -32,9 +32,9 @@ pub fn samples(
 }
 
 /// A binomial proportion `hits / n` and its standard error.
-fn proportion(hits: usize, n: usize) -> Estimate {
+fn proportion(hits: usize, n: usize) -> MonteCarloEstimate {
     let f = hits as f64 / n.max(1) as f64;
-    Estimate {
+    MonteCarloEstimate {
         value: f,
         std_error: (f * (1.0 - f) / n.max(1) as f64).sqrt(),
     }
@@ -47,7 +47,7 @@ pub fn fraction(
     n: usize,
     seed: u64,
     mut hit: impl FnMut(&Vector3<f64>) -> bool,
-) -> Estimate {
+) -> MonteCarloEstimate {
     proportion(samples(lo, hi, n, seed).filter(|p| hit(p)).count(), n)
 }
 
@@ -63,10 +63,10 @@ pub fn reachable_volume(
     hi: [f64; 3],
     n: usize,
     seed: u64,
-) -> Estimate {
+) -> MonteCarloEstimate {
     let f = fraction(lo, hi, n, seed, |p| g.ipk(p).is_ok());
     let v = box_volume(lo, hi);
-    Estimate {
+    MonteCarloEstimate {
         value: f.value * v,
         std_error: f.std_error * v,
     }
@@ -81,7 +81,7 @@ pub fn unreachable_inside(
     n: usize,
     seed: u64,
     inside: impl Fn(&Vector3<f64>) -> bool,
-) -> (Estimate, usize) {
+) -> (MonteCarloEstimate, usize) {
     let (mut accepted, mut bad) = (0usize, 0usize);
     for p in samples(lo, hi, n, seed).filter(|p| inside(p)) {
         accepted += 1;

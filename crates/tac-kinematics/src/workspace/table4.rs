@@ -1,8 +1,8 @@
 //! Conservative workspace hull of the Table 4 TAC: generated, do not edit.
 //!
-//! Regenerate with `cargo run --release --bin tac -- workspace --emit-rust crates/tac-kinematics/src/workspace/table4.rs`; the test `committed_table4_hull_is_current` (tac-sim)
+//! Regenerate with `cargo run --release --bin tac -- workspace --emit-rust crates/tac-kinematics/src/workspace/table4.rs`; the test `committed_table4_hull_is_current` (tac-workspace)
 //! fails when this file is stale. Every point inside is reachable (knee-out IPK inside the
-//! joint limits); see `tac_sim::workspace::conservative_hull` for the method.
+//! joint limits); see `tac_workspace::conservative_hull` for the method.
 //!
 //! Built from 146 directions (67 carry a face), 964806 boundary samples, margin 0.031873 m (L = 9.391444 m/rad),
 //! bottom cut x_t = 4.95 m; 37 growth sweeps, 265 check cuts.

@@ -1,0 +1,53 @@
+"""The user guide's Python snippets run: every ```python block of README.md and of the
+chapters in docs/src/ is executed, each in a fresh folder (with the repository's scenarios/
+and data/ linked), so a snippet that no longer runs fails the suite. The Rust snippets are
+doctests (docs/doctest), the shell ones run in crates/tac-cli/tests/guide.rs."""
+
+from __future__ import annotations
+
+import os
+import pathlib
+import runpy
+
+import pytest
+
+REPO = pathlib.Path(__file__).resolve().parents[3]
+
+
+def _snippets() -> list[tuple[str, int, str]]:
+    pages = sorted((REPO / "docs" / "src").glob("*.md")) + [REPO / "README.md"]
+    out = []
+    for page in pages:
+        lines = page.read_text(encoding="utf-8").splitlines()
+        i = 0
+        while i < len(lines):
+            if lines[i].strip() == "```python":
+                start = i + 1
+                j = start
+                while lines[j].strip() != "```":
+                    j += 1
+                out.append((page.relative_to(REPO).as_posix(), start, "\n".join(lines[start:j]) + "\n"))
+                i = j
+            i += 1
+    return out
+
+
+SNIPPETS = _snippets()
+
+
+def test_the_guide_has_python_snippets() -> None:
+    assert len(SNIPPETS) >= 3, SNIPPETS
+
+
+@pytest.mark.parametrize("page,line,code", SNIPPETS, ids=[f"{p}:{n}" for p, n, _ in SNIPPETS])
+def test_snippet_runs(page: str, line: int, code: str, tmp_path: pathlib.Path,
+                      monkeypatch: pytest.MonkeyPatch) -> None:
+    for d in ("scenarios", "data"):
+        os.symlink(REPO / d, tmp_path / d)
+    monkeypatch.chdir(tmp_path)
+    script = tmp_path / "snippet.py"
+    script.write_text(code, encoding="utf-8")
+    try:
+        runpy.run_path(str(script), run_name="tac_guide_snippet")
+    except Exception as e:  # the page and line, with the failure
+        raise AssertionError(f"{page}:{line}: the snippet failed: {e!r}\n{code}") from e
