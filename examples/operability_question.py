@@ -30,7 +30,7 @@ def main() -> None:
     else:
         site = tac.ScatterDiagram.dnv_north_atlantic()
         headings, seeds = list(range(0, 360, 30)), [1, 2, 3]
-    result = tac.operability(scenario, site, headings_deg=headings,
+    result = tac.operability.run(scenario, site, headings_deg=headings,
                              criteria=["e_c_max<=0.05", "exit_probability<=0.05"], seeds=seeds)
     for h, p in zip(result.headings_deg, result.percent_operable):
         print(f"heading {h:5.0f} deg: {p:5.1f} % of the time operable")

@@ -40,14 +40,14 @@ def timed_on(workers: int) -> tuple[float, dict]:
         client.run(lambda: __import__("tac"))  # import on every worker before timing
         for _ in range(args.repeats):
             start = time.perf_counter()
-            r = tac.operability(**STUDY, client=client)
+            r = tac.operability.run(**STUDY, client=client)
             times.append(time.perf_counter() - start - r.table["screen_seconds"])
             table = r.table
     return statistics.median(times), table
 
 
 if __name__ == "__main__":
-    local = tac.operability(**STUDY).table
+    local = tac.operability.run(**STUDY).table
     one, t1 = timed_on(1)
     two, t2 = timed_on(2)
     strip = lambda t: {k: v for k, v in t.items() if k != "screen_seconds"}  # noqa: E731

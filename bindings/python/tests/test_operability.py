@@ -42,7 +42,7 @@ def test_what_a_distributed_run_sends_pickles_exactly():
         again = pickle.loads(pickle.dumps(obj))
         assert again == obj and type(again) is type(obj)
     assert s != tac.Scenario.paper()
-    result = tac.operability(**small_study_args(), threads=2)
+    result = tac.operability.run(**small_study_args(), threads=2)
     assert pickle.loads(pickle.dumps(result)) == result
 
 
@@ -57,7 +57,7 @@ def test_scatter_diagram_checks_and_normalises():
     with pytest.raises(tac.TacError, match="kind"):
         tac.ScatterDiagram([1.0], [5.0], [[1.0]], kind="te")
     with pytest.raises(tac.TacError, match="criterion `e_c<=1`"):
-        tac.operability(**{**small_study_args(), "criteria": ["e_c<=1"]})
+        tac.operability.run(**{**small_study_args(), "criteria": ["e_c<=1"]})
 
 
 def test_scatter_csv_errors_name_file_and_line(tmp_path):
@@ -77,7 +77,7 @@ def test_labelled_result_round_trips(tmp_path):
     import pandas as pd
     import xarray as xr
 
-    r = tac.operability(**small_study_args(), threads=2)
+    r = tac.operability.run(**small_study_args(), threads=2)
     ds = r.to_xarray()
     assert ds.sizes == {"heading_deg": 2, "hs": 4, "tp_s": 2}
     for name, var in ds.data_vars.items():
@@ -101,13 +101,13 @@ def test_labelled_result_round_trips(tmp_path):
 
 def test_dask_local_cluster_gives_the_local_table():
     distributed = pytest.importorskip("dask.distributed")
-    local = tac.operability(**small_study_args(), threads=2)
+    local = tac.operability.run(**small_study_args(), threads=2)
     assert local.runs > 0, "the study must simulate something"
     with distributed.LocalCluster(
         n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
     ) as cluster, distributed.Client(cluster) as client:
         rounds = []
-        remote = tac.operability(
+        remote = tac.operability.run(
             **small_study_args(), client=client, progress=lambda k, n: rounds.append(n)
         )
     assert rounds and sum(rounds) == remote.runs
@@ -115,7 +115,7 @@ def test_dask_local_cluster_gives_the_local_table():
 
 
 def test_margin_criterion_is_a_lower_bound():
-    r = tac.operability(
+    r = tac.operability.run(
         **{**small_study_args(), "criteria": {"min_margin": 0.3, "e_c_max": 0.05}}, threads=2
     )
     assert r.criteria == ["min_margin>=0.3", "e_c_max<=0.05"]
@@ -127,4 +127,18 @@ def test_margin_criterion_is_a_lower_bound():
     screened = ds.source.values == 0
     assert (margin[ok & screened] >= 0.3).all() and (ok & screened).any()
     with pytest.raises(tac.TacError, match="takes `>=`"):
-        tac.operability(**{**small_study_args(), "criteria": ["min_margin<=0.3"]})
+        tac.operability.run(**{**small_study_args(), "criteria": ["min_margin<=0.3"]})
+
+
+def test_the_module_is_a_module_and_its_old_call_warns():
+    import types
+
+    import tac.operability as m
+
+    assert isinstance(m, types.ModuleType) and m is tac.operability
+    assert m.run.__module__ == "tac.operability"
+    args = small_study_args()
+    with pytest.warns(DeprecationWarning, match=r"tac\.operability\.run"):
+        old = tac.operability(**args, threads=2)  # type: ignore[operator]
+    new = m.run(**args, threads=2)
+    assert old.table == new.table | {"screen_seconds": old.table["screen_seconds"]}

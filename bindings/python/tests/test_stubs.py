@@ -40,3 +40,15 @@ def test_package_type_checks_strictly():
         text=True,
     )
     assert r.returncode == 0, r.stdout + r.stderr
+
+
+def test_the_domain_modules_share_out_the_flat_names():
+    """Every native name is in exactly one of tac.kinematics, tac.sea, tac.control and tac.sim
+    (or is one of the package's own), and is the same object there as at the top level."""
+    domains = [tac.kinematics, tac.sea, tac.control, tac.sim]
+    own = {"TacError", "TacWarning", "OperabilityStudy", "__version__"}
+    for name in tac._tac.__all__:
+        homes = [d for d in domains if name in d.__all__]
+        assert len(homes) == (0 if name in own else 1), (name, homes)
+        for d in homes:
+            assert getattr(d, name) is getattr(tac, name), name

@@ -16,14 +16,29 @@ name says ``_deg``; frames are part of the names (``p_c_t`` is the TCP in the TA
 - ``Scenario``, ``simulate``, ``sweep``, ``saturation_onset``: the closed-loop simulator.
 - ``SimResult.to_xarray``/``to_pandas``, ``sweep_to_xarray``: labelled results (units on
   every variable, the scenario and version in the attributes).
+- ``tac.operability.run``: operability at a site, on all cores or a Dask cluster.
 - ``tac.plot`` (needs matplotlib, ``pip install tac[plot]``): the paper's figures.
+
+The same names by domain: ``tac.kinematics``, ``tac.sea``, ``tac.control``, ``tac.sim``,
+``tac.operability`` (each with its own type stubs).
 
 Errors from the Rust side raise ``TacError`` (a ``ValueError``) with the Rust message.
 """
 
 from ._tac import *  # noqa: F403  (the names are listed once, in _tac's __all__)
 from ._tac import __all__ as __all__
+from . import control, kinematics, operability, sea, sim
 from .labels import flat_metrics, sweep_to_xarray
-from .operability import Operability, operability
+from .operability import Operability
 
-__all__ = [*__all__, "Operability", "flat_metrics", "operability", "sweep_to_xarray"]
+__all__ = [
+    *__all__,
+    "Operability",
+    "control",
+    "flat_metrics",
+    "kinematics",
+    "operability",
+    "sea",
+    "sim",
+    "sweep_to_xarray",
+]

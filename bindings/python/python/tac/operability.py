@@ -1,7 +1,7 @@
 """Operability studies: in which sea states and headings can the TAC work, and for what share
 of the time?
 
-``operability(...)`` screens every cell of a scatter diagram at every heading in the frequency
+``tac.operability.run(...)`` screens every cell of a scatter diagram at every heading in the frequency
 domain (microseconds a cell), then simulates the cells within the screen's band of trust of a
 limit, and those whose criteria the screen cannot predict, with several seeds, searching each
 column of the diagram by bisection over H_s. Locally it runs on all cores without the GIL;
@@ -12,15 +12,21 @@ To use an existing cluster::
 
     from dask.distributed import Client
     client = Client("tcp://scheduler-host:8786")   # or LocalCluster(n_workers=...)
-    result = tac.operability(scenario, client=client)
+    result = tac.operability.run(scenario, client=client)
 
 Every worker needs the ``tac`` module installed and, if the scenario names files (an RAO
 table, a recorded motion), those files at the same paths.
+
+``tac.operability.run(...)``, the call of this module itself, is the former name of ``run``: it
+still works, with a ``DeprecationWarning``.
 """
 
 from __future__ import annotations
 
 import json
+import sys
+import types
+import warnings
 from dataclasses import dataclass, field
 from typing import Any, Callable, Optional, Sequence, Union
 
@@ -171,7 +177,7 @@ def _as_criteria(criteria: Union[Sequence[str], dict[str, float]]) -> list[str]:
     return [str(c) for c in criteria]
 
 
-def operability(
+def run(
     scenario: Optional[Scenario] = None,
     scatter: Optional[ScatterDiagram] = None,
     headings_deg: Sequence[float] = tuple(range(0, 360, 30)),
@@ -214,3 +220,18 @@ def operability(
         futures = client.map(simulate_metrics_json, scenarios, pure=False)
         study.record(probes, client.gather(futures))
     return Operability(json.loads(study.result_json()))
+
+
+class _CallableModule(types.ModuleType):
+    """This module, callable as ``run`` was before it had a name of its own."""
+
+    def __call__(self, *args: Any, **kwargs: Any) -> Operability:
+        warnings.warn(
+            "tac.operability.run(...) is deprecated: call tac.operability.run(...)",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        return run(*args, **kwargs)
+
+
+sys.modules[__name__].__class__ = _CallableModule
