@@ -1,13 +1,15 @@
 """The user guide's Python snippets run: every ```python block of README.md and of the
-chapters in docs/src/ is executed, each in a fresh folder (with the repository's scenarios/
-and data/ linked), so a snippet that no longer runs fails the suite. The Rust snippets are
+chapters in docs/src/ is run as a script of its own (``python snippet.py``, as a reader would
+run it), each in a fresh folder with the repository's scenarios/ and data/ linked, so a
+snippet that no longer runs fails the suite. The Rust snippets are
 doctests (docs/doctest), the shell ones run in crates/tac-cli/tests/guide.rs."""
 
 from __future__ import annotations
 
 import os
 import pathlib
-import runpy
+import subprocess
+import sys
 
 import pytest
 
@@ -40,14 +42,11 @@ def test_the_guide_has_python_snippets() -> None:
 
 
 @pytest.mark.parametrize("page,line,code", SNIPPETS, ids=[f"{p}:{n}" for p, n, _ in SNIPPETS])
-def test_snippet_runs(page: str, line: int, code: str, tmp_path: pathlib.Path,
-                      monkeypatch: pytest.MonkeyPatch) -> None:
+def test_snippet_runs(page: str, line: int, code: str, tmp_path: pathlib.Path) -> None:
     for d in ("scenarios", "data"):
         os.symlink(REPO / d, tmp_path / d)
-    monkeypatch.chdir(tmp_path)
     script = tmp_path / "snippet.py"
     script.write_text(code, encoding="utf-8")
-    try:
-        runpy.run_path(str(script), run_name="tac_guide_snippet")
-    except Exception as e:  # the page and line, with the failure
-        raise AssertionError(f"{page}:{line}: the snippet failed: {e!r}\n{code}") from e
+    r = subprocess.run([sys.executable, str(script)], cwd=tmp_path, capture_output=True,
+                       text=True, timeout=600)
+    assert r.returncode == 0, f"{page}:{line}: the snippet failed:\n{code}\n{r.stdout}\n{r.stderr}"

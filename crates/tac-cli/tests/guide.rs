@@ -10,7 +10,7 @@
 
 mod guide_support;
 
-use guide_support::{Snippet, blocks, generated, repo, replace_generated, run_sh};
+use guide_support::{Snippet, blocks, generated, replace_generated, repo, run_sh};
 use std::collections::BTreeSet;
 use std::path::Path;
 use std::process::Command;
@@ -36,7 +36,10 @@ fn every_chapter_is_in_the_book_and_its_doctests() {
         if name == "SUMMARY.md" || name == "README.md" {
             continue;
         }
-        assert!(summary.contains(&format!("({name})")), "{name} not in SUMMARY.md");
+        assert!(
+            summary.contains(&format!("({name})")),
+            "{name} not in SUMMARY.md"
+        );
         assert!(
             doctests.contains(&format!("\"{name}\"")),
             "{name} not in docs/doctest/lib.rs"
@@ -76,7 +79,10 @@ fn shell_snippets_run_and_the_paper_output_shown_is_real() {
             // The README's two commands: the test command is this run itself; the main job
             // runs below and its output is compared with what the pages show.
             if body.contains("bash scripts/test.sh") {
-                assert!(body.contains("cargo run --release --bin tac -- paper"), "{at}");
+                assert!(
+                    body.contains("cargo run --release --bin tac -- paper"),
+                    "{at}"
+                );
                 continue;
             }
             assert!(
@@ -129,7 +135,13 @@ fn crate_graph() -> Vec<(String, BTreeSet<String>)> {
     let mut graph = Vec::new();
     for manifest in ["Cargo.toml", "bindings/python/Cargo.toml"] {
         let o = Command::new(env!("CARGO"))
-            .args(["metadata", "--format-version", "1", "--no-deps", "--offline"])
+            .args([
+                "metadata",
+                "--format-version",
+                "1",
+                "--no-deps",
+                "--offline",
+            ])
             .arg("--manifest-path")
             .arg(repo().join(manifest))
             .output()
@@ -161,9 +173,14 @@ fn the_architecture_diagram_is_cargo_metadata() {
         graph
             .iter()
             .find(|(name, _)| name == n)
-            .map_or(0, |(_, d)| d.iter().map(|d| layer(d, graph) + 1).max().unwrap_or(0))
+            .map_or(0, |(_, d)| {
+                d.iter().map(|d| layer(d, graph) + 1).max().unwrap_or(0)
+            })
     }
-    let mut ordered: Vec<_> = graph.iter().map(|(n, d)| (layer(n, &graph), n, d)).collect();
+    let mut ordered: Vec<_> = graph
+        .iter()
+        .map(|(n, d)| (layer(n, &graph), n, d))
+        .collect();
     ordered.sort();
     let mut block = String::new();
     for (_, name, deps) in ordered {
@@ -177,7 +194,12 @@ fn the_architecture_diagram_is_cargo_metadata() {
     }
     let page = repo().join("ARCHITECTURE.md");
     let text = std::fs::read_to_string(&page).unwrap();
-    let new = replace_generated(&text, "crate-graph", &format!("```text\n{block}```\n"), &page);
+    let new = replace_generated(
+        &text,
+        "crate-graph",
+        &format!("```text\n{block}```\n"),
+        &page,
+    );
     if std::env::var_os("TAC_BLESS").is_some() {
         std::fs::write(&page, &new).unwrap();
     } else {
@@ -195,7 +217,13 @@ fn the_architecture_diagram_is_cargo_metadata() {
             .map(|(_, d)| d.clone())
             .unwrap_or_default()
     };
-    for low in ["tac-kinematics", "tac-control", "tac-io", "tac-sea", "tac-workspace"] {
+    for low in [
+        "tac-kinematics",
+        "tac-control",
+        "tac-io",
+        "tac-sea",
+        "tac-workspace",
+    ] {
         for high in ["tac-sim", "tac-operability", "tac-cli"] {
             assert!(!deps(low).contains(high), "{low} -> {high}");
         }
@@ -207,5 +235,8 @@ fn the_architecture_diagram_is_cargo_metadata() {
         assert!(!deps(c).contains("tac-control"), "{c} -> tac-control");
     }
     assert!(!deps("tac-control").contains("tac-io"));
-    assert!(!deps("tac-python").contains("tac-cli"), "the bindings use tac-cli");
+    assert!(
+        !deps("tac-python").contains("tac-cli"),
+        "the bindings use tac-cli"
+    );
 }

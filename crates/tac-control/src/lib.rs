@@ -67,9 +67,9 @@ mod crane_loop;
 mod encoder;
 mod error;
 mod faults;
-mod signals;
 mod pid;
 mod reference;
+mod signals;
 mod step;
 mod sway;
 
@@ -82,7 +82,7 @@ pub use crane_loop::{
 };
 pub use error::{ConfigError, CraneLoopField};
 pub use faults::Faults;
-pub use signals::{Command, Inputs, Mode, Outputs, PidTerms, Status};
 pub use reference::{reference, reference_moving, tcp_in_n};
+pub use signals::{Command, Inputs, Mode, Outputs, PidTerms, Status};
 pub use sway::{LoadInput, SwayDamping};
 pub use tac_kinematics as kinematics;

@@ -42,7 +42,7 @@ mod wire;
 pub use em3000::Em3000;
 pub use input::{Motion, MotionInput};
 pub use kmbinary::KmBinary;
-pub use mounting::{Mounting, MotionChannels, euler_zyx, tait_bryan_roll};
+pub use mounting::{MotionChannels, Mounting, euler_zyx, tait_bryan_roll};
 pub use nmea::{Nmea, NmeaSettings};
 pub use predict::{PredictedMotion, Predictor, PredictorConfig};
 pub use sample::{Counters, Decoder, HeaveSign, MotionSample, Quality, RollConvention, envelope};

@@ -2,16 +2,26 @@
 //! `crates/tac-kinematics/src/workspace/table4.rs`.
 
 use super::conservative::{ConservativeHull, ConservativeParams};
+use super::polytope::Polytope;
 use core::fmt::Write;
 
 /// The module source: f64 and f32 statics of the same tables (unsuffixed literals, rounded by
 /// the compiler for f32), the home point and constructors. Deterministic: the same hull gives
 /// the same text.
 pub fn rust_tables(hull: &ConservativeHull, params: &ConservativeParams, command: &str) -> String {
-    let p = &hull.polytope;
     let mut s = String::new();
-    let w = &mut s;
     // Writing to a String cannot fail.
+    header(&mut s, hull, params, command);
+    constants(&mut s, hull);
+    literal_macros(&mut s, &hull.polytope);
+    statics(&mut s, &hull.polytope);
+    constructors(&mut s);
+    s
+}
+
+/// The module's documentation: how to regenerate it and what it was built from.
+fn header(w: &mut String, hull: &ConservativeHull, params: &ConservativeParams, command: &str) {
+    let p = &hull.polytope;
     let _ = writeln!(
         w,
         "//! Conservative workspace hull of the Table 4 TAC: generated, do not edit."
@@ -53,6 +63,11 @@ pub fn rust_tables(hull: &ConservativeHull, params: &ConservativeParams, command
         "//! f32 tables round by < 1e-6 m, far inside the margin's safety factor."
     );
     let _ = writeln!(w);
+}
+
+/// The imports and the home point, clearance, volume and margin.
+fn constants(w: &mut String, hull: &ConservativeHull) {
+    let p = &hull.polytope;
     let _ = writeln!(w, "use super::{{ConvexHull, Planes}};");
     let _ = writeln!(w);
     let _ = writeln!(
@@ -74,6 +89,11 @@ pub fn rust_tables(hull: &ConservativeHull, params: &ConservativeParams, command
     );
     let _ = writeln!(w, "pub const MARGIN: f64 = {:?};", hull.margin);
     let _ = writeln!(w);
+}
+
+/// A macro per plane column and for the vertices holding the literals, so that the f64 and
+/// f32 statics are the same literals.
+fn literal_macros(w: &mut String, p: &Polytope) {
     let planes = p.planes();
     for (c, name) in ["n_x", "n_y", "n_z", "d"].iter().enumerate() {
         let _ = writeln!(w, "#[rustfmt::skip]\nmacro_rules! {name} {{");
@@ -93,6 +113,11 @@ pub fn rust_tables(hull: &ConservativeHull, params: &ConservativeParams, command
     let _ = writeln!(w, "    ] }};");
     let _ = writeln!(w, "}}");
     let _ = writeln!(w);
+}
+
+/// The f64 and f32 statics of the planes, vertices and face tables.
+fn statics(w: &mut String, p: &Polytope) {
+    let planes = p.planes();
     let (np, nv) = (planes.len(), p.vertices().len());
     let columns = [
         (
@@ -164,6 +189,10 @@ pub fn rust_tables(hull: &ConservativeHull, params: &ConservativeParams, command
         list(p.face_across())
     );
     let _ = writeln!(w);
+}
+
+/// `hull()` and `hull_f32()`.
+fn constructors(w: &mut String) {
     for (suffix, ty, doc) in [
         ("", "f64", "The hull in f64."),
         ("_F32", "f32", "The hull in f32."),
@@ -189,5 +218,4 @@ pub fn rust_tables(hull: &ConservativeHull, params: &ConservativeParams, command
             let _ = writeln!(w);
         }
     }
-    s
 }

@@ -256,61 +256,22 @@ pub fn conservative_hull_until(
     let lipschitz = max_j * params.lipschitz_safety;
     let margin = lipschitz * check.spacing * std::f64::consts::FRAC_1_SQRT_2;
     let dirs = ring_directions(params.rings);
-    // Support values along each direction, of all samples and of those above the bottom cut
-    // (`upper`, for the start below): one pass over the samples, which do not fit in cache.
-    let bottom = params.bottom_x.unwrap_or(f64::NEG_INFINITY);
-    let mut support = vec![f64::NEG_INFINITY; dirs.len()];
-    let mut upper = support.clone();
-    for q in &check.points {
-        for ((n, s), u) in dirs.iter().zip(&mut support).zip(&mut upper) {
-            let v = n.dot(q);
-            *s = s.max(v);
-            if q.x >= bottom {
-                *u = u.max(v);
-            }
-        }
-    }
+    let (support, upper) = supports(&dirs, &check.points, params.bottom_x);
     stopped()?;
     let (x_lo, x_hi) =
         axis_reach(g, 10_000).map_err(|_| WorkspaceError::Hull("x_t axis unreachable"))?;
     let home = home_on_axis(&check, x_lo, x_hi);
     stopped()?;
-    let home_p = Vector3::new(home.x_d, 0.0, 0.0);
-    // Start: the support polytope of the samples above the bottom cut, scaled about the home by
-    // the largest factor (bisection) that keeps every fit sample excluded by the margin.
     let frozen = params.bottom_x.map(|_| 1); // ring_directions puts -x_t second.
-    let scaled = |s: f64| -> Vec<f64> {
-        let mut d: Vec<f64> = dirs
-            .iter()
-            .zip(&upper)
-            .map(|(n, u)| n.dot(&home_p) + s * (u - n.dot(&home_p)))
-            .collect();
-        if let Some(x) = params.bottom_x {
-            d[1] = -x;
-        }
-        d
+    let start = Start {
+        dirs: &dirs,
+        upper: &upper,
+        home: Vector3::new(home.x_d, 0.0, 0.0),
+        bottom_x: params.bottom_x,
+        fit: &fit.points,
+        margin,
     };
-    let feasible = |d: &[f64]| {
-        fit.points
-            .iter()
-            .all(|q| TopTwo::of(&dirs, d, q).v1 >= margin)
-    };
-    let (mut lo, mut hi) = (0.0, 1.0);
-    if !feasible(&scaled(lo)) {
-        return Err(WorkspaceError::Hull(
-            "the home point is not clear of the boundary",
-        ));
-    }
-    while hi - lo > 1e-4 {
-        stopped()?;
-        let mid = 0.5 * (lo + hi);
-        if feasible(&scaled(mid)) {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    let mut d = scaled(lo);
+    let mut d = start.planes(&stopped)?;
     let growth = Growth {
         dirs: &dirs,
         support: &support,
@@ -321,16 +282,7 @@ pub fn conservative_hull_until(
     };
     let sweeps = grow(&growth, &mut d, stop);
     stopped()?;
-    // Check at the finer sampling: a sample found inside lies between fit samples, just short
-    // of the margin; pull in the plane nearest to excluding it.
-    let mut check_cuts = 0;
-    for q in &check.points {
-        let t = TopTwo::of(&dirs, &d, q);
-        if t.v1 < margin {
-            d[t.k1] = dirs[t.k1].dot(q) - margin;
-            check_cuts += 1;
-        }
-    }
+    let check_cuts = cut_check_samples(&dirs, &mut d, &check.points, margin);
     let planes: Vec<(Vector3<f64>, f64)> = dirs.iter().copied().zip(d).collect();
     let polytope = Polytope::from_planes(&planes)?;
     Ok(ConservativeHull {
@@ -343,4 +295,103 @@ pub fn conservative_hull_until(
         sweeps,
         check_cuts,
     })
+}
+
+/// Support values along each direction of all the samples, and of those above the bottom cut
+/// (for the start): one pass over the samples, which do not fit in cache.
+fn supports(
+    dirs: &[Vector3<f64>],
+    points: &[Vector3<f64>],
+    bottom_x: Option<f64>,
+) -> (Vec<f64>, Vec<f64>) {
+    let bottom = bottom_x.unwrap_or(f64::NEG_INFINITY);
+    let mut support = vec![f64::NEG_INFINITY; dirs.len()];
+    let mut upper = support.clone();
+    for q in points {
+        for ((n, s), u) in dirs.iter().zip(&mut support).zip(&mut upper) {
+            let v = n.dot(q);
+            *s = s.max(v);
+            if q.x >= bottom {
+                *u = u.max(v);
+            }
+        }
+    }
+    (support, upper)
+}
+
+/// The start of the growth: the support polytope of the samples above the bottom cut, scaled
+/// about the home.
+struct Start<'a> {
+    dirs: &'a [Vector3<f64>],
+    upper: &'a [f64],
+    home: Vector3<f64>,
+    bottom_x: Option<f64>,
+    fit: &'a [Vector3<f64>],
+    margin: f64,
+}
+
+impl Start<'_> {
+    /// The plane offsets scaled by `s` about the home (the bottom cut kept).
+    fn scaled(&self, s: f64) -> Vec<f64> {
+        let mut d: Vec<f64> = self
+            .dirs
+            .iter()
+            .zip(self.upper)
+            .map(|(n, u)| n.dot(&self.home) + s * (u - n.dot(&self.home)))
+            .collect();
+        if let Some(x) = self.bottom_x {
+            d[1] = -x;
+        }
+        d
+    }
+
+    /// Whether every fit sample is excluded by the margin.
+    fn feasible(&self, d: &[f64]) -> bool {
+        self.fit
+            .iter()
+            .all(|q| TopTwo::of(self.dirs, d, q).v1 >= self.margin)
+    }
+
+    /// The offsets at the largest scale (bisection to 1e-4) that keeps every fit sample
+    /// excluded by the margin.
+    fn planes(
+        &self,
+        stopped: &dyn Fn() -> Result<(), WorkspaceError>,
+    ) -> Result<Vec<f64>, WorkspaceError> {
+        let (mut lo, mut hi) = (0.0, 1.0);
+        if !self.feasible(&self.scaled(lo)) {
+            return Err(WorkspaceError::Hull(
+                "the home point is not clear of the boundary",
+            ));
+        }
+        while hi - lo > 1e-4 {
+            stopped()?;
+            let mid = 0.5 * (lo + hi);
+            if self.feasible(&self.scaled(mid)) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        Ok(self.scaled(lo))
+    }
+}
+
+/// The check at the finer sampling: a sample found inside lies between fit samples, just short
+/// of the margin; the plane nearest to excluding it is pulled in. Gives how many were.
+fn cut_check_samples(
+    dirs: &[Vector3<f64>],
+    d: &mut [f64],
+    check: &[Vector3<f64>],
+    margin: f64,
+) -> usize {
+    let mut cuts = 0;
+    for q in check {
+        let t = TopTwo::of(dirs, d, q);
+        if t.v1 < margin {
+            d[t.k1] = dirs[t.k1].dot(q) - margin;
+            cuts += 1;
+        }
+    }
+    cuts
 }

@@ -17,8 +17,8 @@ use crate::write::outdir::RunDir;
 use serde::Serialize;
 use std::net::{SocketAddr, UdpSocket};
 use std::path::PathBuf;
-use tac_io::{MAX_FRAME, Mounting, Wire};
 use tac_io::datagram::{Commands, Readings};
+use tac_io::{MAX_FRAME, Mounting, Wire};
 use tac_sim::{MruProtocol, Scenario, Sensed, Simulation};
 
 use super::Res;
@@ -120,7 +120,14 @@ pub fn rig_cmd(a: &RigArgs) -> Res<()> {
     let rt = realtime::enter(a.realtime.priority, a.realtime.cpu.or(Some(0)));
     println!("tac rig: real time: {}", rt.summary());
     let mut lateness = Vec::new();
-    let stopped = run_plant(&mut sim, &link, (first, cmd), &mut m, &mut lateness, (&sc, a))?;
+    let stopped = run_plant(
+        &mut sim,
+        &link,
+        (first, cmd),
+        &mut m,
+        &mut lateness,
+        (&sc, a),
+    )?;
     let metrics = m.finish(&sc, name, Spread::of(&mut lateness, 1e6), stopped, &rt);
     print_summary(&metrics, dt);
     let dir = RunDir::begin(&a.out)?;

@@ -227,8 +227,18 @@ impl Scenario {
 
     /// The checks of the scenario's own keys (those no constructor elsewhere checks).
     fn validate_own(&self) -> Result<(), ScenarioError> {
-        let count =
-            |key: &str, v: usize, lo: usize, hi: usize| range(key, v as f64, lo as f64, hi as f64);
+        self.validate_times()?;
+        self.validate_vessel()?;
+        self.validate_crane()?;
+        self.validate_load()?;
+        self.validate_path()?;
+        self.validate_rate_and_motor()?;
+        self.validate_sensors()?;
+        self.validate_faults_and_output()
+    }
+
+    /// `duration` and `settle`.
+    fn validate_times(&self) -> Result<(), ScenarioError> {
         range("duration", self.duration, 0.0, 1e6)?;
         range("settle", self.settle, 0.0, 1e6)?;
         if self.settle > self.duration {
@@ -243,8 +253,11 @@ impl Scenario {
                 ),
             ));
         }
-        let sea = &self.sea;
-        range("sea.heading_deg", sea.heading_deg, -360.0, 360.0)?;
+        Ok(())
+    }
+
+    /// The `[vessel]` keys.
+    fn validate_vessel(&self) -> Result<(), ScenarioError> {
         let v = &self.vessel;
         if let Some(ulen) = v.wamit_ulen {
             range("vessel.wamit_ulen", ulen, 1e-3, 1e3)?;
@@ -258,6 +271,11 @@ impl Scenario {
                 "give either rao_file or motion_file, not both",
             ));
         }
+        Ok(())
+    }
+
+    /// The parked pose, the crane loop's bounds (tac-control's) and the servos.
+    fn validate_crane(&self) -> Result<(), ScenarioError> {
         for (j, b) in self.crane.beta_deg.iter().enumerate() {
             range(&format!("crane.beta_deg[{j}]"), *b, -360.0, 360.0)?;
         }
@@ -277,7 +295,11 @@ impl Scenario {
             }
         }
         range("crane.servo_time", cr.servo_time, 0.0, 10.0)?;
-        self.validate_load()?;
+        Ok(())
+    }
+
+    /// The crane's path: times increasing, angles within a turn.
+    fn validate_path(&self) -> Result<(), ScenarioError> {
         let mut last = f64::NEG_INFINITY;
         for (i, p) in self.crane.path.iter().enumerate() {
             range(&format!("crane.path[{i}].t"), p.t, 0.0, 1e6)?;
@@ -292,6 +314,13 @@ impl Scenario {
                 range(&format!("crane.path[{i}].beta_deg[{j}]"), *b, -360.0, 360.0)?;
             }
         }
+        Ok(())
+    }
+
+    /// The control rate and the plant's motors.
+    fn validate_rate_and_motor(&self) -> Result<(), ScenarioError> {
+        let count =
+            |key: &str, v: usize, lo: usize, hi: usize| range(key, v as f64, lo as f64, hi as f64);
         let c = &self.control;
         // Bounds of rate_hz itself are the controller's (its dt); it must be positive here
         // because the sensors and the output are set against it.
@@ -309,6 +338,12 @@ impl Scenario {
             range("motor.rate_limit", r, 1e-3, 1e3)?;
         }
         count("motor.substeps", m.substeps as usize, 1, 1000)?;
+        Ok(())
+    }
+
+    /// The MRU's rate, delay, noise, lever arm and mounting.
+    fn validate_sensors(&self) -> Result<(), ScenarioError> {
+        let c = &self.control;
         let s = &self.sensors;
         if let Some(r) = s.mru_rate_hz {
             range("sensors.mru_rate_hz", r, 0.1, c.rate_hz)?;
@@ -327,6 +362,12 @@ impl Scenario {
         for (i, &x) in s.mru_mounting_deg.iter().enumerate() {
             range(&format!("sensors.mru_mounting_deg[{i}]"), x, -180.0, 180.0)?;
         }
+        Ok(())
+    }
+
+    /// Each fault event, and what is recorded.
+    fn validate_faults_and_output(&self) -> Result<(), ScenarioError> {
+        let c = &self.control;
         for (i, f) in self.faults.iter().enumerate() {
             range(&format!("faults[{i}].start"), f.start, 0.0, 1e6)?;
             range(&format!("faults[{i}].duration"), f.duration, 0.0, 1e6)?;
