@@ -2,6 +2,7 @@
 //! line, and percent operability against heading on a polar plot.
 
 use super::{PlotError, draw_err, ensure_font};
+use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
 use tac_operability::{Operability, Source};
@@ -57,79 +58,19 @@ pub fn operability_figure(path: &Path, op: &Operability) -> Result<(), PlotError
     let root = root
         .titled(&title, ("sans-serif", size))
         .map_err(draw_err)?;
-    let (he, pe) = (edges(&op.hs), edges(&op.period));
-    let (nh, np) = (op.hs.len(), op.period.len());
-    let max_p = op.probability.iter().copied().fold(0.0, f64::max);
-    let period_label = if op.period_kind == "tz_s" {
-        "T_z (s)"
-    } else {
-        "T_p (s)"
+    let grid = Grid {
+        op,
+        he: edges(&op.hs),
+        pe: edges(&op.period),
+        max_p: op.probability.iter().copied().fold(0.0, f64::max),
+        period_label: if op.period_kind == "tz_s" {
+            "T_z (s)"
+        } else {
+            "T_p (s)"
+        },
     };
     for (k, area) in root.split_evenly((rows, cols)).iter().enumerate().take(nk) {
-        let caption = format!(
-            "heading {} deg: {:.1} % operable",
-            op.headings_deg[k], op.percent_operable[k]
-        );
-        let mut chart = ChartBuilder::on(area)
-            .caption(caption, ("sans-serif", 18))
-            .margin(8)
-            .x_label_area_size(36)
-            .y_label_area_size(44)
-            .build_cartesian_2d(pe[0]..pe[np], he[0]..he[nh])
-            .map_err(draw_err)?;
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .x_desc(period_label)
-            .y_desc("H_s (m)")
-            .draw()
-            .map_err(draw_err)?;
-        for i in 0..nh {
-            for j in 0..np {
-                let c = (k * nh + i) * np + j;
-                let cell = &op.cells[c];
-                let fill = shade(cell.operable, op.probability[i * np + j], max_p);
-                chart
-                    .draw_series([Rectangle::new(
-                        [(pe[j], he[i]), (pe[j + 1], he[i + 1])],
-                        fill.filled(),
-                    )])
-                    .map_err(draw_err)?;
-                if cell.source == Source::Simulated {
-                    chart
-                        .draw_series([Circle::new((op.period[j], op.hs[i]), 2, BLACK.filled())])
-                        .map_err(draw_err)?;
-                }
-            }
-        }
-        // Limit lines: the top edge of the last operable bin, as steps over the periods.
-        let steps = |h: &dyn Fn(usize) -> Option<f64>| -> Vec<(f64, f64)> {
-            (0..np)
-                .filter_map(|j| h(j).map(|y| [(pe[j], y), (pe[j + 1], y)]))
-                .flatten()
-                .collect()
-        };
-        let simulated = steps(&|j| {
-            let lo = op.limit_hs[k * np + j];
-            Some(lo.map_or(he[0], |h| {
-                he[op.hs.iter().position(|&x| x == h).unwrap_or(0) + 1]
-            }))
-        });
-        chart
-            .draw_series(LineSeries::new(simulated, BLACK.stroke_width(2)))
-            .map_err(draw_err)?;
-        let screen = steps(&|j| {
-            let s = op.screen_limit_hs[k * np + j];
-            s.is_finite().then(|| s.clamp(he[0], he[nh]))
-        });
-        chart
-            .draw_series(DashedLineSeries::new(
-                screen,
-                6,
-                4,
-                RGBColor(80, 80, 80).stroke_width(1),
-            ))
-            .map_err(draw_err)?;
+        grid.heading_panel(area, k)?;
     }
     root.present().map_err(draw_err)
 }
@@ -204,4 +145,93 @@ pub fn polar_figure(path: &Path, op: &Operability) -> Result<(), PlotError> {
     ))
     .map_err(draw_err)?;
     root.present().map_err(draw_err)
+}
+
+/// The operability figure's bins and shading, the same in every heading's panel.
+struct Grid<'a> {
+    op: &'a Operability,
+    /// Bin edges in H_s and in the period.
+    he: Vec<f64>,
+    pe: Vec<f64>,
+    /// The most probable cell's probability.
+    max_p: f64,
+    period_label: &'static str,
+}
+
+impl Grid<'_> {
+    /// Heading `k`'s panel: the cells, then the limit lines.
+    fn heading_panel(
+        &self,
+        area: &DrawingArea<BitMapBackend<'_>, Shift>,
+        k: usize,
+    ) -> Result<(), PlotError> {
+        let (op, he, pe, max_p, period_label) =
+            (self.op, &self.he, &self.pe, self.max_p, self.period_label);
+        let (nh, np) = (op.hs.len(), op.period.len());
+        let caption = format!(
+            "heading {} deg: {:.1} % operable",
+            op.headings_deg[k], op.percent_operable[k]
+        );
+        let mut chart = ChartBuilder::on(area)
+            .caption(caption, ("sans-serif", 18))
+            .margin(8)
+            .x_label_area_size(36)
+            .y_label_area_size(44)
+            .build_cartesian_2d(pe[0]..pe[np], he[0]..he[nh])
+            .map_err(draw_err)?;
+        chart
+            .configure_mesh()
+            .disable_mesh()
+            .x_desc(period_label)
+            .y_desc("H_s (m)")
+            .draw()
+            .map_err(draw_err)?;
+        for i in 0..nh {
+            for j in 0..np {
+                let c = (k * nh + i) * np + j;
+                let cell = &op.cells[c];
+                let fill = shade(cell.operable, op.probability[i * np + j], max_p);
+                chart
+                    .draw_series([Rectangle::new(
+                        [(pe[j], he[i]), (pe[j + 1], he[i + 1])],
+                        fill.filled(),
+                    )])
+                    .map_err(draw_err)?;
+                if cell.source == Source::Simulated {
+                    chart
+                        .draw_series([Circle::new((op.period[j], op.hs[i]), 2, BLACK.filled())])
+                        .map_err(draw_err)?;
+                }
+            }
+        }
+        // Limit lines: the top edge of the last operable bin, as steps over the periods.
+        let steps = |h: &dyn Fn(usize) -> Option<f64>| -> Vec<(f64, f64)> {
+            (0..np)
+                .filter_map(|j| h(j).map(|y| [(pe[j], y), (pe[j + 1], y)]))
+                .flatten()
+                .collect()
+        };
+        let simulated = steps(&|j| {
+            let lo = op.limit_hs[k * np + j];
+            Some(lo.map_or(he[0], |h| {
+                he[op.hs.iter().position(|&x| x == h).unwrap_or(0) + 1]
+            }))
+        });
+        chart
+            .draw_series(LineSeries::new(simulated, BLACK.stroke_width(2)))
+            .map_err(draw_err)?;
+        let screen = steps(&|j| {
+            let s = op.screen_limit_hs[k * np + j];
+            s.is_finite().then(|| s.clamp(he[0], he[nh]))
+        });
+        chart
+            .draw_series(DashedLineSeries::new(
+                screen,
+                6,
+                4,
+                RGBColor(80, 80, 80).stroke_width(1),
+            ))
+            .map_err(draw_err)?;
+        Ok(())
+    }
 }

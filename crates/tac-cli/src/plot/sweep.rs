@@ -1,7 +1,8 @@
 //! The sweep figure: errors, time saturated and the workspace margin against H_s.
 
 use super::PlotError;
-use super::stacked::{BLUE, GREEN, GREY, ORANGE, Panel, RED, Shade, line, stacked};
+use super::stacked::{BLUE, GREEN, GREY, Line, ORANGE, Panel, RED, Shade, line, stacked};
+use plotters::prelude::RGBColor;
 use std::path::Path;
 use tac_sim::Metrics;
 
@@ -18,56 +19,6 @@ pub fn sweep_figure(path: &Path, rows: &[Metrics], title: &str) -> Result<(), Pl
             None => groups.push((key, vec![m])),
         }
     }
-    let curves = |ms: &[&Metrics], f: &dyn Fn(&Metrics) -> f64, label: &str, color| {
-        let mut seeds: Vec<u64> = ms.iter().map(|m| m.seed).collect();
-        seeds.sort_unstable();
-        seeds.dedup();
-        seeds
-            .iter()
-            .enumerate()
-            .map(|(n, &seed)| {
-                let mut pts: Vec<(f64, f64)> = ms
-                    .iter()
-                    .filter(|m| m.seed == seed)
-                    .map(|m| (m.hs, f(m)))
-                    .collect();
-                pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-                let label = if n == 0 && seeds.len() > 1 {
-                    format!("{label} ({} seeds)", seeds.len())
-                } else if n == 0 {
-                    label.to_string()
-                } else {
-                    String::new()
-                };
-                line(&label, color, false, pts)
-            })
-            .collect::<Vec<_>>()
-    };
-    let errors = |ms: &[&Metrics]| {
-        let mut v = curves(ms, &|m| m.e_s.norm.rms, "$e_s$ RMS", ORANGE);
-        v.extend(curves(ms, &|m| m.e_c.norm.rms, "$e_c$ RMS", BLUE));
-        v.extend(curves(ms, &|m| m.e_c.norm.max, "$e_c$ max", GREY));
-        v
-    };
-    let saturated = |ms: &[&Metrics]| {
-        let hs: Vec<f64> = ms
-            .iter()
-            .filter(|m| m.saturated_time > 0.0)
-            .map(|m| m.hs)
-            .collect();
-        let lo = hs.iter().copied().fold(f64::INFINITY, f64::min);
-        let hi = ms.iter().map(|m| m.hs).fold(f64::NEG_INFINITY, f64::max);
-        if hs.is_empty() {
-            Vec::new()
-        } else {
-            vec![Shade {
-                from: lo,
-                to: hi,
-                color: RED,
-                label: "a run saturated",
-            }]
-        }
-    };
     let panels = if groups.len() == 1 {
         let ms = &groups[0].1;
         vec![
@@ -112,4 +63,60 @@ pub fn sweep_figure(path: &Path, rows: &[Metrics], title: &str) -> Result<(), Pl
             .collect()
     };
     stacked(path, title, "significant wave height Hs (m)", &panels)
+}
+
+/// A curve per seed of `f` against H_s, labelled once (with the number of seeds).
+fn curves(ms: &[&Metrics], f: &dyn Fn(&Metrics) -> f64, label: &str, color: RGBColor) -> Vec<Line> {
+    let mut seeds: Vec<u64> = ms.iter().map(|m| m.seed).collect();
+    seeds.sort_unstable();
+    seeds.dedup();
+    seeds
+        .iter()
+        .enumerate()
+        .map(|(n, &seed)| {
+            let mut pts: Vec<(f64, f64)> = ms
+                .iter()
+                .filter(|m| m.seed == seed)
+                .map(|m| (m.hs, f(m)))
+                .collect();
+            pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let label = if n == 0 && seeds.len() > 1 {
+                format!("{label} ({} seeds)", seeds.len())
+            } else if n == 0 {
+                label.to_string()
+            } else {
+                String::new()
+            };
+            line(&label, color, false, pts)
+        })
+        .collect::<Vec<_>>()
+}
+
+/// e_s RMS, e_c RMS and e_c max.
+fn errors(ms: &[&Metrics]) -> Vec<Line> {
+    let mut v = curves(ms, &|m| m.e_s.norm.rms, "$e_s$ RMS", ORANGE);
+    v.extend(curves(ms, &|m| m.e_c.norm.rms, "$e_c$ RMS", BLUE));
+    v.extend(curves(ms, &|m| m.e_c.norm.max, "$e_c$ max", GREY));
+    v
+}
+
+/// The H_s range where a run saturated, shaded.
+fn saturated(ms: &[&Metrics]) -> Vec<Shade> {
+    let hs: Vec<f64> = ms
+        .iter()
+        .filter(|m| m.saturated_time > 0.0)
+        .map(|m| m.hs)
+        .collect();
+    let lo = hs.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = ms.iter().map(|m| m.hs).fold(f64::NEG_INFINITY, f64::max);
+    if hs.is_empty() {
+        Vec::new()
+    } else {
+        vec![Shade {
+            from: lo,
+            to: hi,
+            color: RED,
+            label: "a run saturated",
+        }]
+    }
 }
