@@ -265,6 +265,26 @@ impl<'a, T: Real> ControllerConfig<'a, T> {
         range("integral_limit", self.integral_limit, 0.0, 10.0)?;
         range("rate_filter", self.rate_filter, 0.0, 10.0)?;
         range("ramp_time", self.ramp_time, 0.0, 600.0)?;
+        self.validate_faults()?;
+        range(
+            "singularity_threshold",
+            self.singularity_threshold,
+            0.0,
+            1.0,
+        )?;
+        if let Some(s) = &self.sway {
+            s.validate()?;
+        }
+        if let Some(cl) = &self.crane_loop {
+            cl.validate()?;
+            self.home(cl.x_d)?;
+        }
+        Ok(())
+    }
+
+    /// The sensor fault thresholds (`faults.*`).
+    fn validate_faults(&self) -> Result<(), ConfigError> {
+        let pi = core::f64::consts::PI;
         let f = &self.faults;
         range("faults.alpha_tolerance", f.alpha_tolerance, 0.0, 1.0)?;
         range("faults.max_joint_rate", f.max_joint_rate, 1e-3, 1e3)?;
@@ -313,22 +333,6 @@ impl<'a, T: Real> ControllerConfig<'a, T> {
             pi,
         )?;
         range("faults.following_time", f.following_time, 1e-3, 600.0)?;
-        range(
-            "singularity_threshold",
-            self.singularity_threshold,
-            0.0,
-            1.0,
-        )?;
-        if let Some(s) = &self.sway {
-            range("sway.zeta", s.zeta, 0.0, 2.0)?;
-            range("sway.max_offset", s.max_offset, 0.0, 5.0)?;
-            range("sway.recentre_time", s.recentre_time, 1.0, 1e3)?;
-            range("sway.observer_speed", s.observer_speed, 1.1, 100.0)?;
-        }
-        if let Some(cl) = &self.crane_loop {
-            cl.validate()?;
-            self.home(cl.x_d)?;
-        }
         Ok(())
     }
 
@@ -342,6 +346,18 @@ impl<'a, T: Real> ControllerConfig<'a, T> {
                 x_d: x_d.to_subset().unwrap_or(f64::NAN),
             })
         }
+    }
+}
+
+impl<T: Real> SwayDamping<T> {
+    /// Checks the load-aware mode's settings: zeta in [0, 2], the offset within 5 m, the
+    /// recentring time in [1, 1000] s and the observer speed in [1.1, 100].
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        let s = self;
+        range("sway.zeta", s.zeta, 0.0, 2.0)?;
+        range("sway.max_offset", s.max_offset, 0.0, 5.0)?;
+        range("sway.recentre_time", s.recentre_time, 1.0, 1e3)?;
+        range("sway.observer_speed", s.observer_speed, 1.1, 100.0)
     }
 }
 

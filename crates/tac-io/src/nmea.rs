@@ -121,9 +121,31 @@ fn heading_in_range(h: f64) -> Option<f64> {
 fn parse(body: &[u8], s: &NmeaSettings) -> Sentence {
     let (f, n) = fields(body);
     let id = f[0];
-    let sample = |roll, pitch, heading, heave_up, time_of_day| MotionSample {
-        roll,
-        pitch,
+    if id == b"PASHR" {
+        pashr(&f, n, s)
+    } else if id == b"PSXN" {
+        psxn(&f, n, s)
+    } else if id.len() == 5 && id[2..] == *b"HDT" && id[..2].iter().all(u8::is_ascii_uppercase) {
+        hdt(&f, n, s)
+    } else {
+        Sentence::Ignored
+    }
+}
+
+/// The fields of a sentence (the rest empty).
+type Fields<'a> = [&'a [u8]; 16];
+
+/// A sample of what a sentence carries.
+fn sample(
+    s: &NmeaSettings,
+    attitude: Option<(f64, f64)>,
+    heading: Option<f64>,
+    heave_up: Option<f64>,
+    time_of_day: Option<f64>,
+) -> MotionSample {
+    MotionSample {
+        roll: attitude.map(|a| a.0),
+        pitch: attitude.map(|a| a.1),
         heading,
         heave_up,
         accel_up: None,
@@ -131,83 +153,84 @@ fn parse(body: &[u8], s: &NmeaSettings) -> Sentence {
         quality: Quality::Good,
         roll_convention: s.roll_convention,
         ..MotionSample::default()
-    };
-    let attitude = |roll: Option<f64>, pitch: Option<f64>| {
-        roll.zip(pitch)
-            .filter(|(r, p)| r.abs() <= 180.0 * DEG && p.abs() <= 90.0 * DEG)
-    };
-    if id == b"PASHR" {
-        if !(11..=12).contains(&n) {
-            return if f[1] == b"ATT" || f[1] == b"AT2" {
-                Sentence::Ignored
-            } else {
-                Sentence::Bad
-            };
-        }
-        let Some((roll, pitch)) = attitude(degrees(f[4]), degrees(f[5])) else {
-            return Sentence::Bad;
-        };
-        let heading = if f[2].is_empty() {
-            None
+    }
+}
+
+/// Roll and pitch, if both are given and within +-180 and +-90 degrees.
+fn attitude(roll: Option<f64>, pitch: Option<f64>) -> Option<(f64, f64)> {
+    roll.zip(pitch)
+        .filter(|(r, p)| r.abs() <= 180.0 * DEG && p.abs() <= 90.0 * DEG)
+}
+
+/// `$PASHR,hhmmss.ss,HHH.HH,T,RRR.RR,PPP.PP,heave,...`.
+fn pashr(f: &Fields<'_>, n: usize, s: &NmeaSettings) -> Sentence {
+    if !(11..=12).contains(&n) {
+        return if f[1] == b"ATT" || f[1] == b"AT2" {
+            Sentence::Ignored
         } else {
-            match degrees(f[2]).and_then(heading_in_range) {
-                Some(h) => Some(h),
-                None => return Sentence::Bad,
-            }
-        };
-        if f[3] != b"T" && !f[3].is_empty() {
-            return Sentence::Bad;
-        }
-        let time = if f[1].is_empty() {
-            None
-        } else {
-            match time_of_day(f[1]) {
-                Some(t) => Some(t),
-                None => return Sentence::Bad,
-            }
-        };
-        return Sentence::Sample(sample(
-            Some(roll),
-            Some(pitch),
-            heading,
-            heave(f[6], s.pashr_heave),
-            time,
-        ));
-    }
-    if id == b"PSXN" {
-        if f[1] != b"23" {
-            return Sentence::Ignored;
-        }
-        if n != 6 {
-            return Sentence::Bad;
-        }
-        let Some((roll, pitch)) = attitude(degrees(f[2]), degrees(f[3])) else {
-            return Sentence::Bad;
-        };
-        let Some(heading) = degrees(f[4]).and_then(heading_in_range) else {
-            return Sentence::Bad;
-        };
-        let Some(h) = heave(f[5], s.psxn_heave) else {
-            return Sentence::Bad;
-        };
-        return Sentence::Sample(sample(
-            Some(roll),
-            Some(pitch),
-            Some(heading),
-            Some(h),
-            None,
-        ));
-    }
-    if id.len() == 5 && id[2..] == *b"HDT" && id[..2].iter().all(u8::is_ascii_uppercase) {
-        if n != 3 || f[2] != b"T" {
-            return Sentence::Bad;
-        }
-        return match degrees(f[1]).and_then(heading_in_range) {
-            Some(h) => Sentence::Sample(sample(None, None, Some(h), None, None)),
-            None => Sentence::Bad,
+            Sentence::Bad
         };
     }
-    Sentence::Ignored
+    let Some(att) = attitude(degrees(f[4]), degrees(f[5])) else {
+        return Sentence::Bad;
+    };
+    let heading = if f[2].is_empty() {
+        None
+    } else {
+        match degrees(f[2]).and_then(heading_in_range) {
+            Some(h) => Some(h),
+            None => return Sentence::Bad,
+        }
+    };
+    if f[3] != b"T" && !f[3].is_empty() {
+        return Sentence::Bad;
+    }
+    let time = if f[1].is_empty() {
+        None
+    } else {
+        match time_of_day(f[1]) {
+            Some(t) => Some(t),
+            None => return Sentence::Bad,
+        }
+    };
+    Sentence::Sample(sample(
+        s,
+        Some(att),
+        heading,
+        heave(f[6], s.pashr_heave),
+        time,
+    ))
+}
+
+/// `$PSXN,23,roll,pitch,heading,heave`.
+fn psxn(f: &Fields<'_>, n: usize, s: &NmeaSettings) -> Sentence {
+    if f[1] != b"23" {
+        return Sentence::Ignored;
+    }
+    if n != 6 {
+        return Sentence::Bad;
+    }
+    let Some(att) = attitude(degrees(f[2]), degrees(f[3])) else {
+        return Sentence::Bad;
+    };
+    let Some(heading) = degrees(f[4]).and_then(heading_in_range) else {
+        return Sentence::Bad;
+    };
+    let Some(h) = heave(f[5], s.psxn_heave) else {
+        return Sentence::Bad;
+    };
+    Sentence::Sample(sample(s, Some(att), Some(heading), Some(h), None))
+}
+
+/// `$--HDT,heading,T`.
+fn hdt(f: &Fields<'_>, n: usize, s: &NmeaSettings) -> Sentence {
+    if n != 3 || f[2] != b"T" {
+        return Sentence::Bad;
+    }
+    match degrees(f[1]).and_then(heading_in_range) {
+        Some(h) => Sentence::Sample(sample(s, None, Some(h), None, None)),
+        None => Sentence::Bad,
+    }
 }
 
 /// The XOR checksum of a sentence body.

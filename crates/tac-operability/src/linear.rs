@@ -366,33 +366,24 @@ impl LinearModel {
         {
             m[1].m0[k] += hold[(*r, *c)];
         }
-        let (c0, c2) = (full(&m[1].m0), full(&m[1].m2));
-        let eig = c0.symmetric_eigen();
-        let mut order = [0usize, 1, 2];
-        order.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a]));
-        let lam: Vec<f64> = order.iter().map(|&k| eig.eigenvalues[k].max(0.0)).collect();
-        let (sum, sum_sq) = (
-            lam.iter().sum::<f64>(),
-            lam.iter().map(|l| l * l).sum::<f64>(),
-        );
-        // Patnaik: |e|^2 ~ c chi^2_nu with c = sum l^2 / sum l, nu = (sum l)^2 / sum l^2.
-        let e_c_p95 = if sum > 0.0 {
-            let (c, nu) = (sum_sq / sum, sum * sum / sum_sq);
-            let a = 2.0 / (9.0 * nu);
-            let q = nu * (1.0 - a + 1.644_853_626_951_472_2 * a.sqrt()).powi(3);
-            (c * q.max(0.0)).sqrt()
-        } else {
-            0.0
-        };
-        let u = eig.eigenvectors.column(order[0]).into_owned();
-        let (l1, l1_rate) = (lam[0], (u.transpose() * c2 * u)[(0, 0)].max(0.0));
-        let crossings = if l1 > 0.0 {
-            t * (l1_rate / l1).sqrt() / (2.0 * core::f64::consts::PI)
-        } else {
-            0.0
-        };
-        let e_c_max = (l1 * 2.0 * crossings.max(1.0).ln() + lam[1] + lam[2]).sqrt();
-        let (r0, r2) = (full(&m[2].m0), full(&m[2].m2));
+        let (e_c_p95, e_c_max) = error_extremes(&m[1], t);
+        let (outside, min_margin, exits) = self.workspace_figures(&m[2], t);
+        Prediction {
+            e_s_rms: trace(&m[0].m0).sqrt(),
+            e_c_rms: trace(&m[1].m0).sqrt(),
+            e_c_p95,
+            e_c_max,
+            exit_probability: 1.0 - (-exits).exp(),
+            saturated_fraction: outside.min(1.0),
+            min_margin,
+        }
+    }
+
+    /// The reference's excursions towards the hull's faces over the duration `t` (from the
+    /// moments of delta p_ref): the expected fraction of time outside, the most probable
+    /// smallest margin and the expected number of exits (Rice's up-crossings per face).
+    fn workspace_figures(&self, m: &Moments, t: f64) -> (f64, f64, f64) {
+        let (r0, r2) = (full(&m.m0), full(&m.m2));
         // Per face: (margin, sigma, zero up-crossing rate) of the reference's projection.
         let faces: Vec<(f64, f64, f64)> = self
             .faces
@@ -443,16 +434,41 @@ impl LinearModel {
             0.5 * (lo + hi)
         };
         let exits = crossings(0.0);
-        Prediction {
-            e_s_rms: trace(&m[0].m0).sqrt(),
-            e_c_rms: trace(&m[1].m0).sqrt(),
-            e_c_p95,
-            e_c_max,
-            exit_probability: 1.0 - (-exits).exp(),
-            saturated_fraction: outside.min(1.0),
-            min_margin,
-        }
+        (outside, min_margin, exits)
     }
+}
+
+/// The p95 and the expected maximum over the duration `t` of |e_c| from its moments: Patnaik's
+/// chi-squared fit of |e|^2 for the p95, Rice's up-crossings of the principal axis for the
+/// maximum.
+fn error_extremes(m: &Moments, t: f64) -> (f64, f64) {
+    let (c0, c2) = (full(&m.m0), full(&m.m2));
+    let eig = c0.symmetric_eigen();
+    let mut order = [0usize, 1, 2];
+    order.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a]));
+    let lam: Vec<f64> = order.iter().map(|&k| eig.eigenvalues[k].max(0.0)).collect();
+    let (sum, sum_sq) = (
+        lam.iter().sum::<f64>(),
+        lam.iter().map(|l| l * l).sum::<f64>(),
+    );
+    // Patnaik: |e|^2 ~ c chi^2_nu with c = sum l^2 / sum l, nu = (sum l)^2 / sum l^2.
+    let e_c_p95 = if sum > 0.0 {
+        let (c, nu) = (sum_sq / sum, sum * sum / sum_sq);
+        let a = 2.0 / (9.0 * nu);
+        let q = nu * (1.0 - a + 1.644_853_626_951_472_2 * a.sqrt()).powi(3);
+        (c * q.max(0.0)).sqrt()
+    } else {
+        0.0
+    };
+    let u = eig.eigenvectors.column(order[0]).into_owned();
+    let (l1, l1_rate) = (lam[0], (u.transpose() * c2 * u)[(0, 0)].max(0.0));
+    let crossings = if l1 > 0.0 {
+        t * (l1_rate / l1).sqrt() / (2.0 * core::f64::consts::PI)
+    } else {
+        0.0
+    };
+    let e_c_max = (l1 * 2.0 * crossings.max(1.0).ln() + lam[1] + lam[2]).sqrt();
+    (e_c_p95, e_c_max)
 }
 
 /// A log-spaced frequency grid from `lo` to `hi` rad/s with relative spacing `step`.
