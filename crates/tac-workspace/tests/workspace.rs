@@ -75,12 +75,7 @@ fn committed_hull_is_conservative() {
 
 #[test]
 fn committed_tables_validate() {
-    let planes = Planes {
-        n_x: &table4::N_X,
-        n_y: &table4::N_Y,
-        n_z: &table4::N_Z,
-        d: &table4::D,
-    };
+    let planes = committed_planes();
     let t = ConvexHull::new(
         planes,
         &table4::VERTICES,
@@ -106,6 +101,21 @@ fn committed_tables_validate() {
         )
         .is_ok()
     );
+}
+
+/// The f64 tables, as `table4::hull` builds them.
+fn committed_planes() -> Planes<'static, f64> {
+    Planes {
+        n_x: &table4::N_X,
+        n_y: &table4::N_Y,
+        n_z: &table4::N_Z,
+        d: &table4::D,
+    }
+}
+
+#[test]
+fn a_wrong_face_across_is_refused() {
+    let planes = committed_planes();
     // An edge whose face across is wrong, or an across table of the wrong length.
     let mut across = table4::FACE_ACROSS;
     across.swap(0, 1);
@@ -129,6 +139,11 @@ fn committed_tables_validate() {
         hull_with(&table4::FACE_ACROSS[1..]),
         Err(HullError::Across { face: 0 })
     );
+}
+
+#[test]
+fn non_finite_points_are_outside_and_the_home_inside() {
+    let t = table4::hull();
     // Non-finite points are outside (regression: a NaN plane distance never won the maximum,
     // so contains(NaN) was true).
     assert!(!t.contains(&Vector3::new(f64::NAN, 0.0, 0.0)));
@@ -141,7 +156,10 @@ fn committed_tables_validate() {
     let home = Vector3::new(table4::X_D, 0.0, 0.0);
     assert!(table4::hull().signed_distance(&home) < -2.0);
     const { assert!(table4::VOLUME > 190.0) };
-    // Malformed tables are typed errors.
+}
+
+#[test]
+fn malformed_tables_are_typed_errors() {
     let (one, zero, d) = ([1.0; 4], [0.0; 4], [1.0; 4]);
     let planes = Planes {
         n_x: &one,
