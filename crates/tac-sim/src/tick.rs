@@ -58,7 +58,8 @@ pub struct Tick {
     pub reachable: bool,
 }
 
-/// The plant's half of a tick ([`Simulation::sense`]): the truth and the controller's inputs.
+/// The plant's half of a tick ([`Simulation::sense`](crate::Simulation::sense)): the truth and
+/// the controller's inputs.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sensed {
     /// Tick number k.

@@ -11,7 +11,7 @@ pub mod sweep;
 pub mod workspace;
 
 use indicatif::{ProgressBar, ProgressStyle};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use tac_sim::Scenario;
 
 pub(crate) type Res<T> = Result<T, Box<dyn core::error::Error>>;
@@ -93,6 +93,23 @@ pub(crate) fn values(key: &str, text: &str) -> Res<Vec<f64>> {
                 .map_err(|e| bad(&e.to_string()).into())
         })
         .collect()
+}
+
+/// The scenario of `tac run` and `tac rig`: FILE, or the paper's with TSS1; `--protocol`
+/// overrides its `sensors.protocol`.
+pub(crate) fn live_scenario(file: Option<&Path>, protocol: Option<&str>) -> Res<Scenario> {
+    let mut sc = match file {
+        Some(p) => Scenario::from_file(p)?,
+        None => {
+            let mut s = Scenario::paper();
+            s.sensors.protocol = tac_sim::MruProtocol::Tss1;
+            s
+        }
+    };
+    if let Some(p) = protocol {
+        sc.sensors.protocol = p.parse().map_err(|e| format!("--protocol: {e}"))?;
+    }
+    Ok(sc)
 }
 
 /// `tac preset`: the paper's scenario as TOML, a template for your own.

@@ -21,7 +21,7 @@ use tac_io::datagram::{Commands, Readings};
 use tac_io::{MAX_FRAME, Mounting, Wire};
 use tac_sim::{MruProtocol, Scenario, Sensed, Simulation};
 
-use super::Res;
+use super::{Res, live_scenario};
 
 /// `tac rig` options.
 #[derive(clap::Args)]
@@ -142,22 +142,11 @@ pub fn rig_cmd(a: &RigArgs) -> Res<()> {
     Ok(())
 }
 
-/// The scenario of `a` (the paper's with TSS1 without a file), its duration and protocol
-/// overridden.
+/// The scenario of `a` ([`live_scenario`]), its duration overridden.
 fn scenario(a: &RigArgs) -> Res<Scenario> {
-    let mut sc = match &a.file {
-        Some(p) => Scenario::from_file(p)?,
-        None => {
-            let mut s = Scenario::paper();
-            s.sensors.protocol = MruProtocol::Tss1;
-            s
-        }
-    };
+    let mut sc = live_scenario(a.file.as_deref(), a.protocol.as_deref())?;
     if let Some(d) = a.duration {
         sc.duration = d;
-    }
-    if let Some(p) = &a.protocol {
-        sc.sensors.protocol = p.parse().map_err(|e| format!("--protocol: {e}"))?;
     }
     Ok(sc)
 }

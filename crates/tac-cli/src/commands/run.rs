@@ -30,7 +30,7 @@ use tac_io::datagram::{Commands, Readings};
 use tac_io::{Counters, MotionInput};
 use tac_sim::Scenario;
 
-use super::Res;
+use super::{Res, live_scenario};
 
 /// `tac run` options.
 #[derive(clap::Args)]
@@ -202,20 +202,9 @@ pub fn run_cmd(a: &RunArgs) -> Res<()> {
     Ok(())
 }
 
-/// The scenario of `a` (the paper's with TSS1 without a file), its protocol overridden, checked
-/// to have a parked crane.
+/// The scenario of `a` ([`live_scenario`]), checked to have a parked crane.
 fn scenario(a: &RunArgs) -> Res<Scenario> {
-    let mut sc = match &a.file {
-        Some(p) => Scenario::from_file(p)?,
-        None => {
-            let mut s = Scenario::paper();
-            s.sensors.protocol = tac_sim::MruProtocol::Tss1;
-            s
-        }
-    };
-    if let Some(p) = &a.protocol {
-        sc.sensors.protocol = p.parse().map_err(|e| format!("--protocol: {e}"))?;
-    }
+    let sc = live_scenario(a.file.as_deref(), a.protocol.as_deref())?;
     if !sc.crane.path.is_empty() || sc.crane.in_loop {
         return Err("crane.path and crane.in_loop: the runner holds a parked crane's TCP; its crane datagram gives no path".into());
     }
