@@ -2,11 +2,19 @@
 //! (motors of eq. 58, TAC, crane, vessel motion from `tac-sea`, MRU), the controller of
 //! `tac-control` at its fixed rate, the metrics of eq. (61), and parallel sweeps.
 //!
-//! A [`Scenario`] is read and validated ([`Scenario::from_toml`], [`Scenario::from_file`]),
-//! resolved once into a ready-to-run [`Simulation`] ([`Scenario::resolve`]: files read, the
-//! controller prepared), and stepped tick by tick ([`Simulation::step`] gives a [`Tick`]) into
-//! separate recorders for the metrics ([`MetricsRecorder`]) and the time series
-//! ([`SeriesRecorder`], described by [`SERIES`]); [`simulate`] does all of that.
+//! Settings, built parts, running state: a [`Scenario`] (the settings, embedding the owning
+//! crates' own types: tac-sea's [`SeaSettings`], tac-control's gains, limits and thresholds) is
+//! read and checked ([`Scenario::from_toml`], [`Scenario::from_file`]); [`Scenario::build`]
+//! makes its typed parts (sea state, discretisation, prepared controller) and
+//! [`Scenario::resolve`] a ready-to-run [`Simulation`] from them (files read, plant, sensors and
+//! recorders set up), which keeps no scenario and converts no unit in the tick. It is stepped
+//! tick by tick ([`Simulation::step`] gives a [`Tick`]) into separate recorders for the metrics
+//! ([`MetricsRecorder`]) and the time series ([`SeriesRecorder`], its columns described once by
+//! [`SERIES`]); [`simulate`] does all of that.
+//!
+//! The rooms: `scenario/` (settings and their checks), `resolve.rs`, `plant/` (vessel motion,
+//! motors, crane, load, sensors, the MRU's link), `simulation.rs` and `tick.rs`, `record/`
+//! (the column table, metrics, series), `simulate.rs` and `sweep.rs`.
 //!
 //! It writes no files, draws no figures and parses no arguments: that is the `tac` program's
 //! (`tac-cli`) and the Python module's work.
