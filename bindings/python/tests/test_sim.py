@@ -90,6 +90,15 @@ def test_stepping_the_loop_gives_what_simulate_gives():
     last = ticks[-1]
     assert np.linalg.norm(last["p_d_n"] - last["p_c_n"]) == pytest.approx(last["e_c"], abs=1e-12)
     assert last["mode"] == "compensating"
+    # A tick's dict has every recorded column (from the one column table), with the values the
+    # series recorded for that tick.
+    names = [q["name"] for q in tac.series_quantities()]
+    assert list(last) == ["k", *names]
+    every = round(stepped.series["t"][1] / ticks[1]["t"])  # control ticks per series sample
+    for row, tick in enumerate(ticks[::every]):
+        for name in names:
+            got, want = tick[name], stepped.series[name][row]
+            assert np.array_equal(np.asarray(got), np.asarray(want)), (row, name)
 
 
 def test_scenario_file_paths_start_from_the_file(tmp_path):
