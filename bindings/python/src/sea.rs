@@ -23,6 +23,19 @@ pub struct SeaState {
     pub(crate) s: State,
 }
 
+/// A `TacWarning` for a sea steeper than DNV's limit (regression, issue 35: only `simulate`
+/// warned; a steep `SeaState` and `vessel_motion` with it were silent).
+fn warn_if_steep(py: Python<'_>, sea: SeaState) -> PyResult<SeaState> {
+    let (s, limit) = sea.s.spectrum.steepness();
+    if s > limit {
+        crate::warn(
+            py,
+            &format!("SeaState: {}", tac_sea::steepness_message(s, limit)),
+        )?;
+    }
+    Ok(sea)
+}
+
 fn sea(spectrum: Spectrum, heading: f64, spreading_s: Option<f64>) -> PyResult<SeaState> {
     if !heading.is_finite() {
         return Err(crate::TacError::new_err("heading_deg must be finite"));
@@ -67,6 +80,7 @@ impl SeaState {
     #[new]
     #[pyo3(signature = (hs, tp, heading_deg = 0.0, spectrum = "jonswap", gamma = None, spreading_s = None))]
     fn new(
+        py: Python<'_>,
         hs: f64,
         tp: f64,
         heading_deg: f64,
@@ -92,7 +106,7 @@ impl SeaState {
             }
         }
         .map_err(err)?;
-        sea(spectrum, heading_deg.to_radians(), spreading_s)
+        warn_if_steep(py, sea(spectrum, heading_deg.to_radians(), spreading_s)?)
     }
 
     /// Ochi-Hubble's two peaks: `hs` (m), `tp` (s) and shape `lam` of each (DNV-RP-C205
@@ -100,6 +114,7 @@ impl SeaState {
     #[staticmethod]
     #[pyo3(signature = (hs, tp, lam, heading_deg = 0.0, spreading_s = None))]
     fn ochi_hubble(
+        py: Python<'_>,
         hs: (f64, f64),
         tp: (f64, f64),
         lam: (f64, f64),
@@ -108,11 +123,12 @@ impl SeaState {
     ) -> PyResult<Self> {
         let a = OchiHubblePeak::new(hs.0, tp.0, lam.0).map_err(err)?;
         let b = OchiHubblePeak::new(hs.1, tp.1, lam.1).map_err(err)?;
-        sea(
+        let s = sea(
             Spectrum::ochi_hubble(a, b),
             heading_deg.to_radians(),
             spreading_s,
-        )
+        )?;
+        warn_if_steep(py, s)
     }
 
     /// A tabulated S(omega): `omega` (rad/s, increasing), `density` (m^2 s / rad); linear
@@ -120,6 +136,7 @@ impl SeaState {
     #[staticmethod]
     #[pyo3(signature = (omega, density, heading_deg = 0.0, spreading_s = None))]
     fn from_table(
+        py: Python<'_>,
         omega: &Bound<'_, PyAny>,
         density: &Bound<'_, PyAny>,
         heading_deg: f64,
@@ -127,11 +144,12 @@ impl SeaState {
     ) -> PyResult<Self> {
         let t = SpectrumTable::new(floats("omega", omega)?, floats("density", density)?)
             .map_err(err)?;
-        sea(
+        let s = sea(
             Spectrum::Table(Arc::new(t)),
             heading_deg.to_radians(),
             spreading_s,
-        )
+        )?;
+        warn_if_steep(py, s)
     }
 
     /// A directional spectrum E(omega, theta): `omega` (rad/s, increasing), `theta_deg` the
@@ -140,6 +158,7 @@ impl SeaState {
     /// array (Hz, coming-from degrees, m^2 / Hz / deg) into this.
     #[staticmethod]
     fn from_directional(
+        py: Python<'_>,
         omega: &Bound<'_, PyAny>,
         theta_deg: &Bound<'_, PyAny>,
         density: &Bound<'_, PyAny>,
@@ -152,7 +171,7 @@ impl SeaState {
         let e = array("density", density, &[Some(omega.len()), Some(theta.len())])?;
         let e: Vec<f64> = e.as_array().iter().copied().collect();
         let t = DirectionalTable::new(omega, theta, e).map_err(err)?;
-        sea(Spectrum::Directional(Arc::new(t)), 0.0, None)
+        warn_if_steep(py, sea(Spectrum::Directional(Arc::new(t)), 0.0, None)?)
     }
 
     /// A sea state from a wavespectra `efth` DataArray (over `freq` Hz and, if directional,

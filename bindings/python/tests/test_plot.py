@@ -100,3 +100,15 @@ def test_workspace_figure(tmp_path):
     assert len(fig.axes) == 3
     fig.savefig(tmp_path / "ws.png")
     assert (tmp_path / "ws.png").stat().st_size > 10_000
+
+
+def test_every_public_figure_function_is_exported():
+    """Regression (issue 35): `tac.plot.__all__` lacked operability_figure and polar_figure."""
+    import inspect
+
+    import tac.plot
+
+    public = {n for n, f in vars(tac.plot).items()
+              if inspect.isfunction(f) and f.__module__ == "tac.plot" and not n.startswith("_")}
+    assert public <= set(tac.plot.__all__), public - set(tac.plot.__all__)
+    assert {"operability_figure", "polar_figure"} <= set(tac.plot.__all__)

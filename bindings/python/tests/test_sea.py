@@ -94,3 +94,19 @@ def test_vessel_motion_heave_rms_matches_the_spectral_integral():
     # nu is the derivative of eta (heave rate, small angles: w ~ z_dot)
     zdot = np.gradient(m["eta"][:, 2], m["t"])
     assert np.corrcoef(zdot, m["nu"][:, 2])[0, 1] > 0.99
+
+
+def test_a_steep_sea_state_warns_when_built_not_when_unpickled():
+    """Regression (issue 35): the steepness warning fired only in `simulate`; a SeaState
+    steeper than DNV's limit, and `vessel_motion` with it, were silent."""
+    import pickle
+    import warnings
+
+    with pytest.warns(tac.TacWarning, match="steepness"):
+        steep = tac.SeaState(6.0, 6.0)
+    s, limit = steep.steepness()
+    assert s > limit
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert pickle.loads(pickle.dumps(steep)) == steep  # a worker's copy: no warning
+        tac.SeaState(3.0, 9.7)  # the paper's sea: well below the limit

@@ -21,7 +21,11 @@ def hs_of(sea: tac.SeaState) -> float:
 
 @pytest.mark.parametrize("tp", [6.0, 9.0, 14.0])
 def test_torsethaugen_holds_its_hs(tp):
-    sea = tac.SeaState(4.0, tp, spectrum="torsethaugen")
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        sea = tac.SeaState(4.0, tp, spectrum="torsethaugen")
+    s, limit = sea.steepness()  # the 6 s sea is steeper than DNV's limit: it says so
+    assert [w.category for w in caught] == ([tac.TacWarning] if s > limit else [])
     assert sea.spectrum == "torsethaugen" and sea.gamma is None
     assert hs_of(sea) == pytest.approx(4.0, rel=0.03)
 
@@ -79,7 +83,9 @@ def test_a_scenario_runs_any_sea_and_labels_it():
 
 def test_steep_seas_warn_or_refuse():
     steep = tac.Scenario.paper().replace({"duration": 11.0, "sea.hs": 6.0, "sea.tp": 6.0})
-    assert tac.SeaState(6.0, 6.0).steepness()[0] > tac.SeaState(6.0, 6.0).steepness()[1]
+    with pytest.warns(tac.TacWarning, match="steepness"):
+        s, limit = tac.SeaState(6.0, 6.0).steepness()
+    assert s > limit
     with pytest.warns(tac.TacWarning, match="steepness"):
         tac.simulate(steep)
     with pytest.raises(tac.TacError, match="sea.steepness"):

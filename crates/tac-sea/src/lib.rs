@@ -40,7 +40,7 @@ pub use scatter::{
 };
 pub use settings::{
     OchiHubblePeaks, SeaSettings, SeaSettingsError, SpectrumKind, SpectrumTableSettings,
-    SteepnessCheck,
+    SteepnessCheck, steepness_message,
 };
 pub use spectrum::{CosTwoS, SeaStateError, Spectrum, dnv_gamma};
 pub use speeds::RaoSpeeds;

@@ -168,8 +168,9 @@ impl SeaSettingsError {
     }
 }
 
-/// The words for a sea steeper than DNV's limit.
-fn steepness_message(s: f64, limit: f64) -> String {
+/// The words for a sea steeper than DNV's limit (`s` its steepness, `limit` DNV's at its T_z,
+/// from [`Spectrum::steepness`]).
+pub fn steepness_message(s: f64, limit: f64) -> String {
     format!(
         "the sea's steepness 2 pi H_s / (g T_z^2) = 1/{:.1} is above DNV-RP-C205's limit 1/{:.1} \
          at its T_z: such waves break, and linear wave theory (the RAOs) does not hold; \

@@ -307,8 +307,8 @@ def save_run_figures(
     return paths
 
 
-__all__ = ["COLORS", "run_figures", "run_title", "save_run_figures", "sweep_figure",
-           "workspace_figure"]
+__all__ = ["COLORS", "operability_figure", "polar_figure", "run_figures", "run_title",
+           "save_run_figures", "sweep_figure", "workspace_figure"]
 
 
 def operability_figure(result: Any, headings_deg: Optional[Sequence[float]] = None) -> Figure:
