@@ -79,3 +79,13 @@ def test_a_file_that_is_not_text_is_a_tac_error_with_its_line(tmp_path):
         tac.RaoTable.from_file(bad)
     with pytest.raises(OSError):
         tac.RaoTable.from_file(tmp_path / "absent.re1")
+
+
+def test_headings_in_degrees_given_as_radians_are_refused():
+    """Regression (issue 35): `from_arrays(omega, [0., 180.], rao)` read the headings as radians
+    and gave headings_deg [0, 233.24] without a word."""
+    values = np.ones((2, 2, 6), dtype=complex)
+    with pytest.raises(tac.TacError, match=r"heading 180 rad is more than a turn.*\"deg\""):
+        tac.RaoTable.from_arrays([0.5, 1.0], [0.0, 180.0], values)
+    t = tac.RaoTable.from_arrays([0.5, 1.0], [0.0, 180.0], values, heading_unit="deg")
+    assert list(t.headings_deg) == [0.0, 180.0]

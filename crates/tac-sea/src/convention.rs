@@ -141,6 +141,19 @@ pub fn from_convention(
     if let Some(h) = headings.iter().find(|h| !h.is_finite()) {
         return Err(RaoError::Axis(format!("heading {h} is not finite")));
     }
+    // Regression (issue 35): headings in degrees read as radians were taken silently
+    // ([0, 180] became 0 and 233.24 deg). No table needs more than one turn either way.
+    let turn = 2.0 * PI / convention.heading_unit.to_rad();
+    if let Some(h) = headings.iter().find(|h| h.abs() > turn * (1.0 + 1e-12)) {
+        let (unit, other) = match convention.heading_unit {
+            AngleUnit::Rad => ("rad", "degrees, give the heading unit \"deg\""),
+            AngleUnit::Deg => ("deg", "radians, give the heading unit \"rad\""),
+        };
+        return Err(RaoError::Axis(format!(
+            "heading {h} {unit} is more than a turn ({turn:.6} {unit}): if the headings are in \
+             {other}"
+        )));
+    }
     let mut rows: Vec<(f64, Vec<[C64; 6]>)> = headings
         .iter()
         .zip(values)

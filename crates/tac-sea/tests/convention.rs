@@ -111,7 +111,7 @@ fn mirror_and_duplicate_headings() {
     let image = t.at(3, 0).unwrap();
     assert_eq!(image[1], c(-2.0, -1.0));
     assert_eq!(image[2], c(2.0, 0.0));
-    for dup in [[0.0, 360.0], [10.0, 370.0]] {
+    for dup in [[0.0, 360.0], [-170.0, 190.0]] {
         let e = from_convention(
             vec![0.5],
             &dup,

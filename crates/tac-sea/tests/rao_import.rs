@@ -283,3 +283,47 @@ fn a_byte_that_is_not_text_is_named_with_its_line() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Regression (issue 35): headings in degrees given as radians were taken silently
+/// (`[0, 180]` became headings 0 and 233.24 deg); more than a turn in the stated unit is
+/// refused, naming the heading and the unit to give.
+#[test]
+fn headings_beyond_a_turn_in_their_unit_are_refused() {
+    use tac_sea::{AngleUnit, C64, Convention, from_convention};
+    let omega = vec![0.5, 1.0];
+    let rows = vec![vec![[C64::new(0.1, 0.0); 6]; 2]; 2];
+    let conv = Convention::TAC;
+    let e = from_convention(
+        omega.clone(),
+        &[0.0, 180.0],
+        &rows,
+        conv,
+        false,
+        0.0,
+        String::new(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("heading 180 rad is more than a turn") && e.contains("\"deg\""),
+        "{e}"
+    );
+    let deg = Convention {
+        heading_unit: AngleUnit::Deg,
+        ..conv
+    };
+    let t = from_convention(
+        omega.clone(),
+        &[0.0, 180.0],
+        &rows,
+        deg,
+        false,
+        0.0,
+        String::new(),
+    );
+    assert!(t.is_ok());
+    let e = from_convention(omega, &[0.0, 400.0], &rows, deg, false, 0.0, String::new())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("heading 400 deg is more than a turn"), "{e}");
+}
