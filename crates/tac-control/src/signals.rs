@@ -86,11 +86,6 @@ impl Mode {
         self as u8
     }
 
-    /// The mode of a code ([`Mode::code`]); `None` past the last.
-    pub fn from_code(code: u8) -> Option<Mode> {
-        Mode::ALL.get(usize::from(code)).copied()
-    }
-
     /// The mode's name in snake case, as written in series files and given to Python:
     /// `idle`, `engaging`, `compensating`, `disengaging`, `fault_hold`, `recovering`.
     pub const fn as_str(self) -> &'static str {

@@ -20,7 +20,7 @@
 //! (`tac-cli`) and the Python module's work.
 
 mod error;
-pub mod plant;
+mod plant;
 mod record;
 mod resolve;
 mod scenario;

@@ -13,8 +13,8 @@ use std::sync::{Mutex, PoisonError};
 use tac_kinematics::frames::r_b_n;
 use tac_kinematics::workspace::table4;
 use tac_sea::{
-    RaoError, RaoTable, RecordedMotion, ShipParticulars, VesselMotion, components, gdf_beside,
-    gdf_ulen, read_rao,
+    Discretisation, RaoError, RaoTable, RecordedMotion, SeaState, ShipParticulars, VesselMotion,
+    components, gdf_beside, gdf_ulen, read_rao,
 };
 
 fn read(sc: &Scenario, file: &str) -> Result<(String, String), SimError> {
@@ -81,11 +81,16 @@ fn built_in_table(speed: f64) -> Result<RaoTable, SimError> {
 /// The vessel motion source of the scenario: a recorded motion file, or waves synthesised
 /// from its sea state through its RAO table.
 pub fn motion_source(sc: &Scenario) -> Result<MotionSource, SimError> {
-    source_of(sc, &sc.build()?)
+    let (sea, discretisation) = sc.sea.build().map_err(ScenarioError::from)?;
+    source_of(sc, &sea, &discretisation)
 }
 
 /// [`motion_source`] with the sea state already built.
-fn source_of(sc: &Scenario, built: &Built) -> Result<MotionSource, SimError> {
+fn source_of(
+    sc: &Scenario,
+    sea: &SeaState,
+    discretisation: &Discretisation,
+) -> Result<MotionSource, SimError> {
     if let Some(file) = &sc.vessel.motion_file {
         let (name, text) = read(sc, file)?;
         let rec = RecordedMotion::parse(&name, &text)?;
@@ -98,7 +103,7 @@ fn source_of(sc: &Scenario, built: &Built) -> Result<MotionSource, SimError> {
         }
         return Ok(MotionSource::Recorded(Box::new(rec)));
     }
-    let comps = components(&built.sea, &built.discretisation, sc.seed)?;
+    let comps = components(sea, discretisation, sc.seed)?;
     let table = rao_table(sc)?;
     let heading = sc.vessel.heading_deg.to_radians();
     let motion = VesselMotion::new(
@@ -116,7 +121,7 @@ impl Scenario {
     /// (relative to `base_dir`) and sets up the simulation.
     pub fn resolve(&self) -> Result<Simulation, SimError> {
         let built = self.build()?;
-        let source = source_of(self, &built)?;
+        let source = source_of(self, &built.sea, &built.discretisation)?;
         let metrics = self.metrics_recorder(&built);
         let controller = built.controller;
         let cfg = controller.config();
