@@ -5,8 +5,8 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use tac_sea::{
-    C64, CosTwoS, Discretisation, PhasorBank, RaoTable, SeaState, Spectrum, VesselMotion,
-    components,
+    C64, CosTwoS, Discretisation, Extrapolation, PhasorBank, RaoTable, SeaState, Spectrum,
+    VesselMotion, components,
 };
 
 fn sea(c: &mut Criterion) {
@@ -49,7 +49,8 @@ fn sea(c: &mut Criterion) {
         let Ok(table) = RaoTable::new(omega, heading, values, 0.0, String::new()) else {
             continue;
         };
-        let Ok(mut motion) = VesselMotion::new(&table, &comps, 0.0, 0.0, 0.01) else {
+        let Ok(mut motion) = VesselMotion::new(&table, &comps, 0.0, 0.0, 0.01, Extrapolation::Hold)
+        else {
             continue;
         };
         group.bench_function(format!("vessel_motion_{}", comps.len()), |b| {

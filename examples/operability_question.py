@@ -25,14 +25,14 @@ def main() -> None:
     scenario = tac.Scenario.paper()
     if a.quick:
         scenario = scenario.replace({"duration": 130.0})
-        site = tac.ScatterDiagram.dnv_north_atlantic(hs=[0.5, 1.5, 2.5, 3.5], tz=[6.5, 8.5])
+        site = tac.ScatterDiagram.dnv_north_atlantic(hs=[0.5, 1.5, 2.5, 3.5], tz_s=[6.5, 8.5])
         headings, seeds = [90.0, 150.0, 180.0, 270.0], [1]
     else:
         site = tac.ScatterDiagram.dnv_north_atlantic()
         headings, seeds = list(range(0, 360, 30)), [1, 2, 3]
-    result = tac.operability.run(scenario, site, headings_deg=headings,
+    result = tac.operability.run(scenario, site, relative_headings_deg=headings,
                              criteria=["e_c_max<=0.05", "exit_probability<=0.05"], seeds=seeds)
-    for h, p in zip(result.headings_deg, result.percent_operable):
+    for h, p in zip(result.relative_headings_deg, result.percent_operable):
         print(f"heading {h:5.0f} deg: {p:5.1f} % of the time operable")
     ds = result.to_xarray()
     ds.to_netcdf(a.out / "operability.nc")

@@ -32,7 +32,7 @@ create_exception!(
     TacWarning,
     pyo3::exceptions::PyUserWarning,
     "A value the TAC software accepted but doubts: a sea steeper than DNV's limit, where linear \
-     wave theory does not hold."
+     wave theory does not hold; an RAO table used beyond its data."
 );
 
 /// Emits `message` as a `tac.TacWarning`.
@@ -40,6 +40,37 @@ pub(crate) fn warn(py: Python<'_>, message: &str) -> PyResult<()> {
     let category = py.get_type::<TacWarning>();
     let message = std::ffi::CString::new(message).unwrap_or_default();
     PyErr::warn(py, &category, &message, 1)
+}
+
+/// The value of an argument that was renamed: the new name's, or the old one's with a
+/// `DeprecationWarning`; both or neither is a `TypeError`.
+pub(crate) fn renamed<T>(
+    py: Python<'_>,
+    call: &str,
+    new: (&str, Option<T>),
+    old: (&str, Option<T>),
+) -> PyResult<T> {
+    match (new.1, old.1) {
+        (Some(v), None) => Ok(v),
+        (None, Some(v)) => {
+            let category = py.get_type::<pyo3::exceptions::PyDeprecationWarning>();
+            let message = format!(
+                "{call}({}=...) is deprecated: the argument is {}",
+                old.0, new.0
+            );
+            let message = std::ffi::CString::new(message).unwrap_or_default();
+            PyErr::warn(py, &category, &message, 1)?;
+            Ok(v)
+        }
+        (Some(_), Some(_)) => Err(pyo3::exceptions::PyTypeError::new_err(format!(
+            "{call}: give {} or its former name {}, not both",
+            new.0, old.0
+        ))),
+        (None, None) => Err(pyo3::exceptions::PyTypeError::new_err(format!(
+            "{call}: missing the argument {}",
+            new.0
+        ))),
+    }
 }
 
 /// Two arrays returned together.

@@ -37,11 +37,9 @@ fn kind_name(kind: PeriodKind) -> &'static str {
     }
 }
 
-#[pymethods]
 impl ScatterDiagram {
-    #[new]
-    #[pyo3(signature = (hs, period, occurrence, kind = "tp", source = "user"))]
-    fn new(
+    /// The diagram of checked arrays.
+    fn build(
         hs: Vec<f64>,
         period: Vec<f64>,
         occurrence: Vec<Vec<f64>>,
@@ -60,7 +58,37 @@ impl ScatterDiagram {
             .map(|d| Self { d })
             .map_err(err)
     }
+}
 
+#[pymethods]
+impl ScatterDiagram {
+    /// `hs` (m) and `period_s` bin centres, `occurrence` of shape (len(hs), len(period_s)),
+    /// `kind` `"tp"` or `"tz"`. `period` is the former name of `period_s` (deprecated).
+    #[new]
+    #[pyo3(signature = (hs, period_s = None, occurrence = None, kind = "tp", source = "user",
+                        *, period = None))]
+    fn new(
+        py: Python<'_>,
+        hs: Vec<f64>,
+        period_s: Option<Vec<f64>>,
+        occurrence: Option<Vec<Vec<f64>>>,
+        kind: &str,
+        source: &str,
+        period: Option<Vec<f64>>,
+    ) -> PyResult<Self> {
+        let period = crate::renamed(
+            py,
+            "ScatterDiagram",
+            ("period_s", period_s),
+            ("period", period),
+        )?;
+        let occurrence = occurrence.ok_or_else(|| {
+            pyo3::exceptions::PyTypeError::new_err(
+                "ScatterDiagram: missing the argument occurrence",
+            )
+        })?;
+        Self::build(hs, period, occurrence, kind, source)
+    }
     /// Reads the long CSV layout: header `hs_m,tp_s,occurrence` or `hs_m,tz_s,occurrence`.
     #[staticmethod]
     fn from_csv(path: std::path::PathBuf) -> PyResult<Self> {
@@ -72,11 +100,12 @@ impl ScatterDiagram {
     }
 
     /// The DNV-RP-C205 joint model of the North Atlantic (Weibull H_s, log-normal T_z given
-    /// H_s) on bins centred at `hs` (m) and `tz` (s); default 1 m x 1 s bins (H_s 0.5-16.5 m,
+    /// H_s) on bins centred at `hs` (m) and `tz_s`; default 1 m x 1 s bins (H_s 0.5-16.5 m,
     /// T_z 3.5-18.5 s).
     #[staticmethod]
-    #[pyo3(signature = (hs = None, tz = None))]
-    fn dnv_north_atlantic(hs: Option<Vec<f64>>, tz: Option<Vec<f64>>) -> PyResult<Self> {
+    #[pyo3(signature = (hs = None, tz_s = None))]
+    fn dnv_north_atlantic(hs: Option<Vec<f64>>, tz_s: Option<Vec<f64>>) -> PyResult<Self> {
+        let tz = tz_s;
         let (default_hs, default_tz) = DnvJointModel::north_atlantic_bins();
         let (hs, tz) = (hs.unwrap_or(default_hs), tz.unwrap_or(default_tz));
         DnvJointModel::north_atlantic()
@@ -130,6 +159,7 @@ impl ScatterDiagram {
         Bound<'py, PyAny>,
         (Vec<f64>, Vec<f64>, Vec<Vec<f64>>, &'static str, String),
     )> {
+        // Positional: (hs, period_s, occurrence, kind, source).
         let d = &slf.get().d;
         let rows = d.occurrence.chunks(d.period.len()).map(<[f64]>::to_vec);
         Ok((

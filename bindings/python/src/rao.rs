@@ -9,9 +9,32 @@ use numpy::{
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use tac_sea::{
-    AngleUnit, Axes, Convention, Phase, RaoTable as Table, ShipParticulars, from_convention,
-    gdf_beside, gdf_ulen, rao_to_csv, read_rao,
+    AngleUnit, Axes, Convention, Extrapolation, Phase, PhaseSense, RaoTable as Table,
+    ShipParticulars, from_amplitude_phase, from_convention, gdf_beside, gdf_ulen, rao_to_csv,
+    read_rao,
 };
+
+/// The extrapolation policy of a name (`hold`, `zero`, `refuse`).
+pub(crate) fn policy(name: &str) -> PyResult<Extrapolation> {
+    Extrapolation::from_name(name).ok_or_else(|| {
+        err(format!(
+            "rao_extrapolation = {name:?}: expected \"hold\", \"zero\" or \"refuse\""
+        ))
+    })
+}
+
+/// Six reals per (heading, period) of an array of shape (headings, periods, 6).
+fn rows6(name: &str, obj: &Bound<'_, PyAny>, nh: usize, np: usize) -> PyResult<Vec<Vec<[f64; 6]>>> {
+    let a = array(name, obj, &[Some(nh), Some(np), Some(6)])?;
+    let a = a.as_array();
+    Ok((0..nh)
+        .map(|h| {
+            (0..np)
+                .map(|p| core::array::from_fn(|k| a[[h, p, k]]))
+                .collect()
+        })
+        .collect())
+}
 
 /// The convention a preset names, with the given parts overriding it.
 fn convention(
@@ -25,9 +48,11 @@ fn convention(
         "tac" => Convention::TAC,
         "capytaine" | "nemoh" => Convention::CAPYTAINE,
         "wamit" => Convention::WAMIT,
+        "orcaflex" => Convention::ORCAFLEX,
         other => {
             return Err(err(format!(
-                "convention = {other:?}: expected \"tac\", \"capytaine\", \"nemoh\" or \"wamit\""
+                "convention = {other:?}: expected \"tac\", \"capytaine\", \"nemoh\", \"wamit\" \
+                 or \"orcaflex\""
             )));
         }
     };
@@ -100,7 +125,7 @@ pub struct RaoTable {
 
 #[pymethods]
 impl RaoTable {
-    /// A table from arrays: `omega` (rad/s, increasing), `headings` (the waves' direction of
+    /// A table from arrays: `omega_rad_s` (increasing), `headings` (the waves' direction of
     /// travel, in the convention's unit and sense), `values` complex of shape (headings,
     /// frequencies, 6): surge, sway, heave (m/m), roll, pitch, yaw (per m, in
     /// `rotation_unit`). `convention` names a preset, whose parts the other arguments
@@ -110,18 +135,20 @@ impl RaoTable {
     ///   y starboard, z down), headings and rotations in `"rad"`;
     /// - `"capytaine"` / `"nemoh"`: `"-iwt"`, `"z_up"` (x forward, y port, z up; heading beta
     ///   becomes -beta), `"rad"`, `"rad"`;
-    /// - `"wamit"`: `"+iwt"`, `"z_up"`, headings `"deg"`, rotations `"rad"` (dimensional).
+    /// - `"wamit"`: `"+iwt"`, `"z_up"`, headings `"deg"`, rotations `"rad"` (dimensional);
+    /// - `"orcaflex"`: `"+iwt"`, `"z_up"`, headings and rotations `"deg"`.
     ///
+    /// Headings beyond one turn in their unit are refused (degrees read as radians).
     /// `mirror` adds each heading's port-starboard image where missing (a table over one side
     /// of a symmetric hull). The reference point is the one the values are about: say which
     /// in `description`.
     #[staticmethod]
-    #[pyo3(signature = (omega, headings, values, *, convention = "tac", phase = None, axes = None,
-                        heading_unit = None, rotation_unit = None, mirror = false, speed = 0.0,
-                        description = None))]
+    #[pyo3(signature = (omega_rad_s, headings, values, *, convention = "tac", phase = None,
+                        axes = None, heading_unit = None, rotation_unit = None, mirror = false,
+                        speed = 0.0, description = None))]
     #[allow(clippy::too_many_arguments)]
     fn from_arrays(
-        omega: &Bound<'_, PyAny>,
+        omega_rad_s: &Bound<'_, PyAny>,
         headings: &Bound<'_, PyAny>,
         values: &Bound<'_, PyAny>,
         convention: &str,
@@ -135,7 +162,7 @@ impl RaoTable {
     ) -> PyResult<Self> {
         let description = description.unwrap_or_default();
         let conv = self::convention(convention, phase, axes, heading_unit, rotation_unit)?;
-        let omega: Vec<f64> = array("omega", omega, &[None])?
+        let omega: Vec<f64> = array("omega_rad_s", omega_rad_s, &[None])?
             .as_array()
             .iter()
             .copied()
@@ -161,6 +188,71 @@ impl RaoTable {
         from_convention(omega, &headings, &rows, conv, mirror, speed, description)
             .map(|t| Self { t })
             .map_err(err)
+    }
+
+    /// A table from amplitudes and phases against wave periods, as OrcaFlex and most BEM
+    /// reports tabulate RAOs: `period_s` (any order), `headings_deg`, `amplitude` and
+    /// `phase_deg` of shape (headings, periods, 6) for surge, sway, heave (m/m), roll, pitch,
+    /// yaw (per m, in `rotation_unit`, `"deg"` by default). The phase is a `"lag"` (motion
+    /// R a cos(omega t - phi) against the wave crest at the reference point: OrcaFlex's
+    /// default) or a `"lead"`. `convention` names the axes and heading sense, OrcaFlex's by
+    /// default: x forward, y port, z up, headings the direction the waves travel from +x
+    /// towards +y (0 from astern, 90 from starboard, 180 head seas); `"tac"` for this
+    /// project's (y starboard, z down). Long waves check it: heave amplitude 1 at lag 0 in
+    /// every heading becomes tac's -1 (z down).
+    #[staticmethod]
+    #[pyo3(signature = (period_s, headings_deg, amplitude, phase_deg, *, phase = "lag",
+                        rotation_unit = "deg", convention = "orcaflex", mirror = false,
+                        speed = 0.0, description = None))]
+    #[allow(clippy::too_many_arguments)]
+    fn from_amplitude_phase(
+        period_s: &Bound<'_, PyAny>,
+        headings_deg: &Bound<'_, PyAny>,
+        amplitude: &Bound<'_, PyAny>,
+        phase_deg: &Bound<'_, PyAny>,
+        phase: &str,
+        rotation_unit: &str,
+        convention: &str,
+        mirror: bool,
+        speed: f64,
+        description: Option<String>,
+    ) -> PyResult<Self> {
+        let sense = match phase {
+            "lag" => PhaseSense::Lag,
+            "lead" => PhaseSense::Lead,
+            _ => {
+                return Err(err(format!(
+                    "phase = {phase:?}: expected \"lag\" or \"lead\""
+                )));
+            }
+        };
+        let conv = self::convention(convention, None, None, Some("deg"), Some(rotation_unit))?;
+        let period: Vec<f64> = array("period_s", period_s, &[None])?
+            .as_array()
+            .iter()
+            .copied()
+            .collect();
+        let headings: Vec<f64> = array("headings_deg", headings_deg, &[None])?
+            .as_array()
+            .iter()
+            .copied()
+            .collect();
+        let (nh, np) = (headings.len(), period.len());
+        let amplitude = rows6("amplitude", amplitude, nh, np)?;
+        let phase = rows6("phase_deg", phase_deg, nh, np)?;
+        from_amplitude_phase(
+            &period,
+            &headings,
+            &amplitude,
+            &phase,
+            sense,
+            conv,
+            mirror,
+            speed,
+            description.unwrap_or_default(),
+        )
+        .map(|t| Self { t })
+        .map_err(err)
     }
 
     /// A table from a Capytaine dataset (an `xarray.Dataset` from `assemble_dataset` or
@@ -316,18 +408,37 @@ impl RaoTable {
         .into_pyarray(py)
     }
 
-    /// H(omega, beta) interpolated in Re/Im, complex (N, 6), for frequencies `omega` (N,) rad/s
-    /// at heading `beta_deg` degrees.
+    /// H(omega, beta) interpolated in Re/Im, complex (N, 6), for frequencies `omega_rad_s` (N,)
+    /// at heading `beta_deg`. Beyond the table's frequencies by `rao_extrapolation`: `"hold"`
+    /// its end values, `"zero"`, or `"refuse"` (`TacError`); those, and a heading inside a gap
+    /// of the table (a span over twice its median spacing), are reported (`tac.TacWarning`).
+    #[pyo3(signature = (omega_rad_s, beta_deg, rao_extrapolation = "hold"))]
     fn interpolate<'py>(
         &self,
         py: Python<'py>,
-        omega: &Bound<'py, PyAny>,
+        omega_rad_s: &Bound<'py, PyAny>,
         beta_deg: f64,
+        rao_extrapolation: &str,
     ) -> PyResult<Bound<'py, PyArray2<Complex64>>> {
-        let w = array("omega", omega, &[None])?;
+        let policy = policy(rao_extrapolation)?;
+        let w = array("omega_rad_s", omega_rad_s, &[None])?;
         let w = w.as_array();
         let beta = beta_deg.to_radians();
-        let rows: Vec<[Complex64; 6]> = w.iter().map(|&w| self.t.interpolate(w, beta)).collect();
+        let mut coverage = self.t.coverage(policy);
+        for &x in w.iter() {
+            coverage.query(x, beta, 1.0);
+        }
+        match coverage.finish() {
+            Ok(Some(notice)) => {
+                crate::warn(py, &notice.to_string().replace("wave variance", "queries"))?
+            }
+            Ok(None) => {}
+            Err(notice) => return Err(err(notice.to_string().replace("wave variance", "queries"))),
+        }
+        let rows: Vec<[Complex64; 6]> = w
+            .iter()
+            .map(|&w| self.t.interpolate_with(w, beta, policy))
+            .collect();
         Ok(Array2::from_shape_fn((rows.len(), 6), |(i, k)| rows[i][k]).into_pyarray(py))
     }
 

@@ -114,7 +114,7 @@ impl SimResult {
     }
 
     /// The series as a flat `pandas.DataFrame` indexed by time, one column per component
-    /// (named as in `series.csv`: `p_c_n_x_m`), `mode` categorical; `attrs` hold the units,
+    /// (named as in `series.csv`: `p_c_n_x_m`), `mode` as strings; `attrs` hold the units,
     /// settle time, scenario and version. Needs pandas.
     fn to_pandas<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
         crate::python(slf.py(), "tac.labels", "sim_to_pandas", (slf,))

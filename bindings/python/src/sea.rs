@@ -74,20 +74,34 @@ fn parameters(s: &Spectrum) -> (&'static str, Vec<f64>) {
 
 #[pymethods]
 impl SeaState {
-    /// `spectrum` is "jonswap" (gamma `None`: the DNV rule from Tp / sqrt(Hs)),
-    /// "pierson-moskowitz" or "torsethaugen" (two peaks, wind sea and swell, from Hs and Tp);
-    /// `hs` m, `tp` s (of the primary peak).
+    /// `spectrum` is "jonswap", "pierson-moskowitz" or "torsethaugen" (two peaks, wind sea
+    /// and swell, from Hs and Tp); `hs` m, `tp_s` s (of the primary peak), `heading_deg` the
+    /// direction the waves travel in {n}. JONSWAP's `gamma` is `"dnv"` (the default, also
+    /// `None`: DNV-RP-C205's rule from T_p / sqrt(H_s), 1 for the paper's sea) or a number
+    /// (wavespectra and most tools assume 3.3); `repr` and `gamma_source` say which applied.
+    /// `tp` is the former name of `tp_s` (deprecated).
     #[new]
-    #[pyo3(signature = (hs, tp, heading_deg = 0.0, spectrum = "jonswap", gamma = None, spreading_s = None))]
+    #[pyo3(signature = (hs, tp_s = None, heading_deg = 0.0, spectrum = "jonswap", gamma = None,
+                        spreading_s = None, *, tp = None))]
+    #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
         hs: f64,
-        tp: f64,
+        tp_s: Option<f64>,
         heading_deg: f64,
         spectrum: &str,
-        gamma: Option<f64>,
+        gamma: Option<&Bound<'_, PyAny>>,
         spreading_s: Option<f64>,
+        tp: Option<f64>,
     ) -> PyResult<Self> {
+        let tp = crate::renamed(py, "SeaState", ("tp_s", tp_s), ("tp", tp))?;
+        let gamma = match gamma {
+            None => None,
+            Some(g) if g.extract::<String>().is_ok_and(|v| v == "dnv") => None,
+            Some(g) => Some(g.extract::<f64>().map_err(|_| {
+                PyValueError::new_err(format!("gamma = {g}: expected \"dnv\" or a number"))
+            })?),
+        };
         if gamma.is_some() && spectrum != "jonswap" {
             return Err(PyValueError::new_err(
                 "gamma: only for spectrum=\"jonswap\"",
@@ -109,20 +123,20 @@ impl SeaState {
         warn_if_steep(py, sea(spectrum, heading_deg.to_radians(), spreading_s)?)
     }
 
-    /// Ochi-Hubble's two peaks: `hs` (m), `tp` (s) and shape `lam` of each (DNV-RP-C205
+    /// Ochi-Hubble's two peaks: `hs` (m), `tp_s` (s) and shape `lam` of each (DNV-RP-C205
     /// 3.5.6); H_s of the sea is the root sum square of the two.
     #[staticmethod]
-    #[pyo3(signature = (hs, tp, lam, heading_deg = 0.0, spreading_s = None))]
+    #[pyo3(signature = (hs, tp_s, lam, heading_deg = 0.0, spreading_s = None))]
     fn ochi_hubble(
         py: Python<'_>,
         hs: (f64, f64),
-        tp: (f64, f64),
+        tp_s: (f64, f64),
         lam: (f64, f64),
         heading_deg: f64,
         spreading_s: Option<f64>,
     ) -> PyResult<Self> {
-        let a = OchiHubblePeak::new(hs.0, tp.0, lam.0).map_err(err)?;
-        let b = OchiHubblePeak::new(hs.1, tp.1, lam.1).map_err(err)?;
+        let a = OchiHubblePeak::new(hs.0, tp_s.0, lam.0).map_err(err)?;
+        let b = OchiHubblePeak::new(hs.1, tp_s.1, lam.1).map_err(err)?;
         let s = sea(
             Spectrum::ochi_hubble(a, b),
             heading_deg.to_radians(),
@@ -131,19 +145,22 @@ impl SeaState {
         warn_if_steep(py, s)
     }
 
-    /// A tabulated S(omega): `omega` (rad/s, increasing), `density` (m^2 s / rad); linear
-    /// between the points, zero outside them.
+    /// A tabulated S(omega): `omega_rad_s` (increasing), `density` (m^2 s / rad); linear
+    /// between the points, zero outside them (`density` warns when asked there).
     #[staticmethod]
-    #[pyo3(signature = (omega, density, heading_deg = 0.0, spreading_s = None))]
+    #[pyo3(signature = (omega_rad_s, density, heading_deg = 0.0, spreading_s = None))]
     fn from_table(
         py: Python<'_>,
-        omega: &Bound<'_, PyAny>,
+        omega_rad_s: &Bound<'_, PyAny>,
         density: &Bound<'_, PyAny>,
         heading_deg: f64,
         spreading_s: Option<f64>,
     ) -> PyResult<Self> {
-        let t = SpectrumTable::new(floats("omega", omega)?, floats("density", density)?)
-            .map_err(err)?;
+        let t = SpectrumTable::new(
+            floats("omega_rad_s", omega_rad_s)?,
+            floats("density", density)?,
+        )
+        .map_err(err)?;
         let s = sea(
             Spectrum::Table(Arc::new(t)),
             heading_deg.to_radians(),
@@ -152,18 +169,18 @@ impl SeaState {
         warn_if_steep(py, s)
     }
 
-    /// A directional spectrum E(omega, theta): `omega` (rad/s, increasing), `theta_deg` the
+    /// A directional spectrum E(omega, theta): `omega_rad_s` (increasing), `theta_deg` the
     /// directions the waves travel towards in {n} (degrees, 0 north, 90 east), `density`
     /// (omega, theta) in m^2 s / rad^2. `SeaState.from_wavespectra` converts a wavespectra
     /// array (Hz, coming-from degrees, m^2 / Hz / deg) into this.
     #[staticmethod]
     fn from_directional(
         py: Python<'_>,
-        omega: &Bound<'_, PyAny>,
+        omega_rad_s: &Bound<'_, PyAny>,
         theta_deg: &Bound<'_, PyAny>,
         density: &Bound<'_, PyAny>,
     ) -> PyResult<Self> {
-        let omega = floats("omega", omega)?;
+        let omega = floats("omega_rad_s", omega_rad_s)?;
         let theta: Vec<f64> = floats("theta_deg", theta_deg)?
             .iter()
             .map(|d| d.to_radians())
@@ -301,13 +318,55 @@ impl SeaState {
         }
     }
 
-    /// S(omega), m^2 s / rad, for an array of frequencies (rad/s).
+    /// Where JONSWAP's gamma came from: `"dnv"` (DNV-RP-C205's rule from T_p / sqrt(H_s)) or
+    /// `"given"`; None for the other kinds.
+    #[getter]
+    fn gamma_source(&self) -> Option<&'static str> {
+        match self.s.spectrum {
+            Spectrum::Jonswap { hs, tp, gamma } => {
+                Some(if tac_sea::gamma_source(hs, tp, gamma) == "given" {
+                    "given"
+                } else {
+                    "dnv"
+                })
+            }
+            _ => None,
+        }
+    }
+
+    /// One line: the spectrum, its parameters and gamma's source, spreading and direction.
+    fn describe(&self) -> String {
+        self.s.describe()
+    }
+
+    /// S(omega), m^2 s / rad, for an array of frequencies `omega_rad_s`; a tabulated
+    /// spectrum is zero outside its table, and says so (`tac.TacWarning`).
     fn density<'py>(
         &self,
         py: Python<'py>,
-        omega: &Bound<'py, PyAny>,
+        omega_rad_s: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let w = array("omega", omega, &[None])?;
+        let w = array("omega_rad_s", omega_rad_s, &[None])?;
+        let range = match &self.s.spectrum {
+            Spectrum::Table(t) => Some(t.omega()),
+            Spectrum::Directional(d) => Some(d.omega()),
+            _ => None,
+        };
+        if let Some(r) = range {
+            let (lo, hi) = (r[0], r[r.len() - 1]);
+            let all = w.as_array();
+            let outside = all.iter().filter(|&&x| x < lo || x > hi).count();
+            if outside > 0 {
+                crate::warn(
+                    py,
+                    &format!(
+                        "SeaState.density: {outside} of {} frequencies lie outside the \
+                         table's {lo} .. {hi} rad/s, where the density is zero",
+                        all.len()
+                    ),
+                )?;
+            }
+        }
         Ok(
             Array1::from_iter(w.as_array().iter().map(|&w| self.s.spectrum.density(w)))
                 .into_pyarray(py),
@@ -364,13 +423,16 @@ impl SeaState {
     }
 
     fn __repr__(&self) -> String {
+        let gamma = match (self.gamma(), self.gamma_source()) {
+            (Some(g), Some(source)) => format!("{g:.4} ({source})"),
+            (g, _) => format!("{g:?}"),
+        };
         format!(
-            "SeaState({}: hs={:.4}, tp={:.4}, heading_deg={}, gamma={:?}, spreading_s={:?})",
+            "SeaState({}: hs={:.4}, tp_s={:.4}, heading_deg={}, gamma={gamma}, spreading_s={:?})",
             self.spectrum(),
             self.hs(),
             self.tp(),
             self.s.heading.to_degrees(),
-            self.gamma(),
             self.s.spreading.map(|s| s.s())
         )
     }
@@ -415,9 +477,12 @@ fn supply_vessel_periods(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
 /// 6-DOF wave-frequency motion of a vessel with RAO `table` in `sea`, on mean heading
 /// `vessel_heading_deg` at `speed` (m/s), sampled every `dt` s for `duration` s. Returns a
 /// dict of arrays: `t` (N,) s, `eta` (N, 6) [x y z phi theta psi] in {n} (m, rad), `nu`
-/// (N, 6) [u v w p q r] in {b} (m/s, rad/s), `nu_dot` (N, 6). The GIL is released.
+/// (N, 6) [u v w p q r] in {b} (m/s, rad/s), `nu_dot` (N, 6). The GIL is released. Wave
+/// components beyond the table's frequencies get `rao_extrapolation` (`"hold"` its end
+/// values, `"zero"`, or `"refuse"`: `TacError`), and those or any across a heading gap of the
+/// table are reported (`tac.TacWarning`).
 #[pyfunction]
-#[pyo3(signature = (table, sea, duration, dt = 0.1, seed = 0, vessel_heading_deg = 0.0, speed = 0.0, frequencies = 200, directions = 24))]
+#[pyo3(signature = (table, sea, duration, dt = 0.1, seed = 0, vessel_heading_deg = 0.0, speed = 0.0, frequencies = 200, directions = 24, rao_extrapolation = "hold"))]
 #[allow(clippy::too_many_arguments)]
 fn vessel_motion<'py>(
     py: Python<'py>,
@@ -430,11 +495,16 @@ fn vessel_motion<'py>(
     speed: f64,
     frequencies: usize,
     directions: usize,
+    rao_extrapolation: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
     let n = steps(duration, dt)?;
+    let policy = crate::rao::policy(rao_extrapolation)?;
     let c = components(&sea.s, &disc(frequencies, directions), seed).map_err(err)?;
-    let mut m =
-        VesselMotion::new(&table.t, &c, vessel_heading_deg.to_radians(), speed, dt).map_err(err)?;
+    let heading = vessel_heading_deg.to_radians();
+    let mut m = VesselMotion::new(&table.t, &c, heading, speed, dt, policy).map_err(err)?;
+    if let Some(notice) = m.notice() {
+        crate::warn(py, &notice.to_string())?;
+    }
     let states = py.detach(|| {
         (0..n)
             .map(|_| {

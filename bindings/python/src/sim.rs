@@ -1,6 +1,7 @@
 //! Scenarios and the closed-loop simulation: `tac.Scenario`, `tac.simulate`, `tac.sweep`,
 //! `tac.saturation_onset`.
 
+use crate::rao::RaoTable;
 use crate::result::SimResult;
 use crate::sea::SeaState;
 use crate::{err, interruptible};
@@ -12,6 +13,7 @@ use pyo3::types::PyDict;
 use std::path::PathBuf;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, Ordering};
+use tac_sea::rao_to_csv;
 use tac_sim::{
     Metrics, MetricsRecorder, SERIES, Scenario as Core, SeriesRecorder,
     Simulation as CoreSimulation, SweepSpec, Tick, Value, run_all, saturation_onset as onset,
@@ -127,6 +129,47 @@ impl Scenario {
         Ok(Self { s })
     }
 
+    /// A copy that carries the RAO table `table` itself (`vessel.rao_csv`, in this project's
+    /// CSV layout): pickled with the scenario to Dask workers and written into every result's
+    /// TOML, so no file is needed anywhere; `vessel.rao_file` and `vessel.motion_file` are
+    /// cleared. `rao_extrapolation` (`"hold"`, `"zero"`, `"refuse"`; None keeps the
+    /// scenario's) says what waves beyond the table's frequencies get.
+    #[pyo3(signature = (table, rao_extrapolation = None))]
+    fn with_rao(&self, table: &RaoTable, rao_extrapolation: Option<&str>) -> PyResult<Self> {
+        let mut s = self.s.clone();
+        s.vessel.rao_csv = Some(rao_to_csv(&table.t));
+        (s.vessel.rao_file, s.vessel.motion_file, s.vessel.wamit_ulen) = (None, None, None);
+        if let Some(p) = rao_extrapolation {
+            s.vessel.rao_extrapolation = crate::rao::policy(p)?;
+        }
+        s.validate().map_err(err)?;
+        Ok(Self { s })
+    }
+
+    /// The scenario a result was made from, out of its `attrs["scenario_toml"]`: an
+    /// `xarray.Dataset` (or a DataFrame) from `SimResult.to_xarray`, `Operability.to_xarray`
+    /// or `sweep_to_xarray`, or one read back from netCDF or Parquet. Re-running it gives the
+    /// same metrics (a scenario that names files needs them at the same paths; one that
+    /// carries its RAO table, `with_rao`, needs none).
+    #[staticmethod]
+    fn from_dataset(dataset: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let attrs = dataset.getattr("attrs").map_err(|_| {
+            err("from_dataset: expected an xarray.Dataset or a pandas.DataFrame (with attrs)")
+        })?;
+        let toml: String = attrs
+            .get_item("scenario_toml")
+            .and_then(|v| v.extract())
+            .map_err(|_| {
+                err(
+                    "from_dataset: the dataset has no attrs[\"scenario_toml\"] (the scenario \
+                     TOML tac writes into every result)",
+                )
+            })?;
+        Core::from_toml("attrs[\"scenario_toml\"]", &toml)
+            .map(|s| Self { s })
+            .map_err(err)
+    }
+
     /// A copy whose `[sea]` is `sea` (any kind: parametric, Ochi-Hubble, a table, a
     /// directional spectrum), its direction and spreading; the discretisation and the
     /// steepness check stay the scenario's.
@@ -150,13 +193,20 @@ impl Scenario {
     }
 
     fn __repr__(&self) -> String {
+        let sea = match self.s.sea.build() {
+            Ok((sea, _)) => sea.describe(),
+            Err(e) => format!("sea not built: {e}"),
+        };
+        let rao = match (&self.s.vessel.rao_file, &self.s.vessel.rao_csv) {
+            (Some(f), _) => format!("RAO table {f}"),
+            (None, Some(_)) => "RAO table carried".into(),
+            (None, None) => "the built-in vessel".into(),
+        };
         format!(
-            "Scenario(name={:?}, duration={} s, hs={} m, tp={} s, heading_deg={}, rate_hz={})",
+            "Scenario(name={:?}, duration={} s, {sea}; {rao}, rao_extrapolation={}; rate_hz={})",
             self.s.name,
             self.s.duration,
-            self.s.sea.hs,
-            self.s.sea.tp,
-            self.s.sea.heading_deg,
+            self.s.vessel.rao_extrapolation.name(),
             self.s.control.rate_hz
         )
     }
@@ -245,7 +295,16 @@ fn simulate(
         return Err(e);
     }
     let r = r.map_err(err)?;
+    rao_warning(py, &r.metrics)?;
     Ok(SimResult::new(r.metrics, r.series, s))
+}
+
+/// Warns (`tac.TacWarning`) when a run used its RAO table beyond the table's data.
+pub(crate) fn rao_warning(py: Python<'_>, m: &Metrics) -> PyResult<()> {
+    match &m.rao_notice {
+        Some(n) => crate::warn(py, &n.to_string()),
+        None => Ok(()),
+    }
 }
 
 /// Warns (`tac.TacWarning`) when the scenario's sea is steeper than DNV's limit.
@@ -277,26 +336,34 @@ pub(crate) fn worker_pool(threads: Option<usize>) -> PyResult<rayon::ThreadPool>
 }
 
 /// Runs `scenario` (default the paper's) for every combination of the given significant wave
-/// heights (m), peak periods (s), wave directions (degrees in {n}) and seeds, in parallel on
-/// `threads` cores (default all), without the GIL. Returns one metrics dict per run, in order
-/// (heading, period, seed, then Hs).
+/// heights `hs` (m), peak periods `tp_s`, sea directions `heading_deg` (the direction the
+/// waves travel in {n}, the scenario's `sea.heading_deg`: not relative to the vessel, as
+/// `tac.operability.run`'s `relative_headings_deg` are) and seeds, in parallel on `threads`
+/// cores (default all), without the GIL. Returns one metrics dict per run, in order (heading,
+/// period, seed, then Hs). `tp` is the former name of `tp_s` (deprecated).
 #[pyfunction]
-#[pyo3(signature = (scenario = None, hs = None, tp = None, heading_deg = None, seeds = None, threads = None, base_dir = None))]
+#[pyo3(signature = (scenario = None, hs = None, tp_s = None, heading_deg = None, seeds = None,
+                    threads = None, base_dir = None, *, tp = None))]
 #[allow(clippy::too_many_arguments)]
 fn sweep<'py>(
     py: Python<'py>,
     scenario: Option<&Scenario>,
     hs: Option<Vec<f64>>,
-    tp: Option<Vec<f64>>,
+    tp_s: Option<Vec<f64>>,
     heading_deg: Option<Vec<f64>>,
     seeds: Option<Vec<u64>>,
     threads: Option<usize>,
     base_dir: Option<PathBuf>,
+    tp: Option<Vec<f64>>,
 ) -> PyResult<Vec<Bound<'py, PyAny>>> {
     let base = with_base(scenario_of(scenario), base_dir);
+    let tp_s = match (tp_s, tp) {
+        (None, None) => None,
+        (new, old) => Some(crate::renamed(py, "sweep", ("tp_s", new), ("tp", old))?),
+    };
     let spec = SweepSpec {
         hs: values("hs", hs)?,
-        tp: values("tp", tp)?,
+        tp: values("tp_s", tp_s)?,
         heading_deg: values("heading_deg", heading_deg)?,
         seeds: values("seeds", seeds)?,
     };
@@ -311,6 +378,18 @@ fn sweep<'py>(
         pool.install(|| run_all(&runs, &|_, _| {}, &stop))
     })?
     .map_err(err)?;
+    let beyond: Vec<&Metrics> = out.iter().filter(|m| m.rao_notice.is_some()).collect();
+    if let Some(first) = beyond.first().and_then(|m| m.rao_notice.as_ref()) {
+        crate::warn(
+            py,
+            &format!(
+                "{} of {} runs used the RAO table beyond its data (each run's `rao_notice`); \
+                 the first: {first}",
+                beyond.len(),
+                out.len()
+            ),
+        )?;
+    }
     out.iter().map(|m| metrics_dict(py, m)).collect()
 }
 
@@ -478,12 +557,14 @@ impl Simulation {
     }
 
     /// The metrics and series of the ticks stepped so far.
-    fn finish(&self) -> SimResult {
-        SimResult::new(
-            self.metrics.finish(),
+    fn finish(&self, py: Python<'_>) -> PyResult<SimResult> {
+        let metrics = self.metrics.finish();
+        rao_warning(py, &metrics)?;
+        Ok(SimResult::new(
+            metrics,
             self.series.clone().finish(),
             self.scenario.clone(),
-        )
+        ))
     }
 }
 

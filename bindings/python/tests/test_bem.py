@@ -80,7 +80,7 @@ def test_heave_rms_through_tac_matches_the_spectral_integral(barge):
     """Must hold (issue 17): the barge's heave RMS from tac's synthesis in long-crested head
     seas equals the spectral integral of Capytaine's own heave RAO within 2 %."""
     table = tac.RaoTable.from_capytaine(barge, mirror=True)
-    sea = tac.SeaState(hs=2.0, tp=10.0, heading_deg=180.0, spectrum="jonswap", gamma=3.3)
+    sea = tac.SeaState(hs=2.0, tp_s=10.0, heading_deg=180.0, spectrum="jonswap", gamma=3.3)
     motion = tac.vessel_motion(table, sea, duration=10800.0, dt=0.25, seed=3,
                                frequencies=400)
     heave_rms = float(np.sqrt(np.mean(motion["eta"][:, 2] ** 2)))

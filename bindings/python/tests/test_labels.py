@@ -34,10 +34,8 @@ def test_dataset_labels_every_variable_and_matches_the_series(run):
     # e_c is eq. (61)'s norm, computed here from the labelled positions.
     e_c = np.sqrt(((ds["p_d_n"] - ds["p_c_n"]) ** 2).sum("axis_n"))
     np.testing.assert_allclose(e_c, ds["e_c"], atol=1e-12)
-    # Modes decode through their flag attributes.
-    meanings = ds["mode"].attrs["flag_meanings"].split()
-    decoded = [meanings[c] for c in ds["mode"].values]
-    assert decoded == list(s["mode"])
+    # Modes are their names.
+    assert list(ds["mode"].values) == list(s["mode"])
 
 
 def test_settle_is_marked_and_the_metrics_start_there(run):
@@ -74,7 +72,7 @@ def test_dataframe_is_flat_with_units(run):
     header = [c for q in tac.series_quantities() for c in q["columns"]]
     assert ["t_s", *df.columns] == header
     assert df.index.name == "t_s"
-    assert df["mode"].dtype == "category"
+    assert df["mode"].dtype == object and set(df["mode"]) <= set(tac.mode_names())
     assert df["saturated"].dtype == bool
     np.testing.assert_array_equal(df["eta_phi_rad"], run.series["eta"][:, 3])
     assert df.attrs["units"]["eta_phi_rad"] == "rad"

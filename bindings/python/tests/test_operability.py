@@ -14,7 +14,7 @@ def small_study_args():
     scenario = tac.Scenario.paper().replace({"duration": 130.0})
     scatter = tac.ScatterDiagram(
         hs=[0.5, 1.5, 2.5, 3.5],
-        period=[8.0, 10.0],
+        period_s=[8.0, 10.0],
         occurrence=[[5, 4], [8, 6], [5, 6], [2, 3]],
         kind="tp",
         source="test site",
@@ -22,7 +22,7 @@ def small_study_args():
     return dict(
         scenario=scenario,
         scatter=scatter,
-        headings_deg=[135.0, 180.0],
+        relative_headings_deg=[135.0, 180.0],
         criteria={"e_c_max": 0.05, "exit_probability": 0.5},
         seeds=[1, 2],
     )
@@ -79,24 +79,24 @@ def test_labelled_result_round_trips(tmp_path):
 
     r = tac.operability.run(**small_study_args(), threads=2)
     ds = r.to_xarray()
-    assert ds.sizes == {"heading_deg": 2, "hs": 4, "tp_s": 2}
+    assert ds.sizes == {"relative_heading_deg": 2, "hs": 4, "tp_s": 2}
     for name, var in ds.data_vars.items():
         assert "long_name" in var.attrs, name
-        if name not in ("operable", "source"):
+        if var.dtype.kind not in "bU":
             assert "units" in var.attrs, name
     assert ds.attrs["criteria"] == "e_c_max<=0.05, exit_probability<=0.5"
     assert np.allclose(ds.percent_operable, r.percent_operable)
     # Percent operable is the probability of the operable cells.
     p = ds.probability.values
     for k in range(2):
-        assert abs(100 * p[ds.operable.values[k] == 1].sum() - r.percent_operable[k]) < 1e-9
+        assert abs(100 * p[ds.operable.values[k]].sum() - r.percent_operable[k]) < 1e-9
     path = tmp_path / "op.nc"
     ds.to_netcdf(path, engine="scipy")
     with xr.open_dataset(path, engine="scipy") as back:
         xr.testing.assert_identical(back.load(), ds)
     df = r.to_dataframe()
     assert isinstance(df, pd.DataFrame) and len(df) == 16
-    assert {"heading_deg", "hs", "tp_s", "operable", "e_c_max_screen"} <= set(df.columns)
+    assert {"relative_heading_deg", "hs", "tp_s", "operable", "e_c_max_screen"} <= set(df.columns)
 
 
 def test_dask_local_cluster_gives_the_local_table():
@@ -123,8 +123,8 @@ def test_margin_criterion_is_a_lower_bound():
     assert ds.min_margin_screen.attrs["units"] == "m"
     # Where the screen passes on the margin, its most probable smallest margin is >= 0.3 m.
     margin = ds.min_margin_screen.values
-    ok = ds.operable.values == 1
-    screened = ds.source.values == 0
+    ok = ds.operable.values
+    screened = ds.source.values == "screen"
     assert (margin[ok & screened] >= 0.3).all() and (ok & screened).any()
     with pytest.raises(tac.TacError, match="takes `>=`"):
         tac.operability.run(**{**small_study_args(), "criteria": ["min_margin<=0.3"]})

@@ -74,7 +74,7 @@ def test_simulation_carries_on_identically():
 
 
 def test_a_half_done_study_resumes_elsewhere():
-    scatter = tac.ScatterDiagram(hs=[1.0, 2.0, 3.0], period=[9.0],
+    scatter = tac.ScatterDiagram(hs=[1.0, 2.0, 3.0], period_s=[9.0],
                                  occurrence=[[1.0], [1.0], [1.0]])
     s = tac.Scenario.paper().replace({"duration": 30.0, "settle": 10.0})
     study = tac.OperabilityStudy(s, scatter, [135.0], ["e_c_max<=0.02"], [1])

@@ -43,7 +43,7 @@ def test_crane_and_load_figures():
 def test_operability_figures(tmp_path):
     s = tac.Scenario.paper().replace({"duration": 70.0, "control.rate_hz": 200.0})
     d = tac.ScatterDiagram([1.0, 2.0, 3.0], [8.0, 10.0], [[3, 2], [2, 2], [1, 1]])
-    r = tac.operability.run(s, d, headings_deg=[90, 135, 180], seeds=[1])
+    r = tac.operability.run(s, d, relative_headings_deg=[90, 135, 180], seeds=[1])
     fig = plot.operability_figure(r)
     fig.savefig(tmp_path / "op.png")
     assert len([a for a in fig.axes if a.get_visible()]) == 3

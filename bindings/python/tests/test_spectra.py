@@ -31,7 +31,7 @@ def test_torsethaugen_holds_its_hs(tp):
 
 
 def test_ochi_hubble_and_tables_pickle_exactly():
-    oh = tac.SeaState.ochi_hubble(hs=(2.0, 3.0), tp=(6.0, 14.0), lam=(2.5, 3.0), heading_deg=30)
+    oh = tac.SeaState.ochi_hubble(hs=(2.0, 3.0), tp_s=(6.0, 14.0), lam=(2.5, 3.0), heading_deg=30)
     assert oh.hs == pytest.approx(np.hypot(2.0, 3.0))
     assert hs_of(oh) == pytest.approx(oh.hs, rel=0.01)
     table = tac.SeaState.from_table(W[::1000], oh.density(W[::1000]), spreading_s=5.0)
@@ -40,7 +40,9 @@ def test_ochi_hubble_and_tables_pickle_exactly():
     for sea in (oh, table, directional, tac.SeaState(2.0, 8.0, spectrum="torsethaugen")):
         back = pickle.loads(pickle.dumps(sea))
         assert back == sea
-        np.testing.assert_array_equal(back.density(W[::500]), sea.density(W[::500]))
+        with warnings.catch_warnings():  # outside their tables the densities are zero, and
+            warnings.simplefilter("ignore", tac.TacWarning)  # say so (test_analyst_edges)
+            np.testing.assert_array_equal(back.density(W[::500]), sea.density(W[::500]))
 
 
 def test_wavespectra_directional_spectrum_keeps_hs_and_direction():
@@ -75,7 +77,7 @@ def test_a_scenario_runs_any_sea_and_labels_it():
     assert r.metrics["hs"] == pytest.approx(sea.hs)
     assert r.metrics["tp"] == pytest.approx(10.0, rel=0.05)
     assert tac.Scenario.from_toml(s.to_toml()) == s
-    oh = tac.SeaState.ochi_hubble(hs=(1.5, 1.0), tp=(12.0, 6.0), lam=(3.0, 2.0))
+    oh = tac.SeaState.ochi_hubble(hs=(1.5, 1.0), tp_s=(12.0, 6.0), lam=(3.0, 2.0))
     s2 = tac.Scenario.paper().with_sea(oh)
     with pytest.raises(tac.TacError, match="not set by hs and tp"):
         tac.sweep(s2, hs=[1.0, 2.0])

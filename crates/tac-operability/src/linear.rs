@@ -37,13 +37,15 @@ use tac_control::JointLoop;
 use tac_kinematics::frames::rot_z;
 use tac_kinematics::vessel::tac_base_motion;
 use tac_kinematics::workspace::table4;
-use tac_sea::{C64, G, RaoTable};
+use tac_sea::{C64, Extrapolation, G, RaoNotice, RaoTable};
 use tac_sim::{Scenario, ScenarioError, SimError};
 
 /// The linear model of one scenario (its sea ignored: supplied per cell).
 #[derive(Debug, Clone)]
 pub struct LinearModel {
     table: RaoTable,
+    /// What frequencies beyond the table get (`vessel.rao_extrapolation`).
+    policy: Extrapolation,
     /// e_s^n = l_s xi.
     l_s: Matrix3x6<f64>,
     /// delta p_ref^t = l_r xi.
@@ -199,6 +201,7 @@ impl LinearModel {
             .map(|s| (s, sc.sea.directions));
         let mut model = Self {
             table,
+            policy: sc.vessel.rao_extrapolation,
             l_s,
             l_r,
             r_t_n: r0,
@@ -272,10 +275,10 @@ impl LinearModel {
         t * hold * (-i * omega_e * self.delay).exp()
     }
 
-    /// The weights of one relative wave heading (rad; pi is head seas) on `omega` (rad/s,
-    /// increasing).
-    pub fn transfer(&self, heading: f64, omega: &[f64]) -> Transfer {
-        let dirs: Vec<(f64, f64)> = match self.spreading {
+    /// The relative directions of the spreading (rad) and their weights (summing to 1): one
+    /// of weight 1 when long-crested.
+    fn directions(&self) -> Vec<(f64, f64)> {
+        match self.spreading {
             None => vec![(0.0, 1.0)],
             Some((s, n)) => {
                 let dth = 2.0 * core::f64::consts::PI / n as f64;
@@ -288,7 +291,32 @@ impl LinearModel {
                 let total: f64 = raw.iter().map(|d| d.1).sum();
                 raw.into_iter().map(|(r, w)| (r, w / total)).collect()
             }
-        };
+        }
+    }
+
+    /// Where the queries of [`LinearModel::transfer`] at relative `heading` (rad) on `omega`
+    /// go beyond the RAO table, each frequency weighted by `weight` (the wave variance there);
+    /// under `refuse` a notice is the error.
+    pub fn rao_coverage(
+        &self,
+        heading: f64,
+        omega: &[f64],
+        weight: &[f64],
+    ) -> Result<Option<RaoNotice>, RaoNotice> {
+        let mut coverage = self.table.coverage(self.policy);
+        let dirs = self.directions();
+        for (&om, &w) in omega.iter().zip(weight) {
+            for &(rel, dw) in &dirs {
+                coverage.query(om, heading + rel, w * dw);
+            }
+        }
+        coverage.finish()
+    }
+
+    /// The weights of one relative wave heading (rad; pi is head seas) on `omega` (rad/s,
+    /// increasing).
+    pub fn transfer(&self, heading: f64, omega: &[f64]) -> Transfer {
+        let dirs = self.directions();
         let w = omega
             .iter()
             .map(|&om| {
@@ -296,7 +324,7 @@ impl LinearModel {
                 for &(rel, weight) in &dirs {
                     let beta = heading + rel;
                     let omega_e = om - om * om / G * self.speed * beta.cos();
-                    let rao = Vector6::from(self.table.interpolate(om, beta));
+                    let rao = Vector6::from(self.table.interpolate_with(om, beta, self.policy));
                     let lift = |l: &Matrix3x6<f64>| -> Vector3<C64> {
                         Vector3::from_fn(|r, _| (0..6).map(|k| rao[k] * l[(r, k)]).sum())
                     };

@@ -17,7 +17,7 @@ use crate::table::{CellResult, Operability, SeedStats, Source, cell_indices};
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::sync::atomic::AtomicBool;
-use tac_sea::{ScatterDiagram, Spectrum};
+use tac_sea::{RaoNotice, ScatterDiagram, Spectrum};
 use tac_sim::{Metrics, Scenario, ScenarioError, SimError, run_all};
 
 /// What to study.
@@ -56,6 +56,9 @@ pub struct Screen {
     pub predictions: Vec<Prediction>,
     /// Per cell, the peak period used, s.
     pub tp: Vec<f64>,
+    /// Per heading: where the screen's queries went beyond the RAO table's data (shares of
+    /// the waves' variance weighted by the sea states' probabilities), and the policy.
+    pub rao_notices: Vec<Option<RaoNotice>>,
     /// Screen time, s (wall clock).
     pub seconds: f64,
 }
@@ -66,9 +69,10 @@ pub struct Search {
     /// Per column (heading * period.len() + period): highest bin known to pass (-1: none)
     /// and lowest known to fail (hs.len(): none).
     bracket: Vec<(isize, isize)>,
-    /// Per column, the screen's pass and fail bounds of H_s, m, and its limiting H_s.
+    /// Per column, the screen's pass and fail bounds of H_s, m, and its limiting H_s (`None`:
+    /// no criterion predicted; infinite: none limits it).
     bounds: Vec<(f64, f64)>,
-    screen_limit_hs: Vec<f64>,
+    screen_limit_hs: Vec<Option<f64>>,
     /// The metrics of every simulated cell, one per seed.
     runs: BTreeMap<usize, Vec<Metrics>>,
 }
@@ -208,6 +212,7 @@ impl Study {
             (a.min(l), b.max(h))
         });
         let grid = log_grid(lo, hi, 0.004);
+        let rao_notices = self.rao_notices(&model, &spectra, &grid)?;
         let per_heading: Vec<Vec<Prediction>> = self
             .headings_deg
             .par_iter()
@@ -222,8 +227,46 @@ impl Study {
         Ok(Screen {
             predictions: per_heading.into_iter().flatten().collect(),
             tp,
+            rao_notices,
             seconds: start.elapsed().as_secs_f64(),
         })
+    }
+
+    /// Per heading, where the screen's RAO queries on `grid` go beyond the table: each
+    /// frequency weighted by the sea states' spectra, each normalised to unit variance and
+    /// weighted by its probability (so the shares are of the site's waves).
+    fn rao_notices(
+        &self,
+        model: &LinearModel,
+        spectra: &[Spectrum],
+        grid: &[f64],
+    ) -> Result<Vec<Option<RaoNotice>>, StudyError> {
+        let probability = self.scatter.probabilities();
+        let n = grid.len();
+        let weight: Vec<f64> = (0..n)
+            .map(|g| {
+                let d_omega = 0.5 * (grid[(g + 1).min(n - 1)] - grid[g.saturating_sub(1)]);
+                let density: f64 = spectra
+                    .iter()
+                    .zip(&probability)
+                    .map(|(sp, p)| p * sp.density(grid[g]) * 16.0 / (sp.hs() * sp.hs()))
+                    .sum();
+                density * d_omega
+            })
+            .collect();
+        self.headings_deg
+            .iter()
+            .map(|h| {
+                model
+                    .rao_coverage(h.to_radians(), grid, &weight)
+                    .map_err(|notice| {
+                        StudyError::Sim(SimError::Scenario(ScenarioError::new(
+                            "vessel.rao_extrapolation",
+                            format!("at relative heading {h} deg: {notice}"),
+                        )))
+                    })
+            })
+            .collect()
     }
 
     /// The screen's limiting H_s of one criterion in one column: where the utilisation
@@ -264,18 +307,18 @@ impl Study {
         let (mut bracket, mut bounds, mut screen_limit_hs) = (Vec::new(), Vec::new(), Vec::new());
         for k in 0..self.headings_deg.len() {
             for j in 0..np {
-                let (mut pass, mut fail, mut limit) = (f64::INFINITY, f64::INFINITY, f64::INFINITY);
+                let (mut pass, mut fail, mut limit) = (f64::INFINITY, f64::INFINITY, None);
                 for c in &self.criteria {
                     let lim = self.screen_limit(screen, k, j, c);
                     match c.quantity.predicted(&self.base) {
                         Predicted::Yes => {
                             pass = pass.min(lim / (1.0 + self.band));
                             fail = fail.min(lim * (1.0 + self.band));
-                            limit = limit.min(lim);
+                            limit = Some(limit.map_or(lim, |l: f64| l.min(lim)));
                         }
                         Predicted::PassOnly => {
                             pass = pass.min(lim / (1.0 + self.band));
-                            limit = limit.min(lim);
+                            limit = Some(limit.map_or(lim, |l: f64| l.min(lim)));
                         }
                         Predicted::No => pass = 0.0,
                     }
@@ -427,6 +470,7 @@ impl Search {
                 operable,
                 source,
                 governing,
+                screen_e_s_rms: screen.predictions[c].e_s_rms,
                 screen: screen_values,
                 simulated,
             });
@@ -439,13 +483,12 @@ impl Search {
             .collect();
         Ok(Operability::new(
             study,
-            screen.tp.clone(),
+            screen,
             probability,
             cells,
             limit_hs,
-            self.screen_limit_hs.clone(),
+            &self.screen_limit_hs,
             self.runs.values().map(Vec::len).sum(),
-            screen.seconds,
         ))
     }
 }

@@ -3,7 +3,7 @@
 //! scatter diagram's probabilities. Written as long CSV tables and JSON.
 
 use crate::criteria::Criterion;
-use crate::study::Study;
+use crate::study::{Screen, Study};
 use serde::Serialize;
 use std::fmt::Write as _;
 
@@ -75,6 +75,9 @@ pub struct CellResult {
     /// Index of the criterion nearest (or furthest over) its limit, by the best figure at
     /// hand (simulated, else screened).
     pub governing: Option<usize>,
+    /// The screen's RMS of the uncompensated error e_s (eq. 61), m: what the TAC has to take
+    /// out.
+    pub screen_e_s_rms: f64,
     /// The screen's figure per criterion (`None`: not predicted).
     pub screen: Vec<Option<f64>>,
     /// The simulations' figures per criterion, where the cell was run.
@@ -86,6 +89,8 @@ pub struct CellResult {
 pub struct Operability {
     /// The base scenario's name.
     pub scenario: String,
+    /// The base scenario in full, as TOML (what re-runs the study).
+    pub scenario_toml: String,
     /// The scatter diagram's source.
     pub site: String,
     /// `tp_s` or `tz_s`: what `period` is.
@@ -115,9 +120,15 @@ pub struct Operability {
     /// Per heading and period (`heading * period.len() + period`): the largest operable H_s
     /// bin (`None`: not even the first).
     pub limit_hs: Vec<Option<f64>>,
-    /// The same from the screen alone, interpolated between bins (infinite: no predicted
-    /// criterion limits it).
-    pub screen_limit_hs: Vec<f64>,
+    /// The same from the screen alone, interpolated between bins and clipped to the last
+    /// (`None`: none of the criteria is predicted by the screen).
+    pub screen_limit_hs: Vec<Option<f64>>,
+    /// Whether the screen's limit lies beyond the last H_s bin (its value is then the last
+    /// bin, a lower bound: the diagram does not reach the limit).
+    pub screen_limit_beyond: Vec<bool>,
+    /// Per heading: where the screen's RAO queries went beyond the table's data, and the
+    /// policy that applied (`vessel.rao_extrapolation`).
+    pub rao_notices: Vec<Option<tac_sea::RaoNotice>>,
     /// Per heading: percentage of time operable (probability-weighted).
     pub percent_operable: Vec<f64>,
     /// Time-domain runs made.
@@ -131,14 +142,22 @@ impl Operability {
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn new(
         study: &Study,
-        tp: Vec<f64>,
+        screen: &Screen,
         probability: Vec<f64>,
         cells: Vec<CellResult>,
         limit_hs: Vec<Option<f64>>,
-        screen_limit_hs: Vec<f64>,
+        screen_limit_hs: &[Option<f64>],
         runs: usize,
-        screen_seconds: f64,
     ) -> Self {
+        let last = study.scatter.hs[study.scatter.hs.len() - 1];
+        let screen_limit_beyond = screen_limit_hs
+            .iter()
+            .map(|l| l.is_some_and(|l| l > last))
+            .collect();
+        let screen_limit_hs = screen_limit_hs
+            .iter()
+            .map(|l| l.map(|l| l.min(last)))
+            .collect();
         let per_heading = probability.len();
         let percent_operable = cells
             .chunks(per_heading)
@@ -153,6 +172,7 @@ impl Operability {
             .collect();
         Self {
             scenario: study.base.name.clone(),
+            scenario_toml: study.base.to_toml(),
             site: study.scatter.source.clone(),
             period_kind: study.scatter.kind.column(),
             headings_deg: study.headings_deg.clone(),
@@ -163,14 +183,16 @@ impl Operability {
             seeds: study.seeds.clone(),
             band: study.band,
             duration: study.base.duration - study.base.settle,
-            tp,
+            tp: screen.tp.clone(),
             probability,
             cells,
             limit_hs,
             screen_limit_hs,
+            screen_limit_beyond,
+            rao_notices: screen.rao_notices.clone(),
             percent_operable,
             runs,
-            screen_seconds,
+            screen_seconds: screen.seconds,
         }
     }
 
@@ -184,7 +206,8 @@ impl Operability {
     /// (empty where not available).
     pub fn cells_csv(&self) -> String {
         let mut out = format!(
-            "heading_deg,hs_m,{},spectrum_tp_s,probability,operable,source,governing",
+            "heading_deg,hs_m,{},spectrum_tp_s,probability,operable,source,governing,\
+             e_s_rms_screen",
             self.period_kind
         );
         for c in &self.criteria {
@@ -197,7 +220,7 @@ impl Operability {
             let (k, i, j) = self.indices(c);
             write!(
                 out,
-                "{},{},{},{:.3},{:.6e},{},{},{}",
+                "{},{},{},{:.3},{:.6e},{},{},{},{:.6e}",
                 self.headings_deg[k],
                 self.hs[i],
                 self.period[j],
@@ -205,7 +228,8 @@ impl Operability {
                 self.probability[i * self.period.len() + j],
                 r.operable,
                 r.source.name(),
-                r.governing.map_or("", |g| self.criteria[g].quantity.name())
+                r.governing.map_or("", |g| self.criteria[g].quantity.name()),
+                r.screen_e_s_rms
             )
             .ok();
             for (n, s) in r.screen.iter().enumerate() {
@@ -229,22 +253,19 @@ impl Operability {
     /// screen's own estimate).
     pub fn limits_csv(&self) -> String {
         let mut out = format!(
-            "heading_deg,{},limit_hs_m,screen_limit_hs_m\n",
+            "heading_deg,{},limit_hs_m,screen_limit_hs_m,screen_limit_beyond\n",
             self.period_kind
         );
         let np = self.period.len();
         for (col, (l, s)) in self.limit_hs.iter().zip(&self.screen_limit_hs).enumerate() {
-            let screen = if s.is_finite() {
-                format!("{s:.3}")
-            } else {
-                String::new()
-            };
             writeln!(
                 out,
-                "{},{},{},{screen}",
+                "{},{},{},{},{}",
                 self.headings_deg[col / np],
                 self.period[col % np],
                 l.map_or(String::new(), |h| h.to_string()),
+                s.map_or(String::new(), |h| format!("{h:.3}")),
+                self.screen_limit_beyond[col]
             )
             .ok();
         }
@@ -268,6 +289,11 @@ impl Operability {
                 "  heading {h:>5.1} deg: {p:5.1} % of the time operable"
             )
             .ok();
+        }
+        for (h, n) in self.headings_deg.iter().zip(&self.rao_notices) {
+            if let Some(n) = n {
+                writeln!(out, "  heading {h:>5.1} deg: {n}").ok();
+            }
         }
         let simulated = self
             .cells

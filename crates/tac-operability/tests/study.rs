@@ -166,3 +166,51 @@ fn zero_crossing_periods_become_the_spectrum_s_peak_period() {
         }
     }
 }
+
+/// Issue 35's regressions: a one-cell site at H_s 2 m gave a screen limit of 298.7 m
+/// (extrapolated far beyond the diagram); the screen's e_s could not be read; the result
+/// named the scenario but did not carry it.
+#[test]
+fn the_screen_limit_stays_inside_the_diagram_and_the_result_carries_e_s_and_the_scenario() {
+    let mut base = Scenario::paper();
+    base.duration = 1210.0;
+    base.output.series_hz = 0.0;
+    let scatter = ScatterDiagram::new(
+        "one cell",
+        vec![2.0],
+        vec![9.7],
+        PeriodKind::Peak,
+        vec![1.0],
+    )
+    .unwrap();
+    let criteria = vec![Criterion::new(Quantity::EcRms, 0.05).unwrap()];
+    let study = Study::new(base.clone(), scatter, vec![180.0], criteria, vec![1], 0.25).unwrap();
+    let screen = study.screen().unwrap();
+    let op = study.search(&screen).finish(&study, &screen).unwrap();
+    assert_eq!(op.screen_limit_hs, vec![Some(2.0)]);
+    assert_eq!(op.screen_limit_beyond, vec![true]);
+    assert!(
+        op.limits_csv().contains(",2.000,true"),
+        "{}",
+        op.limits_csv()
+    );
+    // e_s of the screen against a simulation of the cell (an independent computation).
+    let probe = study.scenario(tac_operability::Probe { cell: 0, seed: 1 });
+    let run = simulate(&probe, &mut |_| {}).unwrap();
+    let (screened, simulated) = (op.cells[0].screen_e_s_rms, run.metrics.e_s.norm.rms);
+    assert!(
+        (screened / simulated - 1.0).abs() < 0.05,
+        "{screened} vs {simulated}"
+    );
+    assert!(
+        op.cells_csv()
+            .lines()
+            .next()
+            .unwrap()
+            .contains("e_s_rms_screen")
+    );
+    let carried = Scenario::from_toml("carried", &op.scenario_toml).unwrap();
+    assert_eq!(carried.to_toml(), base.to_toml());
+    // The built-in vessel's table covers the paper's sea: nothing to report.
+    assert_eq!(op.rao_notices, vec![None]);
+}

@@ -211,9 +211,12 @@ impl ShipParticulars {
     }
 
     /// The RAO table at forward `speed` (m/s) on the standard grid: 0.02-3.0 rad/s every
-    /// 0.02 rad/s, headings every 5 degrees.
+    /// 0.02 rad/s, then to 6.0 rad/s every 0.1 rad/s (so that a sea of T_p down to 4.2 s stays
+    /// inside the table over the discretisation's 0.5-4 omega_p), headings every 5 degrees.
     pub fn standard_table(&self, speed: f64) -> Result<RaoTable, RaoError> {
-        let omega: Vec<f64> = (1..=150).map(|i| 0.02 * f64::from(i)).collect();
+        let fine = (1..=150).map(|i| 0.02 * f64::from(i));
+        let coarse = (31..=60).map(|i| 0.1 * f64::from(i));
+        let omega: Vec<f64> = fine.chain(coarse).collect();
         self.rao_table(speed, &omega, 5.0)
     }
 

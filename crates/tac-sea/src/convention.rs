@@ -90,6 +90,19 @@ impl Convention {
         rotation_unit: AngleUnit::Rad,
     };
 
+    /// OrcaFlex's own (its vessel conventions page, the defaults): x forward, y port, z up;
+    /// the wave direction the waves travel, from +x towards +y (0 from astern, 90 from
+    /// starboard, 180 head seas); headings and rotations in degrees; with amplitude R and
+    /// phase lag phi (degrees) against the wave crest at the phase origin, motion
+    /// R a cos(omega t - phi), i.e. H = R e^{-i phi} for e^{+i omega t}
+    /// ([`from_amplitude_phase`] takes R and phi as they are).
+    pub const ORCAFLEX: Self = Self {
+        phase: Phase::PlusIOmegaT,
+        axes: Axes::ZUp,
+        heading_unit: AngleUnit::Deg,
+        rotation_unit: AngleUnit::Deg,
+    };
+
     /// One value in this crate's convention.
     fn convert(&self, v: [C64; 6]) -> [C64; 6] {
         core::array::from_fn(|k| {
@@ -180,4 +193,88 @@ pub fn from_convention(
     let values = rows.into_iter().flat_map(|r| r.1).collect();
     let table = RaoTable::new(omega, heading, values, speed, description)?;
     if mirror { table.mirrored() } else { Ok(table) }
+}
+
+/// Whether a tabulated phase angle is a lag (motion R a cos(omega t - phi): OrcaFlex's
+/// default, most BEM reports) or a lead (R a cos(omega t + phi)).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PhaseSense {
+    /// R a cos(omega t - phi).
+    Lag,
+    /// R a cos(omega t + phi).
+    Lead,
+}
+
+/// A table from amplitudes and phases against wave periods, the way OrcaFlex and most BEM
+/// reports tabulate RAOs: `period_s` (s, > 0, any order: the table sorts them by frequency),
+/// `headings` in the convention's unit and sense, `amplitude[h][p]` (>= 0; rotations in the
+/// convention's unit per metre) and `phase_deg[h][p]` (degrees, a lag or a lead by `sense`,
+/// against the wave crest at the reference point) of the six DOFs. With the convention's
+/// e^{+i omega t} time factor H = R e^{-+i phi}; then as [`from_convention`].
+#[allow(clippy::too_many_arguments)]
+pub fn from_amplitude_phase(
+    period_s: &[f64],
+    headings: &[f64],
+    amplitude: &[Vec<[f64; 6]>],
+    phase_deg: &[Vec<[f64; 6]>],
+    sense: PhaseSense,
+    convention: Convention,
+    mirror: bool,
+    speed: f64,
+    description: String,
+) -> Result<RaoTable, RaoError> {
+    if let Some(t) = period_s.iter().find(|t| !(t.is_finite() && **t > 0.0)) {
+        return Err(RaoError::Axis(format!(
+            "period {t} s: must be finite and > 0"
+        )));
+    }
+    let shape_ok = |a: &[Vec<[f64; 6]>]| {
+        a.len() == headings.len() && a.iter().all(|row| row.len() == period_s.len())
+    };
+    if !(shape_ok(amplitude) && shape_ok(phase_deg)) {
+        return Err(RaoError::Shape(format!(
+            "amplitude and phase must both be (headings {}, periods {}, 6)",
+            headings.len(),
+            period_s.len()
+        )));
+    }
+    let bad = |a: &[Vec<[f64; 6]>], ok: fn(f64) -> bool| {
+        a.iter().flatten().flatten().copied().find(|&v| !ok(v))
+    };
+    if let Some(v) = bad(amplitude, |v| v.is_finite() && v >= 0.0) {
+        return Err(RaoError::NonFinite(format!(
+            "amplitude {v}: must be finite and >= 0"
+        )));
+    }
+    if let Some(v) = bad(phase_deg, f64::is_finite) {
+        return Err(RaoError::NonFinite(format!("phase {v} deg")));
+    }
+    let mut order: Vec<usize> = (0..period_s.len()).collect();
+    order.sort_by(|&a, &b| period_s[b].total_cmp(&period_s[a]));
+    let omega = order.iter().map(|&i| 2.0 * PI / period_s[i]).collect();
+    let sign = match sense {
+        PhaseSense::Lag => -1.0,
+        PhaseSense::Lead => 1.0,
+    };
+    let values: Vec<Vec<[C64; 6]>> = amplitude
+        .iter()
+        .zip(phase_deg)
+        .map(|(a, p)| {
+            order
+                .iter()
+                .map(|&i| {
+                    core::array::from_fn(|k| C64::from_polar(a[i][k], sign * p[i][k].to_radians()))
+                })
+                .collect()
+        })
+        .collect();
+    from_convention(
+        omega,
+        headings,
+        &values,
+        convention,
+        mirror,
+        speed,
+        description,
+    )
 }

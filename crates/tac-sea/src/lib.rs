@@ -11,7 +11,9 @@
 mod bimodal;
 mod closed_form;
 mod convention;
+mod coverage;
 mod csv;
+mod describe;
 mod import;
 mod motion;
 mod rao;
@@ -29,10 +31,14 @@ mod waves;
 
 pub use bimodal::OchiHubblePeak;
 pub use closed_form::{NaturalPeriods, ShipParticulars};
-pub use convention::{AngleUnit, Axes, Convention, Phase, from_convention};
+pub use convention::{
+    AngleUnit, Axes, Convention, Phase, PhaseSense, from_amplitude_phase, from_convention,
+};
+pub use coverage::{Coverage, Extrapolation, HeadingGap, Outside, RaoNotice};
 pub use csv::{RAO_CSV_HEADER, rao_from_csv, rao_to_csv};
+pub use describe::gamma_source;
 pub use import::{gdf_beside, gdf_ulen, read_rao};
-pub use motion::{G, MotionState, VesselMotion};
+pub use motion::{G, MotionError, MotionState, VesselMotion};
 pub use rao::{C64, MIRROR, RaoError, RaoTable};
 pub use recorded::{COLUMNS, RecordedMotion};
 pub use scatter::{

@@ -11,6 +11,7 @@
 //! and nu is computed from eta_dot exactly by Fossen's kinematics (v = R_b^n^T p_dot,
 //! omega = T(Theta)^-1 Theta_dot), so the two are consistent to rounding.
 
+use super::coverage::{Extrapolation, RaoNotice};
 use super::rao::{C64, RaoTable};
 use super::spectrum::SeaStateError;
 use super::waves::{PhasorBank, WaveComponent};
@@ -54,28 +55,45 @@ pub struct VesselMotion {
     omega_e: Vec<f64>,
     heading: f64,
     speed: f64,
+    notice: Option<RaoNotice>,
+}
+
+/// Why a motion source cannot be set up.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum MotionError {
+    /// A parameter is out of range.
+    #[error(transparent)]
+    Sea(#[from] SeaStateError),
+    /// Components beyond the table's data under [`Extrapolation::Refuse`].
+    #[error("{0}")]
+    Beyond(RaoNotice),
 }
 
 impl VesselMotion {
     /// Motion for `components` (from [`super::components`]) through `table`, the vessel on mean
-    /// heading `heading` (rad, {n}) at forward `speed` (m/s), stepping by `dt` (s).
+    /// heading `heading` (rad, {n}) at forward `speed` (m/s), stepping by `dt` (s); components
+    /// beyond the table's frequencies or across a heading gap of it are treated by `policy`
+    /// and reported ([`VesselMotion::notice`]).
     pub fn new(
         table: &RaoTable,
         components: &[WaveComponent],
         heading: f64,
         speed: f64,
         dt: f64,
-    ) -> Result<Self, SeaStateError> {
+        policy: Extrapolation,
+    ) -> Result<Self, MotionError> {
         if !(heading.is_finite() && speed.is_finite() && speed.abs() <= 30.0) {
             return Err(SeaStateError::OutOfRange {
                 field: "speed",
                 value: speed,
                 min: -30.0,
                 max: 30.0,
-            });
+            }
+            .into());
         }
         let mut encountered = Vec::with_capacity(components.len());
         let mut h = Vec::with_capacity(components.len());
+        let mut coverage = table.coverage(policy);
         for c in components {
             let beta = c.heading - heading;
             let k = c.omega * c.omega / G;
@@ -83,8 +101,10 @@ impl VesselMotion {
                 omega: c.omega - k * speed * beta.cos(),
                 ..*c
             });
-            h.push(table.interpolate(c.omega, beta));
+            coverage.query(c.omega, beta, 0.5 * c.amplitude * c.amplitude);
+            h.push(table.interpolate_with(c.omega, beta, policy));
         }
+        let notice = coverage.finish().map_err(MotionError::Beyond)?;
         let omega_e = encountered.iter().map(|c| c.omega).collect();
         Ok(Self {
             bank: PhasorBank::new(&encountered, dt)?,
@@ -92,7 +112,13 @@ impl VesselMotion {
             omega_e,
             heading,
             speed,
+            notice,
         })
+    }
+
+    /// Where the components went beyond the table's data, and the policy that applied.
+    pub fn notice(&self) -> Option<&RaoNotice> {
+        self.notice.as_ref()
     }
 
     /// Advances by one time step.

@@ -50,7 +50,8 @@ fn motion_csv() -> &'static [u8] {
             spreading: None,
         };
         let comps = components(&sea, &Discretisation::default(), 2016).unwrap();
-        let mut m = VesselMotion::new(&tables[0], &comps, 0.0, 0.0, 0.1).unwrap();
+        let mut m =
+            VesselMotion::new(&tables[0], &comps, 0.0, 0.0, 0.1, Extrapolation::Hold).unwrap();
         let mut text = format!(
             "# 60 s of the MSS supply vessel at Hs 3 m\n{}\n",
             COLUMNS.join(",")

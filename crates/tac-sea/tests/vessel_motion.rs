@@ -52,7 +52,7 @@ fn nu_is_the_time_derivative_of_eta() {
     )
     .unwrap();
     let dt = 1e-3;
-    let mut m = VesselMotion::new(&synthetic(), &comps, 0.3, 2.0, dt).unwrap();
+    let mut m = VesselMotion::new(&synthetic(), &comps, 0.3, 2.0, dt, Extrapolation::Hold).unwrap();
     let mut states = Vec::new();
     for _ in 0..6000 {
         states.push(m.state());
@@ -95,7 +95,7 @@ fn rms_matches_spectrum(table: &RaoTable, wave_heading: f64, label: &str) {
     let d = Discretisation::default();
     let comps = components(&state, &d, 11).unwrap();
     let dt = 0.25;
-    let mut m = VesselMotion::new(table, &comps, 0.0, 0.0, dt).unwrap();
+    let mut m = VesselMotion::new(table, &comps, 0.0, 0.0, dt, Extrapolation::Hold).unwrap();
     let n = (3.0 * 3600.0 / dt) as usize;
     let mut sum2 = [0.0; 3];
     for _ in 0..n {
@@ -140,8 +140,18 @@ fn realised_rms_matches_the_spectral_integral() {
 #[test]
 fn bad_motion_parameters_are_typed_errors() {
     let comps = components(&sea(1.0, 0.0), &Discretisation::default(), 1).unwrap();
-    assert!(VesselMotion::new(&synthetic(), &comps, 0.0, f64::NAN, 0.1).is_err());
-    assert!(VesselMotion::new(&synthetic(), &comps, 0.0, 1.0, 0.0).is_err());
+    assert!(
+        VesselMotion::new(
+            &synthetic(),
+            &comps,
+            0.0,
+            f64::NAN,
+            0.1,
+            Extrapolation::Hold
+        )
+        .is_err()
+    );
+    assert!(VesselMotion::new(&synthetic(), &comps, 0.0, 1.0, 0.0, Extrapolation::Hold).is_err());
 }
 
 /// A point on board moves with the vessel: its velocity is the time derivative of its position.
@@ -157,7 +167,7 @@ fn points_on_board_move_rigidly() {
     )
     .unwrap();
     let dt = 1e-3;
-    let mut m = VesselMotion::new(&synthetic(), &comps, 0.1, 1.0, dt).unwrap();
+    let mut m = VesselMotion::new(&synthetic(), &comps, 0.1, 1.0, dt, Extrapolation::Hold).unwrap();
     let crane_base = Vector3::new(-20.7, 0.0, -6.0);
     let mut s = Vec::new();
     for _ in 0..3 {

@@ -13,8 +13,8 @@ use std::sync::{Mutex, PoisonError};
 use tac_kinematics::frames::r_b_n;
 use tac_kinematics::workspace::table4;
 use tac_sea::{
-    Discretisation, RaoError, RaoTable, RecordedMotion, SeaState, ShipParticulars, VesselMotion,
-    components, gdf_beside, gdf_ulen, read_rao,
+    Discretisation, MotionError, RaoError, RaoNotice, RaoTable, RecordedMotion, SeaState,
+    ShipParticulars, VesselMotion, components, gdf_beside, gdf_ulen, rao_from_csv, read_rao,
 };
 
 fn read(sc: &Scenario, file: &str) -> Result<(String, String), SimError> {
@@ -32,6 +32,9 @@ const KEPT_SPEEDS: usize = 8;
 /// strip integration (150 frequencies x 72 headings) costs about what 30 s of a 1 kHz
 /// simulation does, which every run of a sweep or an operability study paid before.
 pub fn rao_table(sc: &Scenario) -> Result<RaoTable, SimError> {
+    if let Some(text) = &sc.vessel.rao_csv {
+        return rao_from_csv("vessel.rao_csv", text).map_err(SimError::Rao);
+    }
     let Some(file) = &sc.vessel.rao_file else {
         return built_in_table(sc.vessel.speed);
     };
@@ -82,14 +85,16 @@ fn built_in_table(speed: f64) -> Result<RaoTable, SimError> {
 /// from its sea state through its RAO table.
 pub fn motion_source(sc: &Scenario) -> Result<MotionSource, SimError> {
     let (sea, discretisation) = sc.sea.build().map_err(ScenarioError::from)?;
-    source_of(sc, &sea, &discretisation)
+    source_of(sc, &sea, &discretisation, None)
 }
 
-/// [`motion_source`] with the sea state already built.
+/// [`motion_source`] with the sea state already built (and the RAO table the scenario
+/// carries, parsed).
 fn source_of(
     sc: &Scenario,
     sea: &SeaState,
     discretisation: &Discretisation,
+    carried: Option<RaoTable>,
 ) -> Result<MotionSource, SimError> {
     if let Some(file) = &sc.vessel.motion_file {
         let (name, text) = read(sc, file)?;
@@ -104,7 +109,10 @@ fn source_of(
         return Ok(MotionSource::Recorded(Box::new(rec)));
     }
     let comps = components(sea, discretisation, sc.seed)?;
-    let table = rao_table(sc)?;
+    let table = match carried {
+        Some(table) => table,
+        None => rao_table(sc)?,
+    };
     let heading = sc.vessel.heading_deg.to_radians();
     let motion = VesselMotion::new(
         &table,
@@ -112,7 +120,15 @@ fn source_of(
         heading,
         sc.vessel.speed,
         1.0 / sc.vessel.motion_rate_hz,
-    )?;
+        sc.vessel.rao_extrapolation,
+    )
+    .map_err(|e| match e {
+        MotionError::Sea(e) => SimError::Sea(e),
+        MotionError::Beyond(notice) => SimError::Scenario(ScenarioError::new(
+            "vessel.rao_extrapolation",
+            notice.to_string(),
+        )),
+    })?;
     Ok(MotionSource::synthesised(motion, heading, sc.vessel.speed))
 }
 
@@ -120,9 +136,9 @@ impl Scenario {
     /// Validates and builds the scenario once ([`Scenario::build`]), reads its files
     /// (relative to `base_dir`) and sets up the simulation.
     pub fn resolve(&self) -> Result<Simulation, SimError> {
-        let built = self.build()?;
-        let source = source_of(self, &built.sea, &built.discretisation)?;
-        let metrics = self.metrics_recorder(&built);
+        let mut built = self.build()?;
+        let source = source_of(self, &built.sea, &built.discretisation, built.rao.take())?;
+        let metrics = self.metrics_recorder(&built, source.rao_notice());
         let controller = built.controller;
         let cfg = controller.config();
         let dt = cfg.dt;
@@ -208,7 +224,7 @@ impl Scenario {
 
     /// A fresh metrics recorder for the run: its label (H_s and T_p of the built spectrum for
     /// Ochi-Hubble and tables), settle, the crane loop's limits and the following bound.
-    fn metrics_recorder(&self, built: &Built) -> MetricsRecorder {
+    fn metrics_recorder(&self, built: &Built, rao_notice: Option<&RaoNotice>) -> MetricsRecorder {
         let (hs, tp) = if self.sea.parametric() {
             (self.sea.hs, self.sea.tp)
         } else {
@@ -222,6 +238,7 @@ impl Scenario {
             relative_heading_deg: (self.sea.heading_deg - self.vessel.heading_deg)
                 .rem_euclid(360.0),
             seed: self.seed,
+            rao_notice: rao_notice.cloned(),
         };
         let cfg = built.controller.config();
         let limits = cfg

@@ -8,7 +8,9 @@ use nalgebra::Vector3;
 use std::path::Path;
 use tac_kinematics::crane::ElbowCrane;
 use tac_kinematics::workspace::table4;
-use tac_sea::{Discretisation, SeaState, ShipParticulars, Spectrum, VesselMotion, components};
+use tac_sea::{
+    Discretisation, Extrapolation, SeaState, ShipParticulars, Spectrum, VesselMotion, components,
+};
 use tac_sim::*;
 
 mod common;
@@ -31,7 +33,7 @@ fn synthesiser(s: &Scenario, dt: f64) -> VesselMotion {
     let table = ShipParticulars::supply_vessel()
         .standard_table(0.0)
         .unwrap();
-    VesselMotion::new(&table, &comps, 0.0, 0.0, dt).unwrap()
+    VesselMotion::new(&table, &comps, 0.0, 0.0, dt, Extrapolation::Hold).unwrap()
 }
 
 /// No waves: the vessel is still, the TCP stays at the target, both errors vanish.
@@ -328,8 +330,8 @@ fn interpolation_between_knots_is_accurate() {
     let table = ShipParticulars::supply_vessel()
         .standard_table(0.0)
         .unwrap();
-    let fine = VesselMotion::new(&table, &comps, 0.3, 0.0, 1e-3).unwrap();
-    let coarse = VesselMotion::new(&table, &comps, 0.3, 0.0, 0.05).unwrap();
+    let fine = VesselMotion::new(&table, &comps, 0.3, 0.0, 1e-3, Extrapolation::Hold).unwrap();
+    let coarse = VesselMotion::new(&table, &comps, 0.3, 0.0, 0.05, Extrapolation::Hold).unwrap();
     let mut src = MotionSource::synthesised(coarse, 0.3, 0.0);
     let mut fine = fine;
     let (mut worst, mut scale) = ([0.0_f64; 2], [0.0_f64; 2]);

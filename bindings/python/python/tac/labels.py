@@ -66,15 +66,10 @@ def _attrs(result: SimResult) -> dict[str, Any]:
     }
 
 
-def _mode_codes(modes: Sequence[str]) -> np.ndarray:
-    code = {name: i for i, name in enumerate(mode_names())}
-    return np.array([code[m] for m in modes], dtype=np.int8)
-
-
 def sim_to_xarray(result: SimResult) -> "xr.Dataset":
-    """``SimResult.to_xarray()``: see there. Modes are codes with CF ``flag_values`` and
-    ``flag_meanings``; fault bits an int32 with ``flag_masks``; saturated and in_metrics 0/1
-    flags; every variable writes to netCDF-3 or -4 unchanged."""
+    """``SimResult.to_xarray()``: see there. Modes are their names (strings, one of
+    ``flag_meanings``); fault bits an int32 with ``flag_masks``; saturated and in_metrics 0/1
+    flags; every variable writes to netCDF-3 or -4 and reads back unchanged."""
     import xarray as xr
 
     series = result.series
@@ -105,11 +100,8 @@ def sim_to_xarray(result: SimResult) -> "xr.Dataset":
             data[name] = ("time", np.asarray(values),
                           {"units": q["units"][0], "long_name": _long_name(q)})
         elif kind == "mode":
-            names = mode_names()
-            data[name] = ("time", _mode_codes(values), {
-                "long_name": _long_name(q),
-                "flag_values": np.arange(len(names), dtype=np.int8),
-                "flag_meanings": " ".join(names),
+            data[name] = ("time", np.asarray(list(values), dtype=str), {
+                "long_name": _long_name(q) + ": " + ", ".join(mode_names()),
             })
         elif kind == "bits":
             bits = fault_bits()
@@ -130,7 +122,8 @@ def sim_to_xarray(result: SimResult) -> "xr.Dataset":
         "flag_meanings": "settling evaluated",
     })
     for var in data.values():
-        var[2].setdefault("units", "1")
+        if var[1].dtype.kind != "U":
+            var[2].setdefault("units", "1")
     return xr.Dataset(data, coords=coords, attrs=_attrs(result))
 
 
@@ -151,7 +144,9 @@ def sim_to_pandas(result: SimResult) -> "pd.DataFrame":
                 columns[col] = arr[:, i]
                 units[col] = q["units"][i] if len(q["units"]) > 1 else q["units"][0]
         elif kind == "mode":
-            columns[name] = pd.Categorical(list(values), categories=mode_names())
+            # Strings, not a Categorical: they go through to_xarray, netCDF and Parquet as
+            # they are.
+            columns[name] = np.asarray(list(values), dtype=object)
         elif kind == "flag":
             columns[name] = np.asarray(values, dtype=bool)
         else:

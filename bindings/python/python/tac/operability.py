@@ -36,8 +36,11 @@ from ._tac import (
     OperabilityStudy,
     ScatterDiagram,
     Scenario,
+    TacWarning,
+    __version__,
     simulate_metrics_json,
 )
+from .labels import _CONVENTIONS
 
 DEFAULT_CRITERIA = ("e_c_max<=0.05", "exit_probability<=0.05")
 
@@ -47,14 +50,34 @@ _SOURCES = ("screen", "simulated", "inferred")
 @dataclass(frozen=True)
 class Operability:
     """The result of a study: ``table`` is the JSON of the Rust ``Operability`` (cells,
-    limits, percentages); the properties and ``to_xarray``/``to_dataframe`` label it."""
+    limits, percentages, the scenario's TOML); the properties and
+    ``to_xarray``/``to_dataframe`` label it."""
 
     table: dict[str, Any] = field(repr=False)
 
+    def __post_init__(self) -> None:
+        notices = zip(self.table.get("headings_deg", []), self.table.get("rao_notices", []))
+        for heading, notice in notices:
+            if notice is not None:
+                warnings.warn(f"relative heading {heading:g} deg: {_notice_text(notice)}",
+                              TacWarning, stacklevel=3)
+
+    def __repr__(self) -> str:
+        return (f"Operability({self.table['scenario']!r} at {self.table['site']!r}: "
+                f"{len(self.table['headings_deg'])} headings x {len(self.table['hs'])} H_s x "
+                f"{len(self.table['period'])} {self.period_kind} bins, {self.runs} runs)")
+
+    @property
+    def relative_headings_deg(self) -> np.ndarray:
+        """Wave directions relative to the vessel, degrees (180 head seas)."""
+        return np.asarray(self.table["headings_deg"], dtype=float)
+
     @property
     def headings_deg(self) -> np.ndarray:
-        """Relative wave headings, degrees (180 head seas)."""
-        return np.asarray(self.table["headings_deg"], dtype=float)
+        """Former name of ``relative_headings_deg`` (deprecated)."""
+        warnings.warn("Operability.headings_deg is deprecated: use relative_headings_deg",
+                      DeprecationWarning, stacklevel=2)
+        return self.relative_headings_deg
 
     @property
     def hs(self) -> np.ndarray:
@@ -86,6 +109,11 @@ class Operability:
         """Time-domain runs made."""
         return int(self.table["runs"])
 
+    @property
+    def scenario(self) -> Scenario:
+        """The study's base scenario, rebuilt from the TOML the result carries."""
+        return Scenario.from_toml(self.table["scenario_toml"])
+
     def _shape(self) -> tuple[int, int, int]:
         return (len(self.table["headings_deg"]), len(self.table["hs"]), len(self.table["period"]))
 
@@ -97,73 +125,149 @@ class Operability:
 
     def limit_hs(self) -> np.ndarray:
         """Largest operable H_s bin per (heading, period), NaN where not even the first."""
-        v = [np.nan if x is None else x for x in self.table["limit_hs"]]
-        return np.asarray(v, dtype=float).reshape(self._shape()[0], self._shape()[2])
+        return _floats(self.table["limit_hs"]).reshape(self._shape()[0], self._shape()[2])
 
     def to_xarray(self) -> Any:
-        """An ``xarray.Dataset`` over (heading_deg, hs, period) with CF-style ``units`` and
-        ``long_name``; the verdict source as flag values; the study in the attributes."""
+        """An ``xarray.Dataset`` over (relative_heading_deg, hs, tp_s or tz_s): every figure the
+        JSON and ``cells.csv`` have (verdict, how it was reached, the governing criterion, the
+        screen's e_s and figures, the simulations' mean, min and max), per column the limiting
+        H_s and the screen's, per heading the time operable and any RAO notice; CF ``units``
+        that pint parses on every numeric variable; verdicts as booleans and categories as
+        strings; the base scenario's full TOML in ``attrs["scenario_toml"]``
+        (``tac.Scenario.from_dataset(ds)`` rebuilds it). Writes to netCDF and reads back
+        identical."""
         import xarray as xr
 
         nk, nh, np_ = self._shape()
         cells = self.table["cells"]
-        dims = ("heading_deg", "hs", self.period_kind)
+        kind = self.period_kind
+        dims = ("relative_heading_deg", "hs", kind)
+        column = ("relative_heading_deg", kind)
+
+        def per_cell(values: Any, dtype: Any = float) -> np.ndarray:
+            return np.asarray(values, dtype=dtype).reshape(nk, nh, np_)
+
         coords = {
-            "heading_deg": ("heading_deg", self.headings_deg, {"units": "degree",
-                            "long_name": "wave direction relative to the vessel (180 head seas)"}),
+            "relative_heading_deg": ("relative_heading_deg", self.relative_headings_deg,
+                                     {"units": "degree", "long_name":
+                                      "wave direction relative to the vessel (180 head seas)"}),
             "hs": ("hs", self.hs, {"units": "m", "long_name": "significant wave height"}),
-            self.period_kind: (self.period_kind, self.period, {"units": "s",
-                               "long_name": "peak period" if self.period_kind == "tp_s"
-                               else "zero-crossing period"}),
+            kind: (kind, self.period, {"units": "s", "long_name": "peak period"
+                                       if kind == "tp_s" else "zero-crossing period"}),
         }
-        data = {
-            "operable": (dims, self.operable().astype(np.int8),
-                         {"long_name": "all criteria met", "flag_values": np.array([0, 1], dtype=np.int8),
-                          "flag_meanings": "no yes"}),
-            "source": (dims, np.array([_SOURCES.index(c["source"]) for c in cells],
-                                      dtype=np.int8).reshape(nk, nh, np_),
-                       {"long_name": "how the verdict was reached",
-                        "flag_values": np.array([0, 1, 2], dtype=np.int8),
-                        "flag_meanings": " ".join(_SOURCES)}),
-            "tp": (dims, np.asarray(self.table["tp"]).reshape(nk, nh, np_),
-                   {"units": "s", "long_name": "peak period of the spectrum"}),
-            "probability": (("hs", self.period_kind),
-                            np.asarray(self.table["probability"]).reshape(nh, np_),
+        names = [c["quantity"] for c in self.table["criteria"]]
+        data: dict[str, Any] = {
+            "operable": (dims, per_cell([c["operable"] for c in cells], bool),
+                         {"long_name": "all criteria met"}),
+            "source": (dims, per_cell([c["source"] for c in cells], str),
+                       {"long_name": "how the verdict was reached: " + ", ".join(_SOURCES)}),
+            "governing": (dims, per_cell(["" if c["governing"] is None else names[c["governing"]]
+                                          for c in cells], str),
+                          {"long_name": "criterion nearest (or furthest over) its limit"}),
+            "e_s_rms_screen": (dims, per_cell([c["screen_e_s_rms"] for c in cells]),
+                               {"units": "m", "long_name": "RMS of the uncompensated error e_s "
+                                "(eq. 61), frequency-domain screen"}),
+            "spectrum_tp": (dims, per_cell(self.table["tp"]),
+                            {"units": "s", "long_name": "peak period of the spectrum"}),
+            "probability": (("hs", kind), np.asarray(self.table["probability"]).reshape(nh, np_),
                             {"units": "1", "long_name": "probability of the sea state"}),
-            "percent_operable": (("heading_deg",), self.percent_operable,
+            "percent_operable": (("relative_heading_deg",), self.percent_operable,
                                  {"units": "percent", "long_name": "time operable"}),
-            "limit_hs": (("heading_deg", self.period_kind), self.limit_hs(),
+            "rao_notice": (("relative_heading_deg",),
+                           np.asarray([_notice_text(n) for n in self.table["rao_notices"]], str),
+                           {"long_name": "where the screen used the RAO table beyond its data "
+                            "(empty: nowhere)"}),
+            "limit_hs": (column, self.limit_hs(),
                          {"units": "m", "long_name": "largest operable H_s bin"}),
-            "screen_limit_hs": (("heading_deg", self.period_kind),
-                                np.asarray(self.table["screen_limit_hs"], dtype=float)
-                                .reshape(nk, np_),
-                                {"units": "m", "long_name": "limiting H_s of the screen"}),
+            "screen_limit_hs": (column, _floats(self.table["screen_limit_hs"]).reshape(nk, np_),
+                                {"units": "m", "long_name": "limiting H_s of the screen, "
+                                 "clipped to the last bin (NaN: no criterion screened)"}),
+            "screen_limit_beyond": (column, np.asarray(self.table["screen_limit_beyond"],
+                                                       dtype=bool).reshape(nk, np_),
+                                    {"long_name": "the screen's limit lies beyond the last "
+                                     "H_s bin (screen_limit_hs is then a lower bound)"}),
         }
         for n, c in enumerate(self.table["criteria"]):
-            q = c["quantity"]
-            unit = self.table["units"][n]
-            screen = [np.nan if x["screen"][n] is None else x["screen"][n] for x in cells]
-            data[f"{q}_screen"] = (dims, np.asarray(screen, float).reshape(nk, nh, np_),
+            q, unit = c["quantity"], self.table["units"][n]
+            data[f"{q}_screen"] = (dims, per_cell(_floats(x["screen"][n] for x in cells)),
                                    {"units": unit, "long_name": f"{q}, frequency-domain screen"})
             for stat in ("mean", "min", "max"):
-                v = [np.nan if x["simulated"] is None else x["simulated"][n][stat] for x in cells]
-                data[f"{q}_{stat}"] = (dims, np.asarray(v, float).reshape(nk, nh, np_),
-                                       {"units": unit,
-                                        "long_name": f"{q}, {stat} over the seeds' simulations"})
+                v = _floats(None if x["simulated"] is None else x["simulated"][n][stat]
+                            for x in cells)
+                data[f"{q}_{stat}"] = (dims, per_cell(v), {
+                    "units": unit, "long_name": f"{q}, {stat} over the seeds' simulations"})
         attrs = {
-            "scenario": self.table["scenario"],
+            "title": f"tac operability of {self.table['scenario']} at {self.table['site']}",
+            "Conventions": _CONVENTIONS,
+            "source": f"tac {__version__}",
+            "tac_version": __version__,
+            "scenario_name": self.table["scenario"],
+            "scenario_toml": self.table["scenario_toml"],
             "site": self.table["site"],
             "criteria": ", ".join(self.criteria),
             "seeds": np.asarray(self.table["seeds"], dtype=np.int64),
             "band": self.table["band"],
             "operation_duration_s": self.table["duration"],
             "runs": self.runs,
+            "rao_extrapolation": self.scenario.to_dict()["vessel"]["rao_extrapolation"],
         }
         return xr.Dataset(data, coords=coords, attrs=attrs)
 
     def to_dataframe(self) -> Any:
-        """A flat ``pandas.DataFrame``, one row per cell, named columns."""
-        return self.to_xarray().to_dataframe().reset_index()
+        """One row per cell (relative heading, H_s, period) with that cell's figures: verdict
+        (bool), source and governing criterion (strings), the screen's and the simulations'
+        figures. What is per heading (``percent_operable``, ``rao_notice``) or per column
+        (the limits) is in ``headings_dataframe()`` and ``limits_dataframe()``, not repeated
+        on every row. ``attrs`` hold the dataset's (the scenario's TOML among them); the frame
+        writes to Parquet and back."""
+        return self._frame(lambda v: v.dims == self.to_xarray()["operable"].dims)
+
+    def limits_dataframe(self) -> Any:
+        """One row per (relative heading, period): the limiting H_s, simulated and screened."""
+        return self._frame(lambda v: v.dims == ("relative_heading_deg", self.period_kind))
+
+    def headings_dataframe(self) -> Any:
+        """One row per relative heading: the time operable and any RAO notice."""
+        return self._frame(lambda v: v.dims == ("relative_heading_deg",))
+
+    def _frame(self, keep: Callable[[Any], bool]) -> Any:
+        ds = self.to_xarray()
+        names = [n for n, v in ds.data_vars.items() if keep(v)]
+        df = ds[names].to_dataframe().reset_index()
+        for n in names:
+            if ds[n].dtype.kind == "U":
+                df[n] = df[n].astype(object)
+        df.attrs.update({k: (v.tolist() if isinstance(v, np.ndarray) else v)
+                         for k, v in ds.attrs.items()})
+        df.attrs["units"] = {n: ds[n].attrs["units"] for n in [*ds.coords, *names]
+                             if "units" in ds[n].attrs}
+        return df
+
+
+def _floats(values: Any) -> np.ndarray:
+    """Numbers with None (JSON null) as NaN."""
+    return np.asarray([np.nan if v is None else v for v in values], dtype=float)
+
+
+def _notice_text(notice: Optional[dict[str, Any]]) -> str:
+    """A RAO notice (the JSON of tac-sea's ``RaoNotice``) as the one line Rust prints."""
+    if notice is None:
+        return ""
+    lo, hi = notice["omega_range_rad_s"]
+    beyond = {"hold": "took the end value", "zero": "took zero motion",
+              "refuse": "are refused"}[notice["policy"]]
+    parts = []
+    for side, which, w in (("below", "first", lo), ("above", "last", hi)):
+        o = notice[side]
+        if o["count"]:
+            parts.append(f"{o['count']} queries ({100 * o['share']:.2f} % of the wave variance) "
+                         f"{side} its {which} frequency {w:.4f} rad/s {beyond}")
+    for g in notice["gaps"]:
+        q = g["queried"]
+        parts.append(f"{q['count']} queries ({100 * q['share']:.2f} % of the wave variance) "
+                     f"between its headings {g['from_deg']:.1f} and {g['to_deg']:.1f} deg, a gap "
+                     "over twice its median spacing, interpolated across it")
+    return f"RAO table used beyond its data (policy `{notice['policy']}`): " + "; ".join(parts)
 
 
 def _criterion(quantity: str, limit: float) -> str:
@@ -180,27 +284,40 @@ def _as_criteria(criteria: Union[Sequence[str], dict[str, float]]) -> list[str]:
 def run(
     scenario: Optional[Scenario] = None,
     scatter: Optional[ScatterDiagram] = None,
-    headings_deg: Sequence[float] = tuple(range(0, 360, 30)),
+    relative_headings_deg: Sequence[float] = tuple(range(0, 360, 30)),
     criteria: Union[Sequence[str], dict[str, float]] = DEFAULT_CRITERIA,
     seeds: Sequence[int] = (1, 2, 3),
     band: float = 0.25,
     client: Any = None,
     threads: Optional[int] = None,
     progress: Optional[Callable[[int, int], None]] = None,
+    *,
+    headings_deg: Optional[Sequence[float]] = None,
 ) -> Operability:
     """The operability of ``scenario`` (default the paper's) at the site ``scatter`` (default
-    the DNV North Atlantic joint model) over relative ``headings_deg`` (180 head seas), judged
-    by ``criteria`` (``"quantity<=limit"`` strings, ``"min_margin>=limit"``, or a
-    ``{quantity: limit}`` dict), simulated with ``seeds`` near the limits.
+    the DNV North Atlantic joint model) over ``relative_headings_deg``, the waves' directions
+    relative to the vessel (180 head seas; not the sea's own ``heading_deg`` in {n}, which
+    ``tac.sweep`` takes), judged by ``criteria`` (``"quantity<=limit"`` strings,
+    ``"min_margin>=limit"``, or a ``{quantity: limit}`` dict), simulated with ``seeds`` near
+    the limits.
 
     ``client``: a ``dask.distributed.Client``: the simulations of each round of the search go
     to its workers; None runs everything here on ``threads`` cores (default all) without the
-    GIL. ``progress(round, runs)`` is called before each distributed round.
+    GIL. ``progress(round, runs)`` is called before each distributed round. ``headings_deg``
+    is the former name of ``relative_headings_deg`` (deprecated).
+
+    Where the screen uses the scenario's RAO table beyond its data, the result says so
+    (``rao_notice`` per heading) and a ``tac.TacWarning`` is issued; ``vessel.rao_extrapolation
+    = "refuse"`` in the scenario makes it an error instead.
     """
+    if headings_deg is not None:
+        warnings.warn("run(headings_deg=...) is deprecated: the argument is "
+                      "relative_headings_deg", DeprecationWarning, stacklevel=2)
+        relative_headings_deg = headings_deg
     study = OperabilityStudy(
         scenario if scenario is not None else Scenario.paper(),
         scatter if scatter is not None else ScatterDiagram.dnv_north_atlantic(),
-        [float(h) for h in headings_deg],
+        [float(h) for h in relative_headings_deg],
         _as_criteria(criteria),
         [int(s) for s in seeds],
         float(band),

@@ -18,7 +18,7 @@ try:
 except ImportError:  # pragma: no cover - exercised only without matplotlib
     raise ImportError("tac.plot needs matplotlib: pip install 'tac[plot]'") from None
 
-from ._tac import SimResult, Workspace, mode_names
+from ._tac import Geometry, SimResult, Workspace, mode_names
 
 _AXES = ("x", "y", "z")
 
@@ -61,12 +61,16 @@ def _window(t: np.ndarray, window: Optional[Sequence[float]]) -> np.ndarray:
     return (t >= lo) & (t <= hi)
 
 
-def run_title(result: SimResult) -> str:
-    """The line naming a run: its sea, heading, seed and length."""
+def run_title(result: SimResult, shown: Optional[tuple[float, float]] = None) -> str:
+    """The line naming a run: its sea, heading, seed and length, and the span ``shown`` (s)
+    when a figure shows only part of it."""
     m = result.metrics
-    return (f"{m['name']}: $H_s$ {m['hs']:g} m, $T_p$ {m['tp']:g} s, waves at "
-            f"{m['relative_heading_deg']:.0f}° to the vessel, seed {m['seed']}, "
-            f"{result.scenario.duration:g} s")
+    title = (f"{m['name']}: $H_s$ {m['hs']:g} m, $T_p$ {m['tp']:g} s, waves at "
+             f"{m['relative_heading_deg']:.0f}° to the vessel, seed {m['seed']}, "
+             f"{result.scenario.duration:g} s run")
+    if shown is not None:
+        title += f", t = {shown[0]:g}-{shown[1]:g} s shown"
+    return title
 
 
 def _spans(t: np.ndarray, on: np.ndarray) -> list[tuple[float, float]]:
@@ -112,7 +116,7 @@ def run_figures(
     if t.size == 0:
         raise ValueError("result has no time series (output.series_hz = 0)")
     k = _window(t, window)
-    run = run_title(result)
+    run = run_title(result, (float(t[k][0]), float(t[k][-1])) if k.any() else None)
     if name:
         run = name + run[len(result.metrics["name"]):]
     blue, orange, grey = COLORS["compensated"], COLORS["uncompensated"], COLORS["target"]
@@ -161,10 +165,14 @@ def run_figures(
 
     fig, ax = _stack(3, f"Fig. 12: joint angles {_mathtext('alpha')} and motor commands "
                         f"{_mathtext('u_alpha')}", run)
+    geometry = Geometry.table4()
     for i in range(3):
         ax[i].plot(t[k], np.degrees(s["alpha"][k, i]), color=blue, label=_mathtext(f"alpha_{i + 1}"))
         ax[i].plot(t[k], np.degrees(s["u"][k, i]), "--", color=orange,
                    label=_mathtext(f"u_alpha{i + 1}"))
+        for n, limit in enumerate((geometry.alpha_min_deg, geometry.alpha_max_deg)):
+            ax[i].axhline(limit, color=grey, lw=0.8, ls=":",
+                          label="joint limits (Table 4)" if n == 0 else None)
         ax[i].set_ylabel(f"joint {i + 1} (deg)")
     done("fig12_joints", fig, ax)
 
@@ -311,18 +319,20 @@ __all__ = ["COLORS", "operability_figure", "polar_figure", "run_figures", "run_t
            "save_run_figures", "sweep_figure", "workspace_figure"]
 
 
-def operability_figure(result: Any, headings_deg: Optional[Sequence[float]] = None) -> Figure:
+def operability_figure(result: Any,
+                       relative_headings_deg: Optional[Sequence[float]] = None) -> Figure:
     """The scatter diagram per heading (``result`` from ``tac.operability``), cells green where
     operable and red where not, darker where more frequent, simulated cells dotted; the
-    limiting H_s as a black step line and the screen's estimate dashed. ``headings_deg``: the
-    panels to draw (default all)."""
+    limiting H_s as a black step line and the screen's estimate dashed, all in a legend.
+    ``relative_headings_deg``: the panels to draw (default all)."""
     from .operability import Operability
 
     if not isinstance(result, Operability):
         raise TypeError(f"operability_figure: expected tac.Operability, got {type(result).__name__}")
     ds = result.to_xarray()
     period = result.period_kind
-    heads = list(result.headings_deg if headings_deg is None else headings_deg)
+    heads = list(result.relative_headings_deg if relative_headings_deg is None
+                 else relative_headings_deg)
     cols = min(len(heads), 4)
     rows = -(-len(heads) // cols)
     fig = Figure(figsize=(3.6 * cols, 3.3 * rows + 0.6), layout="constrained")
@@ -337,27 +347,38 @@ def operability_figure(result: Any, headings_deg: Optional[Sequence[float]] = No
     p = ds.probability.values
     shade = np.clip(np.log10(np.where(p > 0, p / p.max(), 1e-6)) / 4.0 + 1.0, 0.0, 1.0)
     for ax, h in zip(axes, heads):
-        cell = ds.sel(heading_deg=h)
-        ok = cell.operable.values == 1
+        cell = ds.sel(relative_heading_deg=h)
+        ok = cell.operable.values
         rgb = np.empty(ok.shape + (3,))
         green, red = np.array([30, 140, 60]) / 255, np.array([190, 40, 40]) / 255
         light = np.array([0.96, 0.96, 0.96])
         for mask, dark in ((ok, green), (~ok, red)):
             rgb[mask] = light + (dark - light) * shade[mask][:, None]
         ax.pcolormesh(pe, he, rgb)
-        sim = cell.source.values == 1
+        sim = cell.source.values == "simulated"
         jj, ii = np.meshgrid(per, hs)
         ax.plot(jj[sim], ii[sim], "k.", ms=3)
         top = np.interp(cell.limit_hs.values, hs, he[1:], left=he[0])
         top = np.where(np.isnan(cell.limit_hs.values), he[0], top)
         ax.stairs(top, pe, color="k", lw=1.8, baseline=None)
-        screen = np.clip(cell.screen_limit_hs.values, he[0], he[-1])
+        screen = np.where(cell.screen_limit_beyond.values, he[-1],
+                          np.maximum(cell.screen_limit_hs.values, he[0]))
         ax.stairs(screen, pe, color="0.3", lw=1, ls="--", baseline=None)
         ax.set_title(f"heading {h:g}°: {float(cell.percent_operable):.1f} % operable", fontsize=9)
         ax.set_xlabel("$T_z$ (s)" if period == "tz_s" else "$T_p$ (s)")
         ax.set_ylabel("$H_s$ (m)")
     for ax in axes[len(heads):]:
         ax.set_visible(False)
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    legend = [Patch(color=(30 / 255, 140 / 255, 60 / 255), label="operable"),
+              Patch(color=(190 / 255, 40 / 255, 40 / 255), label="not operable"),
+              Patch(color="0.85", label="paler: rarer sea state"),
+              Line2D([], [], color="k", ls="", marker=".", label="simulated cell"),
+              Line2D([], [], color="k", lw=1.8, label="limiting $H_s$"),
+              Line2D([], [], color="0.3", lw=1, ls="--", label="screen's limit")]
+    fig.legend(handles=legend, loc="outside lower center", ncols=6, fontsize=8, frameon=False)
     fig.suptitle(f"Operability of '{result.table['scenario']}': {', '.join(result.criteria)}")
     return fig
 
@@ -371,8 +392,8 @@ def polar_figure(result: Any) -> Figure:
         raise TypeError(f"polar_figure: expected tac.Operability, got {type(result).__name__}")
     fig = Figure(figsize=(5.5, 5.5), layout="constrained")
     ax: Any = fig.add_subplot(projection="polar")  # a PolarAxes
-    order = np.argsort(np.mod(result.headings_deg, 360.0))
-    th = np.radians(np.mod(result.headings_deg[order], 360.0))
+    order = np.argsort(np.mod(result.relative_headings_deg, 360.0))
+    th = np.radians(np.mod(result.relative_headings_deg[order], 360.0))
     pct = result.percent_operable[order]
     closed = len(th) > 2
     ax.plot(np.append(th, th[0]) if closed else th, np.append(pct, pct[0]) if closed else pct, "o-")

@@ -25,30 +25,32 @@ class SeaState:
     def __new__(
         cls,
         hs: float,
-        tp: float,
+        tp_s: Optional[float] = None,
         heading_deg: float = 0.0,
         spectrum: str = "jonswap",
-        gamma: Optional[float] = None,
+        gamma: Union[float, str, None] = None,
         spreading_s: Optional[float] = None,
+        *,
+        tp: Optional[float] = None,
     ) -> Self: ...
     @staticmethod
     def ochi_hubble(
         hs: tuple[float, float],
-        tp: tuple[float, float],
+        tp_s: tuple[float, float],
         lam: tuple[float, float],
         heading_deg: float = 0.0,
         spreading_s: Optional[float] = None,
     ) -> SeaState: ...
     @staticmethod
     def from_table(
-        omega: npt.ArrayLike,
+        omega_rad_s: npt.ArrayLike,
         density: npt.ArrayLike,
         heading_deg: float = 0.0,
         spreading_s: Optional[float] = None,
     ) -> SeaState: ...
     @staticmethod
     def from_directional(
-        omega: npt.ArrayLike, theta_deg: npt.ArrayLike, density: npt.ArrayLike
+        omega_rad_s: npt.ArrayLike, theta_deg: npt.ArrayLike, density: npt.ArrayLike
     ) -> SeaState: ...
     @staticmethod
     def from_wavespectra(
@@ -73,9 +75,12 @@ class SeaState:
     @property
     def gamma(self) -> Optional[float]: ...
     @property
+    def gamma_source(self) -> Optional[str]: ...
+    def describe(self) -> str: ...
+    @property
     def spectrum(self) -> str: ...
     def steepness(self) -> tuple[float, float]: ...
-    def density(self, omega: npt.ArrayLike) -> _Array: ...
+    def density(self, omega_rad_s: npt.ArrayLike) -> _Array: ...
     def components(
         self, seed: int = 0, frequencies: int = 200, directions: int = 24
     ) -> dict[str, _Array]: ...
@@ -109,7 +114,7 @@ class RaoTable:
     ) -> RaoTable: ...
     @staticmethod
     def from_arrays(
-        omega: npt.ArrayLike,
+        omega_rad_s: npt.ArrayLike,
         headings: npt.ArrayLike,
         values: npt.ArrayLike,
         *,
@@ -118,6 +123,20 @@ class RaoTable:
         axes: Optional[str] = None,
         heading_unit: Optional[str] = None,
         rotation_unit: Optional[str] = None,
+        mirror: bool = False,
+        speed: float = 0.0,
+        description: Optional[str] = None,
+    ) -> RaoTable: ...
+    @staticmethod
+    def from_amplitude_phase(
+        period_s: npt.ArrayLike,
+        headings_deg: npt.ArrayLike,
+        amplitude: npt.ArrayLike,
+        phase_deg: npt.ArrayLike,
+        *,
+        phase: str = "lag",
+        rotation_unit: str = "deg",
+        convention: str = "orcaflex",
         mirror: bool = False,
         speed: float = 0.0,
         description: Optional[str] = None,
@@ -136,7 +155,9 @@ class RaoTable:
     def description(self) -> str: ...
     @property
     def values(self) -> _ComplexArray: ...
-    def interpolate(self, omega: npt.ArrayLike, beta_deg: float) -> _ComplexArray: ...
+    def interpolate(
+        self, omega_rad_s: npt.ArrayLike, beta_deg: float, rao_extrapolation: str = "hold"
+    ) -> _ComplexArray: ...
     def to_csv(self) -> str: ...
 
 def supply_vessel_periods() -> dict[str, float]: ...
@@ -151,6 +172,7 @@ def vessel_motion(
     speed: float = 0.0,
     frequencies: int = 200,
     directions: int = 24,
+    rao_extrapolation: str = "hold",
 ) -> dict[str, _Array]: ...
 
 @final
@@ -158,16 +180,18 @@ class ScatterDiagram:
     def __new__(
         cls,
         hs: Sequence[float],
-        period: Sequence[float],
-        occurrence: Sequence[Sequence[float]],
+        period_s: Optional[Sequence[float]] = None,
+        occurrence: Optional[Sequence[Sequence[float]]] = None,
         kind: str = "tp",
         source: str = "user",
+        *,
+        period: Optional[Sequence[float]] = None,
     ) -> ScatterDiagram: ...
     @staticmethod
     def from_csv(path: Union[str, PathLike[str]]) -> ScatterDiagram: ...
     @staticmethod
     def dnv_north_atlantic(
-        hs: Optional[Sequence[float]] = None, tz: Optional[Sequence[float]] = None
+        hs: Optional[Sequence[float]] = None, tz_s: Optional[Sequence[float]] = None
     ) -> ScatterDiagram: ...
     @property
     def hs(self) -> list[float]: ...

@@ -6,7 +6,7 @@ level too."""
 from os import PathLike
 from typing import Any, Callable, Optional, Sequence, Union, final
 
-from .sea import SeaState
+from .sea import RaoTable, SeaState
 
 __all__ = [
     "Scenario",
@@ -33,6 +33,9 @@ class Scenario:
     def to_dict(self) -> dict[str, Any]: ...
     def replace(self, changes: dict[str, Any]) -> Scenario: ...
     def with_sea(self, sea: SeaState) -> Scenario: ...
+    def with_rao(self, table: RaoTable, rao_extrapolation: Optional[str] = None) -> Scenario: ...
+    @staticmethod
+    def from_dataset(dataset: Any) -> Scenario: ...
     @staticmethod
     def _from_state(toml: str, base_dir: str) -> Scenario: ...
     def __reduce__(self) -> tuple[Any, tuple[str, str]]: ...
@@ -92,11 +95,13 @@ def simulate(
 def sweep(
     scenario: Optional[Scenario] = None,
     hs: Optional[Sequence[float]] = None,
-    tp: Optional[Sequence[float]] = None,
+    tp_s: Optional[Sequence[float]] = None,
     heading_deg: Optional[Sequence[float]] = None,
     seeds: Optional[Sequence[int]] = None,
     threads: Optional[int] = None,
     base_dir: Union[str, PathLike[str], None] = None,
+    *,
+    tp: Optional[Sequence[float]] = None,
 ) -> list[dict[str, Any]]: ...
 
 def saturation_onset(

@@ -93,6 +93,13 @@ pub fn run_one(
     pb.finish_and_clear();
     let wall = start.elapsed().as_secs_f64();
     let m = metrics.finish();
+    if let Some(notice) = &m.rao_notice {
+        eprintln!("warning: {notice}");
+    }
+    if sc.vessel.motion_file.is_none() {
+        let (sea, _) = sc.sea.build().map_err(tac_sim::ScenarioError::from)?;
+        say!("sea:            {}", sea.describe());
+    }
     say!("{}", summary(&m));
     say!(
         "speed: {:.0} s simulated in {wall:.2} s wall clock ({:.0}x real time at {} Hz control)",
@@ -105,8 +112,14 @@ pub fn run_one(
     dir.write("scenario.toml", &toml)?;
     let series = window.finish();
     if figures && !series.is_empty() {
-        series_figures(dir.staging(), &series, t0, t1, &run_title(&m, sc.duration))
-            .map_err(|e| format!("{}: {e}", dir.staging().display()))?;
+        series_figures(
+            dir.staging(),
+            &series,
+            t0,
+            t1,
+            &run_title(&m, sc.duration, (t0, t1.min(sc.duration))),
+        )
+        .map_err(|e| format!("{}: {e}", dir.staging().display()))?;
     }
     let manifest = dir.commit("simulate", Some((&toml, sc.seed)))?;
     for f in manifest.files.iter().filter(|f| f.name.ends_with(".png")) {

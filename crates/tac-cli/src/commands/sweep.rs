@@ -104,6 +104,15 @@ pub(crate) fn sweep_scenario(sc: &Scenario, a: &SweepArgs) -> Res<SweepRows> {
         }
     })?;
     pb.finish_and_clear();
+    let beyond: Vec<&Metrics> = rows.iter().filter(|m| m.rao_notice.is_some()).collect();
+    if let Some(first) = beyond.first().and_then(|m| m.rao_notice.as_ref()) {
+        eprintln!(
+            "warning: {} of {} runs used the RAO table beyond its data (each run's \
+             `rao_notice` in sweep.json); the first: {first}",
+            beyond.len(),
+            rows.len()
+        );
+    }
     say!("{}", sweep_table(&rows));
     say!(
         "{} runs of {} s in {:.1} s wall clock on {} threads",

@@ -221,8 +221,8 @@ impl Grid<'_> {
             .draw_series(LineSeries::new(simulated, BLACK.stroke_width(2)))
             .map_err(draw_err)?;
         let screen = steps(&|j| {
-            let s = op.screen_limit_hs[k * np + j];
-            s.is_finite().then(|| s.clamp(he[0], he[nh]))
+            let beyond = op.screen_limit_beyond[k * np + j];
+            op.screen_limit_hs[k * np + j].map(|s| if beyond { he[nh] } else { s.max(he[0]) })
         });
         chart
             .draw_series(DashedLineSeries::new(

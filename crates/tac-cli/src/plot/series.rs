@@ -37,11 +37,12 @@ fn legend(name: &'static str) -> String {
     )
 }
 
-/// The title line naming a run: its sea, heading, seed and length.
-pub fn run_title(m: &Metrics, duration: f64) -> String {
+/// The title line naming a run: its sea, heading, seed and length, and the span of it shown.
+pub fn run_title(m: &Metrics, duration: f64, shown: (f64, f64)) -> String {
     format!(
-        "{}: $H_s$ {} m, $T_p$ {} s, waves at {:.0} deg to the vessel, seed {}, {:.0} s",
-        m.name, m.hs, m.tp, m.relative_heading_deg, m.seed, duration
+        "{}: $H_s$ {} m, $T_p$ {} s, waves at {:.0} deg to the vessel, seed {}, {:.0} s run, \
+         t = {:.0}-{:.0} s shown",
+        m.name, m.hs, m.tp, m.relative_heading_deg, m.seed, duration, shown.0, shown.1
     )
 }
 

@@ -3,7 +3,7 @@
 
 use nalgebra::{Vector3, Vector6};
 use tac_kinematics::frames::{euler_rate_matrix, r_b_n, skew};
-use tac_sea::{MotionState, RecordedMotion, VesselMotion};
+use tac_sea::{MotionState, RaoNotice, RecordedMotion, VesselMotion};
 
 /// eta (in {n}) and nu (in {b}) at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -91,6 +91,14 @@ pub enum MotionSource {
 }
 
 impl MotionSource {
+    /// Where the synthesised components went beyond the RAO table's data.
+    pub fn rao_notice(&self) -> Option<&RaoNotice> {
+        match self {
+            Self::Synthesised(s) => s.motion.notice(),
+            Self::Recorded(_) => None,
+        }
+    }
+
     /// A synthesised source: `motion` must be at t = 0; its step is the knot spacing. The
     /// vessel's mean path runs at `speed` (m/s) along `heading` (rad, {n}).
     pub fn synthesised(mut motion: VesselMotion, heading: f64, speed: f64) -> Self {

@@ -4,6 +4,7 @@ use super::stats::{Accumulator, Stat};
 use crate::tick::Tick;
 use serde::{Deserialize, Serialize};
 use tac_control::Mode;
+use tac_sea::RaoNotice;
 
 /// Error statistics per axis of {n} and of the norm (eq. 61), m.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -74,6 +75,10 @@ pub struct Metrics {
     pub crane: CraneMetrics,
     /// The hanging load, when there is one.
     pub load: LoadMetrics,
+    /// Where the wave components went beyond the RAO table's data, and the policy that
+    /// applied (`vessel.rao_extrapolation`); absent when they did not.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rao_notice: Option<RaoNotice>,
 }
 
 /// What the hanging load did (zeros without one).
@@ -134,6 +139,9 @@ pub struct RunLabel {
     pub relative_heading_deg: f64,
     /// Seed.
     pub seed: u64,
+    /// Where the wave components went beyond the RAO table's data (and the policy that
+    /// applied): none when they did not, or the motion was recorded.
+    pub rao_notice: Option<RaoNotice>,
 }
 
 /// Accumulates the metrics tick by tick (constant memory).
@@ -342,6 +350,7 @@ impl MetricsRecorder {
                 limited_time: time(self.crane_limited),
                 ..self.crane
             },
+            rao_notice: l.rao_notice.clone(),
         }
     }
 }

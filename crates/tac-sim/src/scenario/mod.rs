@@ -20,6 +20,7 @@ use tac_control::{
     CRANE_ACCEL_DEG_S2, CRANE_LOOP_MAX_DEG, CRANE_LOOP_MIN_DEG, CRANE_RATE_DEG_S, CommandLimits,
     CraneLoop, FaultLimits, MotorModel, PidGains, SwayDamping,
 };
+use tac_sea::Extrapolation;
 
 /// A complete simulation set-up.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -65,6 +66,15 @@ pub struct Vessel {
     /// RAO table file (`.re1` ShipX/VERES, `.4` WAMIT, `.csv` this project's layout); absent:
     /// the built-in supply vessel.
     pub rao_file: Option<String>,
+    /// An RAO table carried in the scenario itself, in this project's CSV layout (what
+    /// `tac.Scenario.with_rao` writes): no file needed wherever the scenario runs. Not with
+    /// `rao_file` or `motion_file`.
+    pub rao_csv: Option<String>,
+    /// What wave components beyond the RAO table's frequencies get: `hold` its end values,
+    /// `zero` no motion, or `refuse` the run (as for components inside a heading gap of the
+    /// table, one over twice its median spacing, which `hold` and `zero` interpolate across).
+    /// Whatever applied is reported in the metrics (`rao_notice`) and on the console.
+    pub rao_extrapolation: Extrapolation,
     /// WAMIT length scale ULEN, m (only for `.4` files, which need it); absent: read from the
     /// `.gdf` of the same stem beside the `.4`, else the table is refused.
     pub wamit_ulen: Option<f64>,
@@ -319,6 +329,8 @@ impl Default for Vessel {
     fn default() -> Self {
         Self {
             rao_file: None,
+            rao_csv: None,
+            rao_extrapolation: Extrapolation::Hold,
             wamit_ulen: None,
             motion_file: None,
             heading_deg: 0.0,

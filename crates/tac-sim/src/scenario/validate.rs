@@ -11,7 +11,7 @@ use tac_control::{
     ConfigError, ControllerConfig, CraneActuators, CraneLoop, CraneLoopField, Prepared,
 };
 use tac_kinematics::workspace::table4;
-use tac_sea::{Discretisation, SeaState};
+use tac_sea::{Discretisation, RaoTable, SeaState, rao_from_csv};
 
 /// A scenario's settings built into the typed parts a run needs ([`Scenario::build`]).
 #[derive(Debug, Clone)]
@@ -22,6 +22,8 @@ pub struct Built {
     pub discretisation: Discretisation,
     /// The prepared controller.
     pub controller: Prepared<'static, f64>,
+    /// The RAO table the scenario carries (`vessel.rao_csv`), parsed.
+    pub rao: Option<RaoTable>,
 }
 
 /// The field a controller configuration error names ("" for none).
@@ -206,10 +208,18 @@ impl Scenario {
             .model
             .validate()
             .map_err(|e| config_error("motor.model.", e))?;
+        let rao = self
+            .vessel
+            .rao_csv
+            .as_deref()
+            .map(|text| rao_from_csv("vessel.rao_csv", text))
+            .transpose()
+            .map_err(|e| ScenarioError::new("vessel.rao_csv", e.to_string()))?;
         Ok(Built {
             sea,
             discretisation,
             controller: self.controller()?,
+            rao,
         })
     }
 
@@ -269,6 +279,12 @@ impl Scenario {
             return Err(ScenarioError::new(
                 "vessel.motion_file",
                 "give either rao_file or motion_file, not both",
+            ));
+        }
+        if v.rao_csv.is_some() && (v.rao_file.is_some() || v.motion_file.is_some()) {
+            return Err(ScenarioError::new(
+                "vessel.rao_csv",
+                "give one of rao_csv, rao_file and motion_file",
             ));
         }
         Ok(())
