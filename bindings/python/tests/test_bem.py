@@ -8,32 +8,12 @@ import xarray as xr
 
 import tac
 
-L, B, T = 20.0, 8.0, 2.0
-OMEGA = np.linspace(0.25, 2.6, 12)
-DIRECTIONS_DEG = (0.0, 45.0, 90.0, 135.0, 180.0)
+from conftest import BARGE_OMEGA as OMEGA
 
 
 @pytest.fixture(scope="module")
-def barge() -> xr.Dataset:
-    """A 20 m x 8 m box at 2 m draught, free floating, centre of mass 1 m below the water
-    line, rotations about the water-plane centre; 12 frequencies, 5 directions. The test
-    that needs Capytaine's own figures reads them from this dataset."""
-    mesh = cpt.mesh_parallelepiped(size=(L, B, 2 * T), center=(0, 0, 0),
-                                   resolution=(20, 8, 4)).immersed_part()
-    # A lid on the water plane removes the irregular frequencies (one falls near 2.6 rad/s).
-    lid = mesh.generate_lid(z=-0.01)
-    body = cpt.FloatingBody(mesh=mesh, lid_mesh=lid,
-                            dofs=cpt.rigid_body_dofs(rotation_center=(0, 0, 0)),
-                            center_of_mass=(0, 0, -T / 2), name="barge")
-    body.inertia_matrix = body.compute_rigid_body_inertia(rho=1025.0)
-    body.hydrostatic_stiffness = body.compute_hydrostatic_stiffness(rho=1025.0)
-    problems = xr.Dataset(coords={
-        "omega": OMEGA, "wave_direction": np.deg2rad(DIRECTIONS_DEG),
-        "radiating_dof": list(body.dofs), "water_depth": [np.inf], "rho": [1025.0],
-    })
-    ds = cpt.BEMSolver().fill_dataset(problems, body)
-    ds["RAO"] = cpt.post_pro.rao(ds)
-    return ds
+def barge(capytaine_barge) -> xr.Dataset:
+    return capytaine_barge
 
 
 def test_long_wave_limits_by_hand(barge):
@@ -66,6 +46,24 @@ def test_the_same_table_from_netcdf_and_from_coefficients(barge, tmp_path):
     assert from_file.description.startswith("Capytaine") and "barge.nc" in from_file.description
     solved = tac.RaoTable.from_capytaine(barge.drop_vars("RAO"))
     np.testing.assert_allclose(solved.values, direct.values, rtol=1e-9, atol=1e-12)
+
+
+def test_the_coefficients_are_solved_by_capytaine_itself(barge, monkeypatch):
+    """Issue 35: with Capytaine installed its own post_pro.rao solves the RAOs; the solve
+    written here for an installation without Capytaine gives the same to rounding."""
+    import capytaine.post_pro
+    from tac import bem
+
+    calls = []
+    real = capytaine.post_pro.rao
+    monkeypatch.setattr(capytaine.post_pro, "rao", lambda ds: calls.append(1) or real(ds))
+    coefficients = barge.drop_vars("RAO")
+    by_capytaine = tac.RaoTable.from_capytaine(coefficients)
+    assert calls == [1]
+    here = bem._solve_rao_here(coefficients)
+    np.testing.assert_allclose(here.transpose(*real(coefficients).dims).values,
+                               real(coefficients).values, rtol=1e-12, atol=1e-15)
+    assert by_capytaine == tac.RaoTable.from_capytaine(barge.drop_vars("RAO"))
 
 
 def test_mirrored_table_covers_the_circle(barge):

@@ -18,6 +18,8 @@ name says ``_deg``; frames are part of the names (``p_c_t`` is the TCP in the TA
   every variable, the scenario and version in the attributes).
 - ``tac.operability.run``: operability at a site, on all cores or a Dask cluster.
 - ``tac.plot`` (needs matplotlib, ``pip install tac[plot]``): the paper's figures.
+- ``tac.conventions``: the wave-heading conventions of VERES, Capytaine, WAMIT, OrcaFlex and
+  wavespectra in one table, with converters.
 
 The same names by domain: ``tac.kinematics``, ``tac.sea``, ``tac.control``, ``tac.sim``,
 ``tac.operability`` (each with its own type stubs).
@@ -27,7 +29,7 @@ Errors from the Rust side raise ``TacError`` (a ``ValueError``) with the Rust me
 
 from ._tac import *  # noqa: F403  (the names are listed once, in _tac's __all__)
 from ._tac import __all__ as __all__
-from . import control, kinematics, operability, sea, sim
+from . import control, conventions, kinematics, operability, sea, sim
 from .labels import flat_metrics, sweep_to_xarray
 from .operability import Operability
 
@@ -35,6 +37,7 @@ __all__ = [
     *__all__,
     "Operability",
     "control",
+    "conventions",
     "flat_metrics",
     "kinematics",
     "operability",

@@ -6,9 +6,10 @@ Capytaine (https://capytaine.org, Ancellin & Dias 2019) writes its results as an
 ``radiating_dof``/``influenced_dof``, complex values for the e^{-i omega t} time factor, in
 body axes x forward, y port, z up about each body's ``rotation_center``. Saved to netCDF, the
 complex variables are split over a ``complex`` dimension (``re``, ``im``). This module reads
-either, takes the ``RAO`` variable or solves the RAOs from the hydrodynamic coefficients the
-way Capytaine's ``post_pro.rao`` does, and hands them to ``RaoTable.from_arrays`` with
-``convention="capytaine"``. It needs xarray, not Capytaine.
+either, takes the ``RAO`` variable or solves the RAOs from the hydrodynamic coefficients with
+Capytaine's own ``post_pro.rao`` (or, where Capytaine is not installed, the same linear solve
+here), and hands them to ``RaoTable.from_arrays`` with ``convention="capytaine"``. It needs
+xarray, not Capytaine.
 """
 
 from __future__ import annotations
@@ -61,10 +62,20 @@ def _select_speed(ds: "xr.Dataset", speed: Optional[float], where: str) -> tuple
 
 
 def _solve_rao(ds: "xr.Dataset", where: str) -> "xr.DataArray":
-    """The RAOs X from (-omega^2 (M + A) - i omega B + C) X = F_exc (Capytaine's impedance in
-    the e^{-i omega t} convention: ``capytaine.post_pro.impedance.rao_transfer_function``)."""
-    import xarray as xr
+    """The RAOs X from (-omega^2 (M + A) - i omega B + C) X = F_exc: Capytaine's
+    ``post_pro.rao`` when Capytaine is installed, else ``_solve_rao_here``."""
+    _check_coefficients(ds, where)
+    if "excitation_force" not in ds:
+        ds = ds.assign(excitation_force=ds["diffraction_force"] + ds["Froude_Krylov_force"])
+    try:
+        from capytaine.post_pro import rao  # type: ignore[import-untyped, unused-ignore]
+    except ImportError:
+        return _solve_rao_here(ds)
+    solved: "xr.DataArray" = rao(ds)
+    return solved
 
+
+def _check_coefficients(ds: "xr.Dataset", where: str) -> None:
     need = ["added_mass", "radiation_damping", "inertia_matrix", "hydrostatic_stiffness"]
     missing = [n for n in need if n not in ds]
     if "excitation_force" not in ds and not {"diffraction_force", "Froude_Krylov_force"} <= set(ds):
@@ -73,9 +84,15 @@ def _solve_rao(ds: "xr.Dataset", where: str) -> "xr.DataArray":
         raise TacError(f"{where}: no RAO variable, and cannot solve for one without "
                        f"{', '.join(missing)} (add inertia_matrix and hydrostatic_stiffness "
                        "to the dataset as Capytaine's post_pro.rao requires)")
+
+
+def _solve_rao_here(ds: "xr.Dataset") -> "xr.DataArray":
+    """Capytaine's solve without Capytaine: its impedance in the e^{-i omega t} convention
+    (``capytaine.post_pro.impedance.rao_transfer_function``) against the excitation force."""
+    import xarray as xr
+
     omega = ds.coords["encounter_omega"] if "encounter_omega" in ds.coords else ds.coords["omega"]
-    fex = (ds["excitation_force"] if "excitation_force" in ds
-           else ds["diffraction_force"] + ds["Froude_Krylov_force"])
+    fex = ds["excitation_force"]
     h = (-omega**2 * (ds["inertia_matrix"] + ds["added_mass"])
          - 1j * omega * ds["radiation_damping"] + ds["hydrostatic_stiffness"])
     h, fex = xr.broadcast(h, fex, exclude=["radiating_dof", "influenced_dof"])

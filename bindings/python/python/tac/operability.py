@@ -167,7 +167,7 @@ class Operability:
             "e_s_rms_screen": (dims, per_cell([c["screen_e_s_rms"] for c in cells]),
                                {"units": "m", "long_name": "RMS of the uncompensated error e_s "
                                 "(eq. 61), frequency-domain screen"}),
-            "spectrum_tp": (dims, per_cell(self.table["tp"]),
+            "spectrum_tp_s": (dims, per_cell(self.table["tp"]),
                             {"units": "s", "long_name": "peak period of the spectrum"}),
             "probability": (("hs", kind), np.asarray(self.table["probability"]).reshape(nh, np_),
                             {"units": "1", "long_name": "probability of the sea state"}),
@@ -205,7 +205,7 @@ class Operability:
             "scenario_toml": self.table["scenario_toml"],
             "site": self.table["site"],
             "criteria": ", ".join(self.criteria),
-            "seeds": np.asarray(self.table["seeds"], dtype=np.int64),
+            "seeds": " ".join(str(s) for s in self.table["seeds"]),
             "band": self.table["band"],
             "operation_duration_s": self.table["duration"],
             "runs": self.runs,

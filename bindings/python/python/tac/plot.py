@@ -340,6 +340,8 @@ def operability_figure(result: Any,
     hs, per = result.hs, result.period
 
     def edges(c: np.ndarray) -> np.ndarray:
+        if c.size == 1:  # one bin: 1 m or 1 s wide, as the DNV diagram's
+            return np.array([c[0] - 0.5, c[0] + 0.5])
         mid = 0.5 * (c[1:] + c[:-1])
         return np.concatenate([[c[0] - (mid[0] - c[0])], mid, [c[-1] + (c[-1] - mid[-1])]])
 
