@@ -49,6 +49,8 @@ def main() -> None:
     (a.out / "barge_rao.csv").write_text(table.to_csv())
 
     sea = tac.SeaState(2.0, 9.0, heading_deg=180.0)
+    # The synthesis band (0.5-4 omega_p) reaches 2.8 rad/s, beyond the table's 2.2: tac says
+    # so (a TacWarning) and holds the end values there, 0.8 % of the wave variance.
     m = tac.vessel_motion(table, sea, duration=3600.0, dt=0.25, seed=1)
     w = np.linspace(0.5 * 2 * np.pi / 9.0, 4 * 2 * np.pi / 9.0, 5000)
     x3 = ds["RAO"].sel(wave_direction=np.pi, radiating_dof="Heave")

@@ -13,6 +13,7 @@ CASES = {
     "rao_to_figures.py": ["run.nc", "fig11_error.png"],
     "operability_question.py": ["operability.nc", "cells.csv", "polar.png"],
     "capytaine_hull.py": ["barge.nc", "barge_rao.csv", "run.nc"],
+    "barge_operability.py": ["barge_operability.nc", "cells.csv"],
     "measured_sea.py": ["scenario.toml", "run.csv"],
 }
 
