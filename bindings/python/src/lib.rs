@@ -136,7 +136,67 @@ fn only_numbers(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<()> {
     Ok(())
 }
 
-/// A float array of any shape from an array-like, with its shape checked against `shape`
+/// Whether `obj` is a pint quantity (a magnitude with units that converts).
+fn is_quantity(obj: &Bound<'_, PyAny>) -> bool {
+    ["magnitude", "units", "to", "to_base_units"]
+        .iter()
+        .all(|a| obj.hasattr(*a).unwrap_or(false))
+}
+
+/// The unit an argument's name states: `..._deg`, `..._rad_s`, `..._rad`, `..._s`, `..._m`.
+fn unit_of_name(name: &str) -> Option<&'static str> {
+    [
+        ("_deg", "degree"),
+        ("_rad_s", "radian / second"),
+        ("_rad", "radian"),
+        ("_s", "second"),
+        ("_m", "meter"),
+    ]
+    .into_iter()
+    .find(|(suffix, _)| name.ends_with(suffix))
+    .map(|(_, unit)| unit)
+}
+
+/// The magnitude of a pint quantity in `unit` (None: SI base units, angles in radians), or
+/// `obj` itself when it is not a quantity; a quantity of the wrong dimension is a `TypeError`
+/// naming the argument.
+pub(crate) fn magnitude<'py>(
+    name: &str,
+    obj: &Bound<'py, PyAny>,
+    unit: Option<&str>,
+) -> PyResult<Bound<'py, PyAny>> {
+    if !is_quantity(obj) {
+        return Ok(obj.clone());
+    }
+    let units = obj
+        .getattr("units")
+        .map_or_else(|_| String::new(), |u| u.to_string());
+    // pint takes radians as dimensionless: 1 Hz would become 1 rad/s, not 2 pi.
+    let per_time = obj
+        .call_method1("check", ("1/[time]",))
+        .and_then(|c| c.extract::<bool>())
+        .unwrap_or(false);
+    if unit == Some("radian / second") && per_time && !units.contains("radian") {
+        return Err(PyTypeError::new_err(format!(
+            "{name}: an angular frequency, in rad/s; a quantity in {units} (cycles) would be \
+             taken as rad/s: multiply it by 2 pi rad first"
+        )));
+    }
+    let converted = match unit {
+        Some(u) => obj.call_method1("to", (u,)),
+        None => obj.call_method0("to_base_units"),
+    }
+    .map_err(|e| {
+        PyTypeError::new_err(format!(
+            "{name}: a quantity in {units} cannot be taken as {} ({e})",
+            unit.unwrap_or("SI base units")
+        ))
+    })?;
+    converted.getattr("magnitude")
+}
+
+/// A float array of any shape from an array-like (or a pint quantity, converted to the unit
+/// the argument's name states, else to SI base units), with its shape checked against `shape`
 /// (`None`: any length on that axis). Wrong element types give `TypeError`, wrong shapes
 /// `ValueError`, both naming the argument.
 pub(crate) fn array<'py>(
@@ -144,6 +204,7 @@ pub(crate) fn array<'py>(
     obj: &Bound<'py, PyAny>,
     shape: &[Option<usize>],
 ) -> PyResult<PyArrayLikeDyn<'py, f64, AllowTypeChange>> {
+    let obj = &magnitude(name, obj, unit_of_name(name))?;
     only_numbers(name, obj)?;
     let a: PyArrayLikeDyn<'py, f64, AllowTypeChange> = obj.extract().map_err(|e: PyErr| {
         PyTypeError::new_err(format!(

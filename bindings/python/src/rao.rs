@@ -167,7 +167,13 @@ impl RaoTable {
             .iter()
             .copied()
             .collect();
-        let headings: Vec<f64> = array("headings", headings, &[None])?
+        // A pint quantity goes in the convention's heading unit.
+        let unit = match conv.heading_unit {
+            AngleUnit::Deg => "degree",
+            AngleUnit::Rad => "radian",
+        };
+        let headings = crate::magnitude("headings", headings, Some(unit))?;
+        let headings: Vec<f64> = array("headings", &headings, &[None])?
             .as_array()
             .iter()
             .copied()

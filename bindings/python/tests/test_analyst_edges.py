@@ -87,6 +87,27 @@ def test_arguments_name_their_units_and_the_old_names_still_work_with_a_warning(
                             criteria={"e_c_rms": 0.05}, seeds=[1], threads=1)
 
 
+def test_arrays_take_pint_quantities_in_any_unit_of_their_dimension():
+    pint = pytest.importorskip("pint")
+    u = pint.UnitRegistry()
+    w = np.linspace(0.2, 1.8, 9)
+    v = np.ones((2, 9, 6), complex)
+    plain = tac.RaoTable.from_arrays(w, [0.0, np.pi], v)
+    # Headings in degrees into a convention of radians, frequencies in rad/min.
+    assert tac.RaoTable.from_arrays((w * 60) * u("rad/min"), [0.0, 180.0] * u.degree, v) == plain
+    wamit = tac.RaoTable.from_arrays(w, [0.0, np.pi] * u.radian, v, convention="wamit")
+    assert wamit == tac.RaoTable.from_arrays(w, [0.0, 180.0], v, convention="wamit")
+    g = tac.Geometry.table4()
+    np.testing.assert_array_equal(g.fpk([10.0, 20.0, 30.0] * u.degree),
+                                  g.fpk(np.radians([10.0, 20.0, 30.0])))
+    sea = tac.SeaState(2.0, 9.0)
+    np.testing.assert_allclose(sea.density([0.5, 0.7] * u("rad/s")), sea.density([0.5, 0.7]))
+    with pytest.raises(TypeError, match="multiply it by 2 pi rad"):
+        sea.density([0.1] * u.hertz)  # pint would take 0.1 Hz as 0.1 rad/s
+    with pytest.raises(TypeError, match="omega_rad_s: a quantity in meter"):
+        sea.density([0.5] * u.meter)
+
+
 def test_heading_conventions_against_each_tool_s_own_data():
     # VERES: head seas (its 0) have no sway, its beam seas (90) the most.
     re1 = tac.RaoTable.from_file(RAO / "mss-supply" / "input.re1")
