@@ -315,6 +315,14 @@ impl OperabilityStudy {
         })
     }
 
+    /// The one line tac-sea's `RaoNotice` prints, from its JSON (as the results carry it).
+    #[staticmethod]
+    fn _notice_text(notice_json: &str) -> PyResult<String> {
+        serde_json::from_str::<tac_sea::RaoNotice>(notice_json)
+            .map(|n| n.to_string())
+            .map_err(err)
+    }
+
     /// Number of cells (headings x H_s bins x periods).
     #[getter]
     fn cells(&self) -> usize {

@@ -251,23 +251,7 @@ def _floats(values: Any) -> np.ndarray:
 
 def _notice_text(notice: Optional[dict[str, Any]]) -> str:
     """A RAO notice (the JSON of tac-sea's ``RaoNotice``) as the one line Rust prints."""
-    if notice is None:
-        return ""
-    lo, hi = notice["omega_range_rad_s"]
-    beyond = {"hold": "took the end value", "zero": "took zero motion",
-              "refuse": "are refused"}[notice["policy"]]
-    parts = []
-    for side, which, w in (("below", "first", lo), ("above", "last", hi)):
-        o = notice[side]
-        if o["count"]:
-            parts.append(f"{o['count']} queries ({100 * o['share']:.2f} % of the wave variance) "
-                         f"{side} its {which} frequency {w:.4f} rad/s {beyond}")
-    for g in notice["gaps"]:
-        q = g["queried"]
-        parts.append(f"{q['count']} queries ({100 * q['share']:.2f} % of the wave variance) "
-                     f"between its headings {g['from_deg']:.1f} and {g['to_deg']:.1f} deg, a gap "
-                     "over twice its median spacing, interpolated across it")
-    return f"RAO table used beyond its data (policy `{notice['policy']}`): " + "; ".join(parts)
+    return "" if notice is None else OperabilityStudy._notice_text(json.dumps(notice))
 
 
 def _criterion(quantity: str, limit: float) -> str:
