@@ -185,6 +185,11 @@ def test_runs_and_studies_report_where_they_went_beyond_the_table(capytaine_barg
     assert notice["policy"] == "hold" and notice["above"]["count"] > 0
     with pytest.raises(tac.TacError, match="vessel.rao_extrapolation"):
         tac.simulate(s.replace({"vessel.rao_extrapolation": "refuse"}))
+    with pytest.warns(tac.TacWarning, match="2 of 2 runs used the RAO table beyond"):
+        runs = tac.sweep(s, hs=[0.5, 1.0], threads=2)
+    ds = tac.sweep_to_xarray(runs, s)
+    assert all("above its last frequency" in str(n) for n in ds["rao_notice"].values.ravel())
+    assert tac.Scenario.from_dataset(ds) == s
     site = tac.ScatterDiagram([0.5], [4.0], [[1.0]], kind="tp")
     with pytest.warns(tac.TacWarning, match="relative heading 180 deg: RAO table used beyond"):
         op = tac.operability.run(s, site, relative_headings_deg=[180.0],

@@ -185,13 +185,18 @@ def sweep_to_xarray(runs: Sequence[Mapping[str, Any]],
     """The metrics dicts of ``tac.sweep`` (or ``saturation_onset``'s ``runs``) as a Dataset over
     (relative_heading_deg, tp, hs, seed): one variable per metric (dotted keys joined by
     underscores: ``e_c_norm_rms``), ``units`` and ``long_name`` on each, the crane's per-joint figures over ``crane_joint``; combinations not run are NaN.
-    ``scenario`` (a ``tac.Scenario``), if given, goes into the attributes as TOML."""
+    ``scenario`` (a ``tac.Scenario``), if given, goes into the attributes as TOML. Runs that
+    used their RAO table beyond its data say so in ``rao_notice`` (a string; empty where
+    none)."""
     import pandas as pd
     import xarray as xr
 
+    from .operability import _notice_text
+
     if not runs:
         raise ValueError("runs: an empty list; give the metrics dicts of at least one run")
-    flat = [flat_metrics(r) for r in runs]
+    notices = [_notice_text(r.get("rao_notice")) for r in runs]
+    flat = [flat_metrics({k: v for k, v in r.items() if k != "rao_notice"}) for r in runs]
     dims = [d for d, _, _ in _SWEEP_DIMS]
     index = pd.MultiIndex.from_tuples([tuple(r[d] for d in dims) for r in flat], names=dims)
     if index.has_duplicates:
@@ -211,6 +216,9 @@ def sweep_to_xarray(runs: Sequence[Mapping[str, Any]],
         else:
             da = xr.DataArray.from_series(pd.Series([float(r[key]) for r in flat], index=index))
         ds[key.replace(".", "_")] = da.assign_attrs(units=unit, long_name=description)
+    ds["rao_notice"] = xr.DataArray.from_series(pd.Series(notices, index=index)).fillna("") \
+        .astype(str).assign_attrs(long_name="where the run used its RAO table beyond its data "
+                                            "(empty: nowhere)")
     for d, unit, long_name in _SWEEP_DIMS:
         ds[d].attrs.update({"units": unit, "long_name": long_name})
     ds.attrs.update({
