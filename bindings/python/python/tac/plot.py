@@ -69,7 +69,7 @@ def run_title(result: SimResult, shown: Optional[tuple[float, float]] = None) ->
              f"{m['relative_heading_deg']:.0f}° to the vessel, seed {m['seed']}, "
              f"{result.scenario.duration:g} s run")
     if shown is not None:
-        title += f", t = {shown[0]:g}-{shown[1]:g} s shown"
+        title += f", t = {shown[0]:.0f}-{shown[1]:.0f} s shown"
     return title
 
 
