@@ -106,11 +106,13 @@ def test_dask_local_cluster_gives_the_local_table():
     with distributed.LocalCluster(
         n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
     ) as cluster, distributed.Client(cluster) as client:
-        rounds = []
+        seen = []
         remote = tac.operability.run(
-            **small_study_args(), client=client, progress=lambda k, n: rounds.append(n)
+            **small_study_args(), client=client, progress=lambda k, n: seen.append((k, n))
         )
-    assert rounds and sum(rounds) == remote.runs
+    # One call per run as it came back; all of them ran.
+    assert [k for k, _ in seen] == list(range(1, remote.runs + 1))
+    assert seen[-1] == (remote.runs, remote.runs)
     assert remote.table == local.table | {"screen_seconds": remote.table["screen_seconds"]}
 
 

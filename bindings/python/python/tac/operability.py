@@ -287,7 +287,8 @@ def run(
 
     ``client``: a ``dask.distributed.Client``: the simulations of each round of the search go
     to its workers; None runs everything here on ``threads`` cores (default all) without the
-    GIL. ``progress(round, runs)`` is called before each distributed round. ``headings_deg``
+    GIL; on a cluster each run is submitted as soon as the search needs it and
+    ``progress(finished, submitted)`` is called as each comes back. ``headings_deg``
     is the former name of ``relative_headings_deg`` (deprecated).
 
     Where the screen uses the scenario's RAO table beyond its data, the result says so
@@ -309,18 +310,51 @@ def run(
     if client is None:
         return Operability(json.loads(study.run_json(threads)))
     study.screen()
-    round_ = 0
-    while True:
-        probes = study.pending()
-        if not probes:
-            break
-        round_ += 1
-        if progress is not None:
-            progress(round_, len(probes))
-        scenarios = [study.probe_scenario(c, s) for c, s in probes]
-        futures = client.map(simulate_metrics_json, scenarios, pure=False)
-        study.record(probes, client.gather(futures))
+    _search_on(client, study, progress)
     return Operability(json.loads(study.result_json()))
+
+
+def _search_on(client: Any, study: OperabilityStudy,
+               progress: Optional[Callable[[int, int], None]]) -> None:
+    """The study's search on a Dask cluster, submitting each run as soon as the search knows
+    it needs it: a cell's seeds are recorded together (in the study's seed order, as the local
+    run records them, so the table is the same to the last bit) the moment the last of them
+    comes back, and that column's next cell goes out at once, while the other columns' runs are
+    still going (no rounds to wait out)."""
+    from dask.distributed import as_completed
+
+    seeds: dict[int, list[int]] = {}
+    results: dict[int, dict[int, str]] = {}
+    submitted: dict[Any, tuple[int, int]] = {}
+    queued: set[tuple[int, int]] = set()
+    finished = 0
+    flow = as_completed()
+
+    def submit_pending() -> None:
+        for cell, seed in study.pending():
+            if (cell, seed) in queued:
+                continue
+            queued.add((cell, seed))
+            seeds.setdefault(cell, []).append(seed)
+            future = client.submit(simulate_metrics_json, study.probe_scenario(cell, seed),
+                                   pure=False)
+            submitted[future] = (cell, seed)
+            flow.add(future)
+
+    submit_pending()
+    try:
+        for future in flow:
+            cell, seed = submitted.pop(future)
+            results.setdefault(cell, {})[seed] = future.result()
+            finished += 1
+            if progress is not None:
+                progress(finished, len(queued))
+            if len(results[cell]) == len(seeds[cell]):
+                order = seeds[cell]
+                study.record([(cell, s) for s in order], [results[cell][s] for s in order])
+                submit_pending()
+    finally:
+        client.cancel(list(submitted))
 
 
 class _CallableModule(types.ModuleType):
