@@ -8,7 +8,7 @@ use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray2};
 use pyo3::prelude::*;
 use std::sync::atomic::AtomicBool;
-use tac_operability::{Criterion, Probe, Screen, Search, Study};
+use tac_operability::{Criterion, Probe, Screen, Search, Study, simulate_probe};
 use tac_sea::{DnvJointModel, PeriodKind, ScatterDiagram as Core};
 use tac_sim::{Metrics, simulate_until};
 
@@ -217,8 +217,11 @@ fn criteria_of(texts: &[String]) -> PyResult<Vec<Criterion>> {
 
 #[pymethods]
 impl OperabilityStudy {
+    /// `exhaustive`: run every simulation to its end (by default a run stops once its cell is
+    /// certain to fail: no verdict changes).
     #[new]
-    #[pyo3(signature = (scenario, scatter, headings_deg, criteria, seeds, band = 0.25))]
+    #[pyo3(signature = (scenario, scatter, headings_deg, criteria, seeds, band = 0.25,
+                        exhaustive = false))]
     fn new(
         scenario: &Scenario,
         scatter: &ScatterDiagram,
@@ -226,16 +229,20 @@ impl OperabilityStudy {
         criteria: Vec<String>,
         seeds: Vec<u64>,
         band: f64,
+        exhaustive: bool,
     ) -> PyResult<Self> {
-        let study = Study::new(
-            scenario.s.clone(),
-            scatter.d.clone(),
-            headings_deg,
-            criteria_of(&criteria)?,
-            seeds,
-            band,
-        )
-        .map_err(err)?;
+        let study = Study {
+            exhaustive,
+            ..Study::new(
+                scenario.s.clone(),
+                scatter.d.clone(),
+                headings_deg,
+                criteria_of(&criteria)?,
+                seeds,
+                band,
+            )
+            .map_err(err)?
+        };
         Ok(Self {
             study,
             state: None,
@@ -255,10 +262,19 @@ impl OperabilityStudy {
         criteria: Vec<String>,
         seeds: Vec<u64>,
         band: f64,
+        exhaustive: bool,
         screened: bool,
         records: Vec<Record>,
     ) -> PyResult<Self> {
-        let mut me = Self::new(scenario, scatter, headings_deg, criteria, seeds, band)?;
+        let mut me = Self::new(
+            scenario,
+            scatter,
+            headings_deg,
+            criteria,
+            seeds,
+            band,
+            exhaustive,
+        )?;
         if screened {
             me.screen(py)?;
         }
@@ -283,6 +299,7 @@ impl OperabilityStudy {
             Vec<u64>,
             f64,
             bool,
+            bool,
             Vec<Record>,
         ),
     )> {
@@ -299,6 +316,7 @@ impl OperabilityStudy {
                 st.criteria.iter().map(ToString::to_string).collect(),
                 st.seeds.clone(),
                 st.band,
+                st.exhaustive,
                 me.state.is_some(),
                 me.records.clone(),
             ),
@@ -347,6 +365,24 @@ impl OperabilityStudy {
             .into_iter()
             .map(|p| (p.cell, p.seed))
             .collect())
+    }
+
+    /// What a worker runs for a probe: `simulate_probe_json(*study.probe_args(cell, seed))`
+    /// (the probe's scenario, the criteria, the number of seeds, exhaustive).
+    fn probe_args(&self, cell: usize, seed: u64) -> PyResult<(Scenario, Vec<String>, usize, bool)> {
+        let scenario = self.probe_scenario(cell, seed)?;
+        let criteria = self
+            .study
+            .criteria
+            .iter()
+            .map(ToString::to_string)
+            .collect();
+        Ok((
+            scenario,
+            criteria,
+            self.study.seeds.len(),
+            self.study.exhaustive,
+        ))
     }
 
     /// The scenario of a cell and seed.
@@ -431,7 +467,28 @@ fn simulate_metrics_json(py: Python<'_>, scenario: &Scenario) -> PyResult<String
     serde_json::to_string(&m).map_err(err)
 }
 
+/// One probe's run as a study makes it (`OperabilityStudy.probe_args`): to its end when
+/// `exhaustive`, else until its cell is certain to fail; its metrics as JSON, without the GIL.
+#[pyfunction]
+#[pyo3(signature = (scenario, criteria, seeds, exhaustive = false))]
+fn simulate_probe_json(
+    py: Python<'_>,
+    scenario: &Scenario,
+    criteria: Vec<String>,
+    seeds: usize,
+    exhaustive: bool,
+) -> PyResult<String> {
+    let (s, criteria) = (scenario.s.clone(), criteria_of(&criteria)?);
+    let stop = AtomicBool::new(false);
+    let m = interruptible(py, &stop, || {
+        simulate_probe(&s, &criteria, seeds, exhaustive, &stop)
+    })?
+    .map_err(err)?;
+    serde_json::to_string(&m).map_err(err)
+}
+
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(simulate_probe_json, m)?)?;
     m.add_class::<ScatterDiagram>()?;
     m.add_class::<OperabilityStudy>()?;
     m.add_function(wrap_pyfunction!(simulate_metrics_json, m)?)

@@ -226,7 +226,7 @@ def test_the_dataset_carries_everything_the_json_has_and_reruns_itself(tmp_path)
     assert ds.operable.dtype == bool
     # Everything cells.csv has, by name.
     header = ("heading_deg,hs_m,tp_s,spectrum_tp_s,probability,operable,source,governing,"
-              "e_s_rms_screen,e_c_rms_screen,e_c_rms_mean,e_c_rms_min,e_c_rms_max").split(",")
+              "stopped_early,e_s_rms_screen,e_c_rms_screen,e_c_rms_mean,e_c_rms_min,e_c_rms_max").split(",")
     names = {"heading_deg": "relative_heading_deg", "hs_m": "hs"}
     for col in header:
         assert names.get(col, col) in ds.variables, col

@@ -116,6 +116,23 @@ def test_dask_local_cluster_gives_the_local_table():
     assert remote.table == local.table | {"screen_seconds": remote.table["screen_seconds"]}
 
 
+def test_exhaustive_runs_give_the_same_verdicts():
+    """Issue 34: by default a run stops once its cell is certain to fail; exhaustive=True runs
+    every one to its end. The verdicts, limits and percentages are the same."""
+    args = {**small_study_args(), "criteria": {"e_c_max": 0.05, "exit_probability": 0.05},
+            "band": 2.0}
+    quick = tac.operability.run(**args, threads=2)
+    full = tac.operability.run(**args, threads=2, exhaustive=True)
+    for key in ("limit_hs", "percent_operable", "runs"):
+        assert quick.table[key] == full.table[key], key
+    verdicts = lambda r: [(c["operable"], c["source"]) for c in r.table["cells"]]  # noqa: E731
+    assert verdicts(quick) == verdicts(full)
+    assert quick.table["runs_stopped_early"] > 0 == full.table["runs_stopped_early"]
+    assert quick.table["simulated_seconds"] < full.table["simulated_seconds"]
+    stopped = quick.to_xarray()["stopped_early"].values
+    assert not (stopped & quick.to_xarray()["operable"].values).any()
+
+
 def test_margin_criterion_is_a_lower_bound():
     r = tac.operability.run(
         **{**small_study_args(), "criteria": {"min_margin": 0.3, "e_c_max": 0.05}}, threads=2

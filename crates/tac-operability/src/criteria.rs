@@ -115,6 +115,23 @@ impl Quantity {
         }
     }
 
+    /// A lower bound of the run's final figure from its metrics so far (`done`: the share of
+    /// the evaluated time they cover), for the quantities that have one: largest values only
+    /// grow (`e_c_max`, `sway_max_deg`, `crane_rate_use`, `exit_probability`); an RMS over the
+    /// whole run is at least the RMS so far times sqrt(done), a fraction at least the fraction
+    /// so far times done. None for `e_c_p95` and `min_margin` (the rest of the run can move them
+    /// either way, or only down where a lower bound would be needed).
+    pub fn lower_bound(self, so_far: &Metrics, done: f64) -> Option<f64> {
+        let done = done.clamp(0.0, 1.0);
+        let v = self.of_run(so_far);
+        match self {
+            Self::EcMax | Self::SwayMaxDeg | Self::CraneRateUse | Self::ExitProbability => Some(v),
+            Self::EcRms | Self::SwayRmsDeg | Self::LoadErrorRms => Some(v * done.sqrt()),
+            Self::SaturatedFraction => Some(v * done),
+            Self::EcP95 | Self::MinMargin => None,
+        }
+    }
+
     /// The screen's figure, if it has one.
     pub fn of_prediction(self, p: &Prediction) -> Option<f64> {
         match self {

@@ -16,5 +16,5 @@ mod table;
 
 pub use criteria::{Criterion, CriterionError, Predicted, Quantity};
 pub use linear::{LinearModel, Prediction, Transfer, log_grid};
-pub use study::{Probe, Screen, Search, Study, StudyError};
+pub use study::{Probe, Screen, Search, Study, StudyError, fails_already, simulate_probe};
 pub use table::{CellResult, Operability, SeedStats, Source};

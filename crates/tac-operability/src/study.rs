@@ -16,9 +16,9 @@ use crate::linear::{LinearModel, Prediction, log_grid};
 use crate::table::{CellResult, Operability, SeedStats, Source, cell_indices};
 use rayon::prelude::*;
 use std::collections::BTreeMap;
-use std::sync::atomic::AtomicBool;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use tac_sea::{RaoNotice, ScatterDiagram, Spectrum};
-use tac_sim::{Metrics, Scenario, ScenarioError, SimError, run_all};
+use tac_sim::{Metrics, Scenario, ScenarioError, SimError, simulate_decided, simulate_until};
 
 /// What to study.
 #[derive(Debug, Clone, PartialEq)]
@@ -38,6 +38,9 @@ pub struct Study {
     /// Band of trust of the screen, relative in H_s: cells within a factor (1 + band) of the
     /// screen's limiting H_s are simulated.
     pub band: f64,
+    /// Run every simulation to its end; false (the default): a run stops as soon as its cell
+    /// is certain to fail ([`Study::fails_already`]), which changes no verdict.
+    pub exhaustive: bool,
 }
 
 /// One time-domain run the search needs: a cell (index into the study's cells) and a seed.
@@ -93,6 +96,32 @@ pub enum StudyError {
     Sim(#[from] SimError),
 }
 
+/// [`Study::fails_already`] for `criteria` judged over the means of `seeds` runs.
+pub fn fails_already(criteria: &[Criterion], seeds: usize, so_far: &Metrics, done: f64) -> bool {
+    let seeds = seeds.max(1) as f64;
+    criteria.iter().any(|c| {
+        !c.at_least()
+            && c.quantity
+                .lower_bound(so_far, done)
+                .is_some_and(|lb| c.utilisation(lb / seeds) > 1.0)
+    })
+}
+
+/// [`Study::simulate`] for a probe's scenario `sc` (what a worker of a distributed executor
+/// runs): to its end when `exhaustive`, else until [`fails_already`].
+pub fn simulate_probe(
+    sc: &Scenario,
+    criteria: &[Criterion],
+    seeds: usize,
+    exhaustive: bool,
+    stop: &AtomicBool,
+) -> Result<Metrics, SimError> {
+    if exhaustive {
+        return simulate_until(sc, &mut |_| {}, stop).map(|r| r.metrics);
+    }
+    simulate_decided(sc, &|m, done| fails_already(criteria, seeds, m, done), stop).map(|(m, _)| m)
+}
+
 fn invalid(field: &'static str, message: String) -> StudyError {
     StudyError::Invalid { field, message }
 }
@@ -141,6 +170,7 @@ impl Study {
             criteria,
             seeds,
             band,
+            exhaustive: false,
         })
     }
 
@@ -339,8 +369,41 @@ impl Study {
         }
     }
 
-    /// Whether a simulated cell meets every criterion (seed means).
+    /// Whether a run's metrics so far (`done`: the share of its evaluated time) make its cell
+    /// fail whatever the rest of it and the other seeds do: some criterion's lower bound
+    /// ([`crate::Quantity::lower_bound`]) over the seeds' mean, counting this seed alone (the
+    /// others' figures are at least 0), is over its limit. `exit_probability <= 0.05` with
+    /// three seeds fails at the first saturated tick of any of them.
+    pub fn fails_already(&self, so_far: &Metrics, done: f64) -> bool {
+        fails_already(&self.criteria, self.seeds.len(), so_far, done)
+    }
+
+    /// One probe's run: to its end when [`Study::exhaustive`], else until its cell is certain
+    /// to fail. The metrics cover the ticks run (`evaluated` short of the operation's duration
+    /// when it stopped early).
+    pub fn simulate(&self, probe: Probe, stop: &AtomicBool) -> Result<Metrics, SimError> {
+        simulate_probe(
+            &self.scenario(probe),
+            &self.criteria,
+            self.seeds.len(),
+            self.exhaustive,
+            stop,
+        )
+    }
+
+    /// Whether a run stopped before the operation's end (decided by
+    /// [`Study::fails_already`]).
+    pub fn stopped_early(&self, m: &Metrics) -> bool {
+        let full = self.base.duration - self.base.settle;
+        m.evaluated < full - 0.5 / self.base.control.rate_hz
+    }
+
+    /// Whether a simulated cell meets every criterion (seed means); a cell with a run stopped
+    /// early does not (it stopped because it could not).
     fn passes(&self, runs: &[Metrics]) -> bool {
+        if runs.iter().any(|m| self.stopped_early(m)) {
+            return false;
+        }
         self.criteria.iter().all(|c| {
             let mean = SeedStats::of(runs.iter().map(|m| c.quantity.of_run(m))).mean;
             c.utilisation(mean) <= 1.0
@@ -363,8 +426,15 @@ impl Study {
             if probes.is_empty() {
                 break;
             }
-            let scenarios: Vec<Scenario> = probes.iter().map(|&p| self.scenario(p)).collect();
-            let metrics = run_all(&scenarios, done, stop)?;
+            let finished = AtomicUsize::new(0);
+            let metrics = probes
+                .par_iter()
+                .map(|&p| {
+                    let m = self.simulate(p, stop);
+                    done(finished.fetch_add(1, Ordering::Relaxed) + 1, probes.len());
+                    m
+                })
+                .collect::<Result<Vec<_>, _>>()?;
             search.record(self, &probes, metrics);
         }
         search.finish(self, &screen)
@@ -470,6 +540,7 @@ impl Search {
                 operable,
                 source,
                 governing,
+                stopped_early: runs.is_some_and(|r| r.iter().any(|m| study.stopped_early(m))),
                 screen_e_s_rms: screen.predictions[c].e_s_rms,
                 screen: screen_values,
                 simulated,
@@ -488,7 +559,7 @@ impl Search {
             cells,
             limit_hs,
             &self.screen_limit_hs,
-            self.runs.values().map(Vec::len).sum(),
+            &self.runs.values().flatten().collect::<Vec<_>>(),
         ))
     }
 }

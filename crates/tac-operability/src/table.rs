@@ -6,6 +6,7 @@ use crate::criteria::Criterion;
 use crate::study::{Screen, Study};
 use serde::Serialize;
 use std::fmt::Write as _;
+use tac_sim::Metrics;
 
 /// (heading, hs, period) indices of cell `cell` among `nh` H_s bins and `np` periods: cells
 /// run `(heading * nh + hs) * np + period`.
@@ -82,6 +83,9 @@ pub struct CellResult {
     pub screen: Vec<Option<f64>>,
     /// The simulations' figures per criterion, where the cell was run.
     pub simulated: Option<Vec<SeedStats>>,
+    /// Whether a run of the cell stopped once the cell was certain to fail (its figures
+    /// then cover the ticks run; `Study::exhaustive` runs every one to its end).
+    pub stopped_early: bool,
 }
 
 /// The operability of a scenario at a site.
@@ -133,6 +137,10 @@ pub struct Operability {
     pub percent_operable: Vec<f64>,
     /// Time-domain runs made.
     pub runs: usize,
+    /// Of them, the runs stopped once their cell was certain to fail.
+    pub runs_stopped_early: usize,
+    /// Simulated time of all the runs (settling included), s.
+    pub simulated_seconds: f64,
     /// Wall-clock time of the screen, s.
     pub screen_seconds: f64,
 }
@@ -147,7 +155,7 @@ impl Operability {
         cells: Vec<CellResult>,
         limit_hs: Vec<Option<f64>>,
         screen_limit_hs: &[Option<f64>],
-        runs: usize,
+        runs: &[&Metrics],
     ) -> Self {
         let last = study.scatter.hs[study.scatter.hs.len() - 1];
         let screen_limit_beyond = screen_limit_hs
@@ -191,7 +199,9 @@ impl Operability {
             screen_limit_beyond,
             rao_notices: screen.rao_notices.clone(),
             percent_operable,
-            runs,
+            runs: runs.len(),
+            runs_stopped_early: runs.iter().filter(|m| study.stopped_early(m)).count(),
+            simulated_seconds: runs.iter().map(|m| m.evaluated + study.base.settle).sum(),
             screen_seconds: screen.seconds,
         }
     }
@@ -207,7 +217,7 @@ impl Operability {
     pub fn cells_csv(&self) -> String {
         let mut out = format!(
             "heading_deg,hs_m,{},spectrum_tp_s,probability,operable,source,governing,\
-             e_s_rms_screen",
+             stopped_early,e_s_rms_screen",
             self.period_kind
         );
         for c in &self.criteria {
@@ -220,7 +230,7 @@ impl Operability {
             let (k, i, j) = self.indices(c);
             write!(
                 out,
-                "{},{},{},{:.3},{:.6e},{},{},{},{:.6e}",
+                "{},{},{},{:.3},{:.6e},{},{},{},{},{:.6e}",
                 self.headings_deg[k],
                 self.hs[i],
                 self.period[j],
@@ -229,6 +239,7 @@ impl Operability {
                 r.operable,
                 r.source.name(),
                 r.governing.map_or("", |g| self.criteria[g].quantity.name()),
+                r.stopped_early,
                 r.screen_e_s_rms
             )
             .ok();
@@ -302,10 +313,13 @@ impl Operability {
             .count();
         write!(
             out,
-            "  {} cells: screened in {:.3} s; {simulated} simulated ({} runs)",
+            "  {} cells: screened in {:.3} s; {simulated} simulated ({} runs, {:.0} s simulated, \
+             {} runs stopped once their cell was certain to fail)",
             self.cells.len(),
             self.screen_seconds,
-            self.runs
+            self.runs,
+            self.simulated_seconds,
+            self.runs_stopped_early
         )
         .ok();
         out

@@ -214,3 +214,63 @@ fn the_screen_limit_stays_inside_the_diagram_and_the_result_carries_e_s_and_the_
     // The built-in vessel's table covers the paper's sea: nothing to report.
     assert_eq!(op.rao_notices, vec![None]);
 }
+
+/// Issue 34: a run stops once its cell is certain to fail; the bounds it stops on are lower
+/// bounds of the full run's figures (checked against the full run, tick for tick the same), and
+/// the study's verdicts are those of the exhaustive study.
+#[test]
+fn runs_stop_once_their_cell_fails_and_no_verdict_changes() {
+    use std::cell::RefCell;
+    use tac_operability::Criterion as C;
+    // Bounds against the full run: a sea that saturates the workspace.
+    let mut sc = Scenario::paper();
+    (sc.duration, sc.sea.hs, sc.output.series_hz) = (310.0, 5.0, 0.0);
+    let seen = RefCell::new(Vec::new());
+    let (full, decided) = tac_sim::simulate_decided(
+        &sc,
+        &|m, done| {
+            seen.borrow_mut().push((m.clone(), done));
+            false
+        },
+        &AtomicBool::new(false),
+    )
+    .unwrap();
+    assert!(!decided && full.saturated_time > 0.0);
+    let seen = seen.into_inner();
+    assert!(seen.len() > 20 && seen.last().unwrap().1 <= 1.0);
+    for q in Quantity::ALL {
+        for (m, done) in &seen {
+            if let Some(lb) = q.lower_bound(m, *done) {
+                assert!(
+                    lb <= q.of_run(&full) * (1.0 + 1e-12) + 1e-15,
+                    "{q:?} at {done}"
+                );
+            }
+        }
+    }
+    // The study both ways.
+    let exhaustive = Study {
+        exhaustive: true,
+        ..small_study(false)
+    };
+    let quick = small_study(false);
+    let stop = AtomicBool::new(false);
+    let (a, b) = (
+        exhaustive.run(&|_, _| {}, &stop).unwrap(),
+        quick.run(&|_, _| {}, &stop).unwrap(),
+    );
+    println!("{}\n{}", a.summary(), b.summary());
+    assert_eq!(a.limit_hs, b.limit_hs);
+    assert_eq!(a.percent_operable, b.percent_operable);
+    for (x, y) in a.cells.iter().zip(&b.cells) {
+        assert_eq!((x.operable, x.source), (y.operable, y.source));
+        assert!(!x.stopped_early);
+        assert!(!y.stopped_early || !y.operable);
+    }
+    assert_eq!(a.runs, b.runs);
+    assert!(b.runs_stopped_early > 0 && a.runs_stopped_early == 0);
+    assert!(b.simulated_seconds < a.simulated_seconds);
+    // A criterion with no bound never stops a run, however far over its limit.
+    let p95 = [C::new(Quantity::EcP95, 1e-9).unwrap()];
+    assert!(!tac_operability::fails_already(&p95, 1, &full, 1.0));
+}

@@ -43,7 +43,7 @@ pub use scenario::{
     Noise, OchiHubblePeaks, Output, Scenario, ScenarioError, SeaSettings, Sensors, SpectrumKind,
     SpectrumTableSettings, SteepnessCheck, Vessel,
 };
-pub use simulate::{simulate, simulate_until};
+pub use simulate::{simulate, simulate_decided, simulate_until};
 pub use simulation::Simulation;
 pub use sweep::{Onset, SweepSpec, run_all, saturation_onset, thread_pool};
 pub use tick::{LoadTick, Sensed, Tick};

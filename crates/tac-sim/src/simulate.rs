@@ -1,7 +1,7 @@
 //! A whole run: resolve the scenario once, step it to the end, record metrics and series.
 
 use crate::error::SimError;
-use crate::record::SimResult;
+use crate::record::{Metrics, SimResult};
 use crate::scenario::Scenario;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -45,4 +45,34 @@ pub fn simulate_until(
         metrics: metrics.finish(),
         series: series.finish(),
     })
+}
+
+/// A run that ends as soon as `decided` says its outcome is known: `decided` sees the metrics
+/// so far and the share of the evaluated time (after `settle`) they cover, every poll (at fixed
+/// ticks, so the same scenario always stops at the same tick). Returns the metrics (of the
+/// ticks run: `evaluated` says how far) and whether the run was decided before its end. No time
+/// series is kept. `stop` as for [`simulate_until`].
+pub fn simulate_decided(
+    sc: &Scenario,
+    decided: &dyn Fn(&Metrics, f64) -> bool,
+    stop: &AtomicBool,
+) -> Result<(Metrics, bool), SimError> {
+    let mut sim = sc.resolve()?;
+    let mut metrics = sim.metrics_recorder();
+    let (_, ticks) = sim.progress();
+    let poll_every = (ticks / 100).clamp(1, POLL_TICKS);
+    let evaluated = (sc.duration - sc.settle).max(f64::MIN_POSITIVE);
+    while let Some(tick) = sim.step()? {
+        metrics.record(&tick);
+        if tick.k % poll_every == 0 {
+            if stop.load(Ordering::Relaxed) {
+                return Err(SimError::Stopped);
+            }
+            let so_far = metrics.finish();
+            if so_far.evaluated > 0.0 && decided(&so_far, so_far.evaluated / evaluated) {
+                return Ok((so_far, true));
+            }
+        }
+    }
+    Ok((metrics.finish(), false))
 }

@@ -33,6 +33,7 @@ from .sim import (
     sweep as sweep,
     saturation_onset as saturation_onset,
     simulate_metrics_json as simulate_metrics_json,
+    simulate_probe_json as simulate_probe_json,
 )
 
 __version__: str
@@ -60,6 +61,7 @@ __all__ = [
     "series_quantities",
     "simulate",
     "simulate_metrics_json",
+    "simulate_probe_json",
     "supply_vessel_periods",
     "sweep",
     "vessel_motion",
@@ -79,6 +81,7 @@ class OperabilityStudy:
         criteria: Sequence[str],
         seeds: Sequence[int],
         band: float,
+        exhaustive: bool,
         screened: bool,
         records: Sequence[tuple[Sequence[tuple[int, int]], Sequence[str]]],
     ) -> OperabilityStudy: ...
@@ -94,12 +97,14 @@ class OperabilityStudy:
         criteria: Sequence[str],
         seeds: Sequence[int],
         band: float = 0.25,
+        exhaustive: bool = False,
     ) -> OperabilityStudy: ...
     @property
     def cells(self) -> int: ...
     def screen(self) -> None: ...
     def pending(self) -> list[tuple[int, int]]: ...
     def probe_scenario(self, cell: int, seed: int) -> Scenario: ...
+    def probe_args(self, cell: int, seed: int) -> tuple[Scenario, list[str], int, bool]: ...
     def record(self, probes: Sequence[tuple[int, int]], metrics_json: Sequence[str]) -> None: ...
     def result_json(self) -> str: ...
     def run_json(self, threads: Optional[int] = None) -> str: ...

@@ -38,7 +38,7 @@ from ._tac import (
     Scenario,
     TacWarning,
     __version__,
-    simulate_metrics_json,
+    simulate_probe_json,
 )
 from .labels import _CONVENTIONS
 
@@ -164,6 +164,9 @@ class Operability:
             "governing": (dims, per_cell(["" if c["governing"] is None else names[c["governing"]]
                                           for c in cells], str),
                           {"long_name": "criterion nearest (or furthest over) its limit"}),
+            "stopped_early": (dims, per_cell([c["stopped_early"] for c in cells], bool),
+                              {"long_name": "a run stopped once the cell was certain to fail "
+                               "(its figures cover the ticks run)"}),
             "e_s_rms_screen": (dims, per_cell([c["screen_e_s_rms"] for c in cells]),
                                {"units": "m", "long_name": "RMS of the uncompensated error e_s "
                                 "(eq. 61), frequency-domain screen"}),
@@ -209,6 +212,8 @@ class Operability:
             "band": self.table["band"],
             "operation_duration_s": self.table["duration"],
             "runs": self.runs,
+            "runs_stopped_early": self.table["runs_stopped_early"],
+            "simulated_seconds": self.table["simulated_seconds"],
             "rao_extrapolation": self.scenario.to_dict()["vessel"]["rao_extrapolation"],
         }
         return xr.Dataset(data, coords=coords, attrs=attrs)
@@ -276,6 +281,7 @@ def run(
     threads: Optional[int] = None,
     progress: Optional[Callable[[int, int], None]] = None,
     *,
+    exhaustive: bool = False,
     headings_deg: Optional[Sequence[float]] = None,
 ) -> Operability:
     """The operability of ``scenario`` (default the paper's) at the site ``scatter`` (default
@@ -288,7 +294,10 @@ def run(
     ``client``: a ``dask.distributed.Client``: the simulations of each round of the search go
     to its workers; None runs everything here on ``threads`` cores (default all) without the
     GIL; on a cluster each run is submitted as soon as the search needs it and
-    ``progress(finished, submitted)`` is called as each comes back. ``headings_deg``
+    ``progress(finished, submitted)`` is called as each comes back. A run stops as soon as its
+    cell is certain to fail (a criterion's lower bound from the run so far is over its limit:
+    the verdicts are those of full runs, the failed cells' figures those of the ticks run);
+    ``exhaustive=True`` runs every one to its end. ``headings_deg``
     is the former name of ``relative_headings_deg`` (deprecated).
 
     Where the screen uses the scenario's RAO table beyond its data, the result says so
@@ -306,6 +315,7 @@ def run(
         _as_criteria(criteria),
         [int(s) for s in seeds],
         float(band),
+        exhaustive,
     )
     if client is None:
         return Operability(json.loads(study.run_json(threads)))
@@ -328,7 +338,7 @@ def _search_on(client: Any, study: OperabilityStudy,
     submitted: dict[Any, tuple[int, int]] = {}
     queued: set[tuple[int, int]] = set()
     finished = 0
-    flow = as_completed()
+    flow: Any = as_completed()  # type: ignore[no-untyped-call]
 
     def submit_pending() -> None:
         for cell, seed in study.pending():
@@ -336,7 +346,7 @@ def _search_on(client: Any, study: OperabilityStudy,
                 continue
             queued.add((cell, seed))
             seeds.setdefault(cell, []).append(seed)
-            future = client.submit(simulate_metrics_json, study.probe_scenario(cell, seed),
+            future = client.submit(simulate_probe_json, *study.probe_args(cell, seed),
                                    pure=False)
             submitted[future] = (cell, seed)
             flow.add(future)

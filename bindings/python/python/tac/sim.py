@@ -14,6 +14,7 @@ from ._tac import (
     series_quantities,
     simulate,
     simulate_metrics_json,
+    simulate_probe_json,
     sweep,
 )
 
@@ -27,5 +28,6 @@ __all__ = [
     "series_quantities",
     "simulate",
     "simulate_metrics_json",
+    "simulate_probe_json",
     "sweep",
 ]

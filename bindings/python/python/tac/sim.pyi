@@ -18,6 +18,7 @@ __all__ = [
     "series_quantities",
     "simulate",
     "simulate_metrics_json",
+    "simulate_probe_json",
     "sweep",
 ]
 
@@ -113,3 +114,6 @@ def saturation_onset(
 ) -> dict[str, Any]: ...
 
 def simulate_metrics_json(scenario: Scenario) -> str: ...
+def simulate_probe_json(
+    scenario: Scenario, criteria: Sequence[str], seeds: int, exhaustive: bool = False
+) -> str: ...

@@ -38,6 +38,10 @@ pub struct OperabilityArgs {
     /// simulated.
     #[arg(long, default_value_t = 0.25)]
     band: f64,
+    /// Run every simulation to its end (by default a run stops once its cell is certain to
+    /// fail, which changes no verdict, only the failed cells' figures, then of the ticks run).
+    #[arg(long)]
+    exhaustive: bool,
     /// Simulated time per run, s (the operation lasts this minus the scenario's settle).
     #[arg(long)]
     duration: Option<f64>,
@@ -80,14 +84,17 @@ pub fn operability_cmd(a: &OperabilityArgs) -> Res<()> {
         .split(',')
         .map(Criterion::parse)
         .collect::<Result<Vec<_>, _>>()?;
-    let study = Study::new(
-        base,
-        scatter(&a.scatter)?,
-        values("--headings-deg", &a.headings_deg)?,
-        criteria,
-        a.seeds.clone(),
-        a.band,
-    )?;
+    let study = Study {
+        exhaustive: a.exhaustive,
+        ..Study::new(
+            base,
+            scatter(&a.scatter)?,
+            values("--headings-deg", &a.headings_deg)?,
+            criteria,
+            a.seeds.clone(),
+            a.band,
+        )?
+    };
     let pool = thread_pool(a.threads)?;
     let pb = bar(0, a.quiet, "simulating the cells near a limit (this round)");
     let done = |n: usize, of: usize| {
