@@ -141,7 +141,7 @@ impl fmt::Display for RaoNotice {
 pub struct Coverage<'a> {
     table: &'a RaoTable,
     policy: Extrapolation,
-    /// (from, to) heading indices of each gap, rad spans.
+    /// (before, after) heading indices of each gap.
     gaps: Vec<(usize, usize)>,
     below: Outside,
     above: Outside,
