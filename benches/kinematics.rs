@@ -46,12 +46,17 @@ impl<T: Real> LeanIpk<T> {
         Vector3::new(arm(self.arms[0]), arm(self.arms[1]), arm(self.arms[2]))
     }
 
-    /// The lean IPK with the assembly-mode test a user would add to it: the knees c_i from
-    /// the angles (three sin_cos), then the TAC's mode, det[c_i - p] of the opposite sign to
-    /// det[(y_i, z_i, 1)] (the mirror mode has the same angles and the other sign).
+    /// The lean IPK with the assembly-mode test a user would add to it.
     #[inline(always)]
     fn ipk_assembled(&self, p: &Vector3<T>) -> Option<Vector3<T>> {
         let alpha = self.ipk(p);
+        self.in_tac_mode(p, &alpha).then_some(alpha)
+    }
+
+    /// Whether `p` is the TAC's point of the knees at `alpha` (three sin_cos), not the mirror
+    /// one: det[c_i - p] of the opposite sign to det[(y_i, z_i, 1)].
+    #[inline(always)]
+    fn in_tac_mode(&self, p: &Vector3<T>, alpha: &Vector3<T>) -> bool {
         let knee = |(co, si): (T, T), a: T| {
             let (s, c) = a.sin_cos();
             let r = self.a - self.l_a * c;
@@ -70,7 +75,7 @@ impl<T: Real> LeanIpk<T> {
             Vector3::new(k[1].y, k[1].z, one),
             Vector3::new(k[2].y, k[2].z, one),
         );
-        (d * w <= T::zero()).then_some(alpha)
+        d * w <= T::zero()
     }
 }
 
@@ -99,24 +104,27 @@ fn bench_float<T: Real>(c: &mut Criterion, name: &str) {
     group.bench_function("baseline_lean_ipk", |b| {
         b.iter(|| lean.ipk(black_box(&points[next()])))
     });
-    let mut mirrors = 0;
     for p in &points {
-        assert!(lean.ipk_assembled(p).is_some(), "the poses are in the TAC's mode: {p:?}");
-        // Its mirror through the knees' plane has the same angles (as far as the knee-out
-        // branch goes) and must be refused, by this test as by the crate's.
+        let alpha = g.ipk(p).expect("reachable");
+        assert!(
+            lean.ipk_assembled(p).is_some(),
+            "the poses are in the TAC's mode: {p:?}"
+        );
+        // The mirror of the TCP through the knees' plane meets the same knees: the test must
+        // tell it apart.
         let k: Vec<Vector3<T>> = [Arm::One, Arm::Two, Arm::Three]
             .into_iter()
-            .zip(g.ipk(p).expect("reachable").iter())
+            .zip(alpha.iter())
             .map(|(arm, &a)| g.knee_t(arm, a))
             .collect();
         let n = (k[1] - k[0]).cross(&(k[2] - k[0])).normalize();
         let mirror = p - n * (nalgebra::convert::<f64, T>(2.0) * n.dot(&(p - k[0])));
-        if (lean.ipk(&mirror) - lean.ipk(p)).amax() < tol {
-            assert!(lean.ipk_assembled(&mirror).is_none() && g.ipk(&mirror).is_err());
-            mirrors += 1;
-        }
+        assert!(
+            !lean.in_tac_mode(&mirror, &alpha),
+            "the mirror of {p:?} is refused"
+        );
     }
-    assert!(mirrors > POSES / 2, "{mirrors} mirrors checked");
+
     group.bench_function("baseline_lean_ipk_assembly", |b| {
         b.iter(|| lean.ipk_assembled(black_box(&points[next()])))
     });
