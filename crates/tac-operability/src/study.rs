@@ -279,6 +279,7 @@ impl Study {
                 let density: f64 = spectra
                     .iter()
                     .zip(&probability)
+                    .filter(|(sp, _)| sp.hs() > 0.0)
                     .map(|(sp, p)| p * sp.density(grid[g]) * 16.0 / (sp.hs() * sp.hs()))
                     .sum();
                 density * d_omega
