@@ -19,26 +19,11 @@ import argparse
 import warnings
 from pathlib import Path
 
-import capytaine as cpt
 import numpy as np
 import xarray as xr
 
 import tac
-
-
-def barge(omega: np.ndarray, directions_deg: list[float]) -> xr.Dataset:
-    """A 40 m x 12 m box at 3 m draught, free floating, rotations about the water plane."""
-    mesh = cpt.mesh_parallelepiped(size=(40.0, 12.0, 6.0), center=(0, 0, 0),
-                                   resolution=(20, 6, 3)).immersed_part()
-    body = cpt.FloatingBody(mesh=mesh, lid_mesh=mesh.generate_lid(z=-0.01),
-                            dofs=cpt.rigid_body_dofs(rotation_center=(0, 0, 0)),
-                            center_of_mass=(0, 0, -1.0), name="barge")
-    body.inertia_matrix = body.compute_rigid_body_inertia(rho=1025.0)
-    body.hydrostatic_stiffness = body.compute_hydrostatic_stiffness(rho=1025.0)
-    problems = xr.Dataset(coords={"omega": omega, "wave_direction": np.deg2rad(directions_deg),
-                                  "radiating_dof": list(body.dofs), "water_depth": [np.inf],
-                                  "rho": [1025.0]})
-    return cpt.BEMSolver().fill_dataset(problems, body)
+from capytaine_hull import barge  # the same hull (this folder is on the path of its scripts)
 
 
 def main() -> None:

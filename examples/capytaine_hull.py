@@ -18,6 +18,8 @@ import tac
 
 
 def barge(omega: np.ndarray, directions_deg: list[float]) -> xr.Dataset:
+    """A 40 m x 12 m box at 3 m draught, free floating, rotations about the water plane: its
+    hydrodynamic coefficients, inertia and stiffness (no RAO variable)."""
     mesh = cpt.mesh_parallelepiped(size=(40.0, 12.0, 6.0), center=(0, 0, 0),
                                    resolution=(20, 6, 3)).immersed_part()
     body = cpt.FloatingBody(mesh=mesh, lid_mesh=mesh.generate_lid(z=-0.01),
@@ -28,9 +30,7 @@ def barge(omega: np.ndarray, directions_deg: list[float]) -> xr.Dataset:
     problems = xr.Dataset(coords={"omega": omega, "wave_direction": np.deg2rad(directions_deg),
                                   "radiating_dof": list(body.dofs), "water_depth": [np.inf],
                                   "rho": [1025.0]})
-    ds = cpt.BEMSolver().fill_dataset(problems, body)
-    ds["RAO"] = cpt.post_pro.rao(ds)
-    return ds
+    return cpt.BEMSolver().fill_dataset(problems, body)
 
 
 def main() -> None:
@@ -43,6 +43,7 @@ def main() -> None:
     # Up to 2.2 rad/s: 1 m panels resolve waves down to 8 m (a wavelength over 8 panels).
     omega = np.linspace(0.25, 2.2, 10 if a.quick else 30)
     ds = barge(omega, [0.0, 45.0, 90.0, 135.0, 180.0])
+    ds["RAO"] = cpt.post_pro.rao(ds)
     cpt.export_dataset(str(a.out / "barge.nc"), ds, format="netcdf")
     table = tac.RaoTable.from_capytaine(a.out / "barge.nc", mirror=True)
     print(table)

@@ -217,6 +217,15 @@ pub(crate) fn array<'py>(
     shape_mismatch(name, a.shape(), shape).map_or(Ok(a), |m| Err(PyValueError::new_err(m)))
 }
 
+/// A one-dimensional float array, copied ([`array`] of any length).
+pub(crate) fn floats(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
+    Ok(array(name, obj, &[None])?
+        .as_array()
+        .iter()
+        .copied()
+        .collect())
+}
+
 /// The message when an array's shape `got` is not `shape` (None: any length), or None.
 pub(crate) fn shape_mismatch(name: &str, got: &[usize], shape: &[Option<usize>]) -> Option<String> {
     let fits = got.len() == shape.len()

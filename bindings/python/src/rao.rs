@@ -1,7 +1,7 @@
 //! RAO tables: `tac.RaoTable` (the built-in supply vessel, a file, arrays in any stated
 //! convention, a Capytaine dataset), pickled exactly.
 
-use crate::{array, err};
+use crate::{array, err, floats};
 use numpy::ndarray::{Array1, Array2, Array3};
 use numpy::{
     Complex64, IntoPyArray, PyArray1, PyArray2, PyArray3, PyReadonlyArrayDyn, PyUntypedArrayMethods,
@@ -162,22 +162,14 @@ impl RaoTable {
     ) -> PyResult<Self> {
         let description = description.unwrap_or_default();
         let conv = self::convention(convention, phase, axes, heading_unit, rotation_unit)?;
-        let omega: Vec<f64> = array("omega_rad_s", omega_rad_s, &[None])?
-            .as_array()
-            .iter()
-            .copied()
-            .collect();
+        let omega: Vec<f64> = floats("omega_rad_s", omega_rad_s)?;
         // A pint quantity goes in the convention's heading unit.
         let unit = match conv.heading_unit {
             AngleUnit::Deg => "degree",
             AngleUnit::Rad => "radian",
         };
         let headings = crate::magnitude("headings", headings, Some(unit))?;
-        let headings: Vec<f64> = array("headings", &headings, &[None])?
-            .as_array()
-            .iter()
-            .copied()
-            .collect();
+        let headings: Vec<f64> = floats("headings", &headings)?;
         let v = complex_array(
             "values",
             values,
@@ -233,16 +225,8 @@ impl RaoTable {
             }
         };
         let conv = self::convention(convention, None, None, Some("deg"), Some(rotation_unit))?;
-        let period: Vec<f64> = array("period_s", period_s, &[None])?
-            .as_array()
-            .iter()
-            .copied()
-            .collect();
-        let headings: Vec<f64> = array("headings_deg", headings_deg, &[None])?
-            .as_array()
-            .iter()
-            .copied()
-            .collect();
+        let period: Vec<f64> = floats("period_s", period_s)?;
+        let headings: Vec<f64> = floats("headings_deg", headings_deg)?;
         let (nh, np) = (headings.len(), period.len());
         let amplitude = rows6("amplitude", amplitude, nh, np)?;
         let phase = rows6("phase_deg", phase_deg, nh, np)?;

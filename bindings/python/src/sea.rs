@@ -2,7 +2,7 @@
 
 use crate::Pair;
 use crate::rao::RaoTable;
-use crate::{array, err};
+use crate::{array, err, floats};
 use numpy::ndarray::{Array1, Array2};
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::exceptions::PyValueError;
@@ -47,14 +47,6 @@ fn sea(spectrum: Spectrum, heading: f64, spreading_s: Option<f64>) -> PyResult<S
             spreading: spreading_s.map(CosTwoS::new).transpose().map_err(err)?,
         },
     })
-}
-
-fn floats(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
-    Ok(array(name, obj, &[None])?
-        .as_array()
-        .iter()
-        .copied()
-        .collect())
 }
 
 /// The parameters of a parametric spectrum, for the pickle.

@@ -378,17 +378,8 @@ fn sweep<'py>(
         pool.install(|| run_all(&runs, &|_, _| {}, &stop))
     })?
     .map_err(err)?;
-    let beyond: Vec<&Metrics> = out.iter().filter(|m| m.rao_notice.is_some()).collect();
-    if let Some(first) = beyond.first().and_then(|m| m.rao_notice.as_ref()) {
-        crate::warn(
-            py,
-            &format!(
-                "{} of {} runs used the RAO table beyond its data (each run's `rao_notice`); \
-                 the first: {first}",
-                beyond.len(),
-                out.len()
-            ),
-        )?;
+    if let Some(w) = tac_sim::beyond_table_warning(&out) {
+        crate::warn(py, &w)?;
     }
     out.iter().map(|m| metrics_dict(py, m)).collect()
 }

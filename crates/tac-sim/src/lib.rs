@@ -45,5 +45,5 @@ pub use scenario::{
 };
 pub use simulate::{simulate, simulate_decided, simulate_until};
 pub use simulation::Simulation;
-pub use sweep::{Onset, SweepSpec, run_all, saturation_onset, thread_pool};
+pub use sweep::{Onset, SweepSpec, beyond_table_warning, run_all, saturation_onset, thread_pool};
 pub use tick::{LoadTick, Sensed, Tick};

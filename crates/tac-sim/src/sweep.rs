@@ -97,6 +97,19 @@ pub fn run_all(
         .collect()
 }
 
+/// A line saying how many of `runs` used their RAO table beyond its data and what the first
+/// of them met ([`Metrics::rao_notice`]); none when every run stayed inside it.
+pub fn beyond_table_warning(runs: &[Metrics]) -> Option<String> {
+    let mut beyond = runs.iter().filter_map(|m| m.rao_notice.as_ref());
+    let first = beyond.next()?;
+    Some(format!(
+        "{} of {} runs used the RAO table beyond its data (each run's `rao_notice`); the \
+         first: {first}",
+        1 + beyond.count(),
+        runs.len()
+    ))
+}
+
 /// The result of [`saturation_onset`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct Onset {

@@ -7,7 +7,9 @@ use crate::write::outdir::RunDir;
 use crate::write::text::{sweep_csv, sweep_table};
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
-use tac_sim::{Metrics, Scenario, SweepSpec, run_all, saturation_onset, thread_pool};
+use tac_sim::{
+    Metrics, Scenario, SweepSpec, beyond_table_warning, run_all, saturation_onset, thread_pool,
+};
 
 #[derive(clap::Args)]
 pub struct SweepArgs {
@@ -104,14 +106,8 @@ pub(crate) fn sweep_scenario(sc: &Scenario, a: &SweepArgs) -> Res<SweepRows> {
         }
     })?;
     pb.finish_and_clear();
-    let beyond: Vec<&Metrics> = rows.iter().filter(|m| m.rao_notice.is_some()).collect();
-    if let Some(first) = beyond.first().and_then(|m| m.rao_notice.as_ref()) {
-        eprintln!(
-            "warning: {} of {} runs used the RAO table beyond its data (each run's \
-             `rao_notice` in sweep.json); the first: {first}",
-            beyond.len(),
-            rows.len()
-        );
+    if let Some(w) = beyond_table_warning(&rows) {
+        eprintln!("warning: {w}");
     }
     say!("{}", sweep_table(&rows));
     say!(
