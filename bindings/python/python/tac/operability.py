@@ -225,7 +225,7 @@ class Operability:
         (the limits) is in ``headings_dataframe()`` and ``limits_dataframe()``, not repeated
         on every row. ``attrs`` hold the dataset's (the scenario's TOML among them); the frame
         writes to Parquet and back."""
-        return self._frame(lambda v: v.dims == self.to_xarray()["operable"].dims)
+        return self._frame(lambda v: v.dims == ("relative_heading_deg", "hs", self.period_kind))
 
     def limits_dataframe(self) -> Any:
         """One row per (relative heading, period): the limiting H_s, simulated and screened."""
