@@ -91,7 +91,9 @@ fn assert_crane_sane<T: Float>(out: &Outputs<T>, prev: &[T; 3], cfg: &Controller
             v.abs() <= a.rate_max[k].f() * (1.0 + 1e-6),
             "crane rate {v}"
         );
-        assert!((v - p).abs() <= a.accel_max[k].f() * cfg.dt.f() * (1.0 + 1e-6) + 1e-12);
+        // Within the limit to the rounding of T (f32: a few ulps of the commands themselves).
+        let ulps = 4.0 * T::default_epsilon().f() * (v.abs() + p.abs());
+        assert!((v - p).abs() <= a.accel_max[k].f() * cfg.dt.f() * (1.0 + 1e-6) + 1e-12 + ulps);
     }
 }
 
