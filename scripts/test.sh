@@ -57,8 +57,21 @@ cargo fmt --manifest-path bindings/python/Cargo.toml -- --check
 cargo clippy --locked --manifest-path bindings/python/Cargo.toml --all-targets -- -D warnings
 venv="$(mktemp -d)/venv"
 python3 -m venv "$venv"
-"$venv/bin/python" -m pip install --quiet --upgrade pip
-"$venv/bin/python" -m pip install --quiet ./bindings/python'[test]'
+# The registry's downloads are retried: a connection cut mid-wheel (seen once on CI, a 63 MB
+# wheel stopped at 31 MB six times in a row) is waited out and tried again, three times at most.
+pip_install() {
+    local attempt
+    for attempt in 1 2 3; do
+        if "$venv/bin/python" -m pip install --quiet --retries 10 --timeout 60 "$@"; then
+            return 0
+        fi
+        echo "NOTE: pip install failed (attempt $attempt of 3)"
+        [ "$attempt" -lt 3 ] && sleep $((attempt * 30))
+    done
+    return 1
+}
+pip_install --upgrade pip
+pip_install ./bindings/python'[test]'
 (cd bindings/python && "$venv/bin/python" -m pytest -q tests)
 
 step "all tests passed"
