@@ -117,14 +117,19 @@ def test_dask_local_cluster_gives_the_local_table():
 
 
 def test_exhaustive_runs_give_the_same_verdicts():
-    """Issue 34: by default a run stops once its cell is certain to fail; exhaustive=True runs
-    every one to its end. The verdicts, limits and percentages are the same."""
+    """Issue 34: by default a run stops once its cell is certain to fail, and a cell's other
+    seeds run only if its first did not stop; exhaustive=True runs every seed of every cell to
+    its end. The verdicts, limits and percentages are the same."""
     args = {**small_study_args(), "criteria": {"e_c_max": 0.05, "exit_probability": 0.05},
             "band": 2.0}
     quick = tac.operability.run(**args, threads=2)
     full = tac.operability.run(**args, threads=2, exhaustive=True)
-    for key in ("limit_hs", "percent_operable", "runs"):
+    for key in ("limit_hs", "percent_operable"):
         assert quick.table[key] == full.table[key], key
+    # A cell whose first seed stopped (and failed it) runs no other seed.
+    assert quick.table["runs"] <= full.table["runs"]
+    seeds_run = quick.to_xarray()["seeds_run"].values
+    assert seeds_run.sum() == quick.table["runs"] and full.to_xarray()["seeds_run"].max() == 2
     verdicts = lambda r: [(c["operable"], c["source"]) for c in r.table["cells"]]  # noqa: E731
     assert verdicts(quick) == verdicts(full)
     assert quick.table["runs_stopped_early"] > 0 == full.table["runs_stopped_early"]

@@ -38,8 +38,10 @@ pub struct Study {
     /// Band of trust of the screen, relative in H_s: cells within a factor (1 + band) of the
     /// screen's limiting H_s are simulated.
     pub band: f64,
-    /// Run every simulation to its end; false (the default): a run stops as soon as its cell
-    /// is certain to fail ([`Study::fails_already`]), which changes no verdict.
+    /// Run every seed of every simulated cell to its end; false (the default): a run stops
+    /// as soon as its cell is certain to fail ([`Study::fails_already`]) and a cell's other
+    /// seeds run only if its first did not stop ([`Search::pending`]), which changes no
+    /// verdict.
     pub exhaustive: bool,
 }
 
@@ -444,7 +446,10 @@ impl Study {
 
 impl Search {
     /// The runs needed next (empty when the search is done): the middle bin of every open
-    /// column bracket, once per seed, in a fixed order.
+    /// column bracket, in a fixed order, with its seeds not yet run. Unless the study is
+    /// exhaustive, a cell's first seed goes alone and the others follow only if it did not
+    /// stop early: a stopped run fails its cell whatever the other seeds would do, so they
+    /// are not run (the same verdict, fewer runs).
     pub fn pending(&self, study: &Study) -> Vec<Probe> {
         let np = study.scatter.period.len();
         let mut out = Vec::new();
@@ -453,13 +458,20 @@ impl Search {
                 let (k, j) = (col / np, col % np);
                 let mid = ((lo + hi) / 2) as usize;
                 let cell = study.cell_index(k, mid, j);
-                out.extend(study.seeds.iter().map(|&seed| Probe { cell, seed }));
+                let done = self.runs.get(&cell).map_or(0, Vec::len);
+                let next = if done == 0 && !study.exhaustive {
+                    &study.seeds[..1]
+                } else {
+                    &study.seeds[done.min(study.seeds.len())..]
+                };
+                out.extend(next.iter().map(|&seed| Probe { cell, seed }));
             }
         }
         out
     }
 
-    /// Takes the metrics of `probes` (same order) and narrows their columns' brackets.
+    /// Takes the metrics of `probes` (same order) and narrows their columns' brackets: a
+    /// cell is judged once all its seeds are in or one of its runs stopped early.
     pub fn record(&mut self, study: &Study, probes: &[Probe], metrics: Vec<Metrics>) {
         for (p, m) in probes.iter().zip(metrics) {
             self.runs.entry(p.cell).or_default().push(m);
@@ -472,6 +484,10 @@ impl Search {
             let Some(runs) = self.runs.get(&cell) else {
                 continue;
             };
+            let stopped = runs.iter().any(|m| study.stopped_early(m));
+            if runs.len() < study.seeds.len() && !stopped {
+                continue;
+            }
             let b = &mut self.bracket[k * np + j];
             let i = i as isize;
             if i > b.0 && i < b.1 {
@@ -542,6 +558,7 @@ impl Search {
                 source,
                 governing,
                 stopped_early: runs.is_some_and(|r| r.iter().any(|m| study.stopped_early(m))),
+                seeds_run: runs.map_or(0, Vec::len),
                 screen_e_s_rms: screen.predictions[c].e_s_rms,
                 screen: screen_values,
                 simulated,

@@ -86,6 +86,9 @@ pub struct CellResult {
     /// Whether a run of the cell stopped once the cell was certain to fail (its figures
     /// then cover the ticks run; `Study::exhaustive` runs every one to its end).
     pub stopped_early: bool,
+    /// How many of the study's seeds were run (0: not simulated; fewer than the seeds when
+    /// the first stopped early and failed the cell, so the others were not needed).
+    pub seeds_run: usize,
 }
 
 /// The operability of a scenario at a site.
@@ -217,7 +220,7 @@ impl Operability {
     pub fn cells_csv(&self) -> String {
         let mut out = format!(
             "heading_deg,hs_m,{},spectrum_tp_s,probability,operable,source,governing,\
-             stopped_early,e_s_rms_screen",
+             stopped_early,seeds_run,e_s_rms_screen",
             self.period_kind
         );
         for c in &self.criteria {
@@ -230,7 +233,7 @@ impl Operability {
             let (k, i, j) = self.indices(c);
             write!(
                 out,
-                "{},{},{},{:.3},{:.6e},{},{},{},{},{:.6e}",
+                "{},{},{},{:.3},{:.6e},{},{},{},{},{},{:.6e}",
                 self.headings_deg[k],
                 self.hs[i],
                 self.period[j],
@@ -240,6 +243,7 @@ impl Operability {
                 r.source.name(),
                 r.governing.map_or("", |g| self.criteria[g].quantity.name()),
                 r.stopped_early,
+                r.seeds_run,
                 r.screen_e_s_rms
             )
             .ok();

@@ -248,28 +248,43 @@ fn runs_stop_once_their_cell_fails_and_no_verdict_changes() {
             }
         }
     }
-    // The study both ways.
-    let exhaustive = Study {
-        exhaustive: true,
-        ..small_study(false)
-    };
-    let quick = small_study(false);
-    let stop = AtomicBool::new(false);
-    let (a, b) = (
-        exhaustive.run(&|_, _| {}, &stop).unwrap(),
-        quick.run(&|_, _| {}, &stop).unwrap(),
-    );
-    println!("{}\n{}", a.summary(), b.summary());
-    assert_eq!(a.limit_hs, b.limit_hs);
-    assert_eq!(a.percent_operable, b.percent_operable);
-    for (x, y) in a.cells.iter().zip(&b.cells) {
-        assert_eq!((x.operable, x.source), (y.operable, y.source));
-        assert!(!x.stopped_early);
-        assert!(!y.stopped_early || !y.operable);
+    // The study both ways, the TAC alone and with the crane in the loop.
+    for crane_in_loop in [false, true] {
+        let exhaustive = Study {
+            exhaustive: true,
+            ..small_study(crane_in_loop)
+        };
+        let quick = small_study(crane_in_loop);
+        let stop = AtomicBool::new(false);
+        let (a, b) = (
+            exhaustive.run(&|_, _| {}, &stop).unwrap(),
+            quick.run(&|_, _| {}, &stop).unwrap(),
+        );
+        println!("{}\n{}", a.summary(), b.summary());
+        assert_eq!(a.limit_hs, b.limit_hs);
+        assert_eq!(a.percent_operable, b.percent_operable);
+        let seeds = quick.seeds.len();
+        for (x, y) in a.cells.iter().zip(&b.cells) {
+            assert_eq!((x.operable, x.source), (y.operable, y.source));
+            assert!(!x.stopped_early);
+            assert!(!y.stopped_early || !y.operable);
+            // Every seed of every simulated cell in the exhaustive study; in the quick one
+            // only a cell whose first run stopped (and failed it) has fewer.
+            assert_eq!(x.seeds_run, if x.simulated.is_some() { seeds } else { 0 });
+            assert_eq!(y.simulated.is_some(), x.simulated.is_some());
+            assert!(
+                y.seeds_run == x.seeds_run || (y.seeds_run == 1 && y.stopped_early),
+                "{y:?}"
+            );
+        }
+        assert!(b.runs_stopped_early > 0 && a.runs_stopped_early == 0);
+        assert!(b.runs <= a.runs && b.simulated_seconds < a.simulated_seconds);
+        assert_eq!(
+            b.runs,
+            b.cells.iter().map(|c| c.seeds_run).sum::<usize>(),
+            "every run counted once"
+        );
     }
-    assert_eq!(a.runs, b.runs);
-    assert!(b.runs_stopped_early > 0 && a.runs_stopped_early == 0);
-    assert!(b.simulated_seconds < a.simulated_seconds);
     // A criterion with no bound never stops a run, however far over its limit.
     let p95 = [C::new(Quantity::EcP95, 1e-9).unwrap()];
     assert!(!tac_operability::fails_already(&p95, 1, &full, 1.0));

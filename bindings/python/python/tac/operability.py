@@ -167,6 +167,9 @@ class Operability:
             "stopped_early": (dims, per_cell([c["stopped_early"] for c in cells], bool),
                               {"long_name": "a run stopped once the cell was certain to fail "
                                "(its figures cover the ticks run)"}),
+            "seeds_run": (dims, per_cell([c["seeds_run"] for c in cells], int),
+                          {"units": "1", "long_name": "seeds simulated (0: not simulated; "
+                           "fewer when the first stopped early and failed the cell)"}),
             "e_s_rms_screen": (dims, per_cell([c["screen_e_s_rms"] for c in cells]),
                                {"units": "m", "long_name": "RMS of the uncompensated error e_s "
                                 "(eq. 61), frequency-domain screen"}),
@@ -327,13 +330,14 @@ def run(
 def _search_on(client: Any, study: OperabilityStudy,
                progress: Optional[Callable[[int, int], None]]) -> None:
     """The study's search on a Dask cluster, submitting each run as soon as the search knows
-    it needs it: a cell's seeds are recorded together (in the study's seed order, as the local
-    run records them, so the table is the same to the last bit) the moment the last of them
-    comes back, and that column's next cell goes out at once, while the other columns' runs are
-    still going (no rounds to wait out)."""
+    it needs it: the seeds of a cell sent out together are recorded together (in the study's
+    seed order, as the local run records them, so the table is the same to the last bit) the
+    moment the last of them comes back, and what that column needs next (the cell's other
+    seeds after its first, or the next cell) goes out at once, while the other columns' runs
+    are still going (no rounds to wait out)."""
     from dask.distributed import as_completed
 
-    seeds: dict[int, list[int]] = {}
+    waiting: dict[int, list[int]] = {}  # per cell, the seeds out and not yet recorded
     results: dict[int, dict[int, str]] = {}
     submitted: dict[Any, tuple[int, int]] = {}
     queued: set[tuple[int, int]] = set()
@@ -345,7 +349,7 @@ def _search_on(client: Any, study: OperabilityStudy,
             if (cell, seed) in queued:
                 continue
             queued.add((cell, seed))
-            seeds.setdefault(cell, []).append(seed)
+            waiting.setdefault(cell, []).append(seed)
             future = client.submit(simulate_probe_json, *study.probe_args(cell, seed),
                                    pure=False)
             submitted[future] = (cell, seed)
@@ -359,9 +363,10 @@ def _search_on(client: Any, study: OperabilityStudy,
             finished += 1
             if progress is not None:
                 progress(finished, len(queued))
-            if len(results[cell]) == len(seeds[cell]):
-                order = seeds[cell]
-                study.record([(cell, s) for s in order], [results[cell][s] for s in order])
+            order = waiting[cell]
+            if all(s in results[cell] for s in order):
+                study.record([(cell, s) for s in order], [results[cell].pop(s) for s in order])
+                del waiting[cell]
                 submit_pending()
     finally:
         client.cancel(list(submitted))
