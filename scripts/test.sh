@@ -9,6 +9,9 @@ cd "$(dirname "$0")/.."
 
 # Each step's header says when it started (seconds into the run), for the suite's time budget.
 step() { printf '\n==> %s (at %d s)\n' "$*" "$SECONDS"; }
+# Incremental state only pays when the same crates are rebuilt; on a fresh clone it costs time
+# and a gigabyte of disk. A developer who wants it sets CARGO_INCREMENTAL=1.
+export CARGO_INCREMENTAL="${CARGO_INCREMENTAL:-0}"
 
 step "cargo fmt --check"
 cargo fmt --all -- --check

@@ -117,11 +117,12 @@ fn live(
     )
 }
 
-/// The paper's scenario at H_s 2 m, 60 s evaluated, an MRU at 100 Hz 10 ms late in
+/// The paper's scenario at H_s 2 m, 30 s evaluated (e_c is compared with the offline run of
+/// the same seed, so the comparison needs no long average), an MRU at 100 Hz 10 ms late in
 /// `protocol`, the predictor on.
 fn scenario(dir: &Path, protocol: &str, extra: &str) -> (PathBuf, Scenario) {
     let text = format!(
-        "name = \"live-{protocol}\"\nduration = 70.0\nsettle = 10.0\n[sea]\nhs = 2.0\n[sensors]\nmru_rate_hz = 100.0\ndelay = 0.01\npredictor = true\nprotocol = \"{protocol}\"\nmru_lever_arm_m = [8.0, 3.0, -10.0]\n{extra}"
+        "name = \"live-{protocol}\"\nduration = 40.0\nsettle = 10.0\n[sea]\nhs = 2.0\n[sensors]\nmru_rate_hz = 100.0\ndelay = 0.01\npredictor = true\nprotocol = \"{protocol}\"\nmru_lever_arm_m = [8.0, 3.0, -10.0]\n{extra}"
     );
     let path = dir.join("scenario.toml");
     std::fs::write(&path, &text).unwrap();
@@ -204,10 +205,10 @@ fn runner_against_rig_matches_the_offline_simulation() {
             rig["ticks_without_new_command"],
             rig["missed_deadlines"]
         );
-        assert!(rig["ticks"].as_u64().unwrap() >= 60_000, "60 s evaluated");
+        assert!(rig["ticks"].as_u64().unwrap() >= 30_000, "30 s evaluated");
         assert_eq!(run["mru_bad_frames"], 0);
         assert!(
-            run["mru_frames"].as_u64().unwrap() >= 6900,
+            run["mru_frames"].as_u64().unwrap() >= 3900,
             "an MRU frame every 10 ms"
         );
         if let Some(why) = not_held(&run, &rig) {
