@@ -218,10 +218,12 @@ fn criteria_of(texts: &[String]) -> PyResult<Vec<Criterion>> {
 #[pymethods]
 impl OperabilityStudy {
     /// `exhaustive`: run every simulation to its end (by default a run stops once its cell is
-    /// certain to fail: no verdict changes).
+    /// certain to fail: no verdict changes) at the scenario's rate; `search_rate_hz`: the
+    /// control rate of the search's runs (None: the scenario's; `Study::with_search_rate`).
     #[new]
     #[pyo3(signature = (scenario, scatter, headings_deg, criteria, seeds, band = 0.25,
-                        exhaustive = false))]
+                        exhaustive = false, search_rate_hz = None))]
+    #[allow(clippy::too_many_arguments)]
     fn new(
         scenario: &Scenario,
         scatter: &ScatterDiagram,
@@ -230,6 +232,7 @@ impl OperabilityStudy {
         seeds: Vec<u64>,
         band: f64,
         exhaustive: bool,
+        search_rate_hz: Option<f64>,
     ) -> PyResult<Self> {
         let study = Study {
             exhaustive,
@@ -241,6 +244,7 @@ impl OperabilityStudy {
                 seeds,
                 band,
             )
+            .and_then(|s| s.with_search_rate(search_rate_hz))
             .map_err(err)?
         };
         Ok(Self {
@@ -263,6 +267,7 @@ impl OperabilityStudy {
         seeds: Vec<u64>,
         band: f64,
         exhaustive: bool,
+        search_rate_hz: Option<f64>,
         screened: bool,
         records: Vec<Record>,
     ) -> PyResult<Self> {
@@ -274,6 +279,7 @@ impl OperabilityStudy {
             seeds,
             band,
             exhaustive,
+            search_rate_hz,
         )?;
         if screened {
             me.screen(py)?;
@@ -299,6 +305,7 @@ impl OperabilityStudy {
             Vec<u64>,
             f64,
             bool,
+            Option<f64>,
             bool,
             Vec<Record>,
         ),
@@ -317,6 +324,7 @@ impl OperabilityStudy {
                 st.seeds.clone(),
                 st.band,
                 st.exhaustive,
+                st.search_rate_hz,
                 me.state.is_some(),
                 me.records.clone(),
             ),

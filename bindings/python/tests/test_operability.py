@@ -136,6 +136,14 @@ def test_exhaustive_runs_give_the_same_verdicts():
     assert quick.table["simulated_seconds"] < full.table["simulated_seconds"]
     stopped = quick.to_xarray()["stopped_early"].values
     assert not (stopped & quick.to_xarray()["operable"].values).any()
+    # The search's runs at a quarter of the controller's rate: the same verdicts here.
+    slow = tac.operability.run(**args, threads=2, search_rate_hz=250.0)
+    assert verdicts(slow) == verdicts(full)
+    assert slow.table["limit_hs"] == full.table["limit_hs"]
+    assert slow.to_xarray().attrs["search_rate_hz"] == 250.0
+    assert full.table["search_rate_hz"] == 1000.0
+    with pytest.raises(tac.TacError, match="search_rate_hz.*at most the scenario's control"):
+        tac.operability.run(**args, search_rate_hz=2000.0)
 
 
 def test_margin_criterion_is_a_lower_bound():

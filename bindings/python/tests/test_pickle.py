@@ -95,3 +95,13 @@ def test_a_half_done_study_resumes_elsewhere():
         return {k: v for k, v in json.loads(study.result_json()).items() if "seconds" not in k}
 
     assert table(back) == table(study)
+
+
+def test_a_study_keeps_its_search_rate_through_a_pickle():
+    scatter = tac.ScatterDiagram(hs=[1.0, 2.0], period_s=[9.0], occurrence=[[1.0], [1.0]])
+    s = tac.Scenario.paper().replace({"duration": 30.0, "settle": 10.0})
+    study = tac.OperabilityStudy(s, scatter, [135.0], ["e_c_max<=0.02"], [1],
+                                 search_rate_hz=250.0)
+    back = roundtrip(study)
+    assert back.probe_scenario(0, 1).to_dict()["control"]["rate_hz"] == 250.0
+    assert back != tac.OperabilityStudy(s, scatter, [135.0], ["e_c_max<=0.02"], [1])

@@ -43,6 +43,15 @@ pub struct Study {
     /// seeds run only if its first did not stop ([`Search::pending`]), which changes no
     /// verdict.
     pub exhaustive: bool,
+    /// The control rate of the search's runs, Hz; `None` (the default), or an exhaustive
+    /// study: the scenario's own `control.rate_hz`. A run's work is proportional to its rate,
+    /// so a study whose verdicts hold at a lower rate runs that much faster: the paper's TAC
+    /// and the crane in the loop at 250 Hz instead of 1 kHz give the North Atlantic table of
+    /// the 1 kHz study exactly (`docs/src/operability.md`); at 200 Hz the paper's scenario
+    /// clips its commands most of the time. Whether the verdicts hold is the scenario's matter: compare once with
+    /// the exhaustive study (`scripts/compare-operability.py`). Set it by
+    /// [`Study::with_search_rate`], which checks it; the screen keeps the scenario's rate.
+    pub search_rate_hz: Option<f64>,
 }
 
 /// One time-domain run the search needs: a cell (index into the study's cells) and a seed.
@@ -128,6 +137,42 @@ fn invalid(field: &'static str, message: String) -> StudyError {
     StudyError::Invalid { field, message }
 }
 
+/// [`Study::with_search_rate`]'s checks.
+fn check_search_rate(base: &Scenario, hz: f64) -> Result<(), StudyError> {
+    let own = base.control.rate_hz;
+    let bad = |message: String| Err(invalid("search_rate_hz", message));
+    if !(hz.is_finite() && hz > 0.0 && hz <= own) {
+        return bad(format!(
+            "{hz} Hz must be above 0 and at most the scenario's control.rate_hz, {own} Hz"
+        ));
+    }
+    let whole = |x: f64| (x - x.round()).abs() <= 1e-9 * x.abs().max(1.0);
+    if let Some(mru) = base.sensors.mru_rate_hz
+        && !whole(hz / mru)
+    {
+        return bad(format!(
+            "{hz} Hz is not a whole multiple of sensors.mru_rate_hz, {mru} Hz: the search's MRU \
+             would sample at another rate"
+        ));
+    }
+    for (field, delay) in [
+        ("sensors.delay", base.sensors.delay),
+        ("sensors.sway_delay", base.sensors.sway_delay),
+    ] {
+        if !whole(delay * hz) {
+            return bad(format!(
+                "{field}, {delay} s, is not a whole number of the search's ticks (1 / {hz} Hz): \
+                 its sensor would be late by another delay"
+            ));
+        }
+    }
+    let mut at = base.clone();
+    at.control.rate_hz = hz;
+    at.build()
+        .map(|_| ())
+        .or_else(|e| bad(format!("the scenario at {hz} Hz: {e}")))
+}
+
 impl Study {
     /// A study, checked: headings finite, at least one criterion and one seed, band in
     /// [0, 10], the base scenario valid with a sea to screen.
@@ -173,7 +218,31 @@ impl Study {
             seeds,
             band,
             exhaustive: false,
+            search_rate_hz: None,
         })
+    }
+
+    /// The study with its search's runs at `rate_hz` (`None`: the scenario's rate), checked:
+    /// positive and at most the scenario's `control.rate_hz`, the MRU's samples
+    /// (`sensors.mru_rate_hz`) and the sensors' delays (`sensors.delay`, `sensors.sway_delay`)
+    /// on whole ticks of it, as they are of the scenario's rate (else the search would sample or delay differently), and the
+    /// scenario valid at that rate.
+    pub fn with_search_rate(self, rate_hz: Option<f64>) -> Result<Self, StudyError> {
+        if let Some(hz) = rate_hz {
+            check_search_rate(&self.base, hz)?;
+        }
+        Ok(Self {
+            search_rate_hz: rate_hz,
+            ..self
+        })
+    }
+
+    /// The control rate the search's runs use, Hz.
+    pub fn search_rate(&self) -> f64 {
+        match self.search_rate_hz {
+            Some(hz) if !self.exhaustive => hz,
+            _ => self.base.control.rate_hz,
+        }
     }
 
     /// Number of cells: headings x H_s bins x periods.
@@ -191,7 +260,7 @@ impl Study {
     }
 
     /// The scenario of a cell and seed: the base with the cell's sea, direction and the seed,
-    /// no time series.
+    /// no time series, at the search's control rate ([`Study::search_rate`]).
     pub fn scenario(&self, probe: Probe) -> Scenario {
         let (k, i, j) = self.cell_indices(probe.cell);
         let mut s = self.base.clone();
@@ -201,6 +270,7 @@ impl Study {
             (s.vessel.heading_deg + self.headings_deg[k] + 360.0).rem_euclid(720.0) - 360.0;
         s.seed = probe.seed;
         s.output.series_hz = 0.0;
+        s.control.rate_hz = self.search_rate();
         s
     }
 

@@ -144,6 +144,9 @@ pub struct Operability {
     pub runs_stopped_early: usize,
     /// Simulated time of all the runs (settling included), s.
     pub simulated_seconds: f64,
+    /// Control rate of the runs, Hz (`Study::search_rate`: the scenario's unless the study
+    /// set a lower one).
+    pub search_rate_hz: f64,
     /// Wall-clock time of the screen, s.
     pub screen_seconds: f64,
 }
@@ -193,6 +196,7 @@ impl Operability {
             units: study.criteria.iter().map(|c| c.quantity.unit()).collect(),
             seeds: study.seeds.clone(),
             band: study.band,
+            search_rate_hz: study.search_rate(),
             duration: study.base.duration - study.base.settle,
             tp: screen.tp.clone(),
             probability,
@@ -317,11 +321,12 @@ impl Operability {
             .count();
         write!(
             out,
-            "  {} cells: screened in {:.3} s; {simulated} simulated ({} runs, {:.0} s simulated, \
-             {} runs stopped once their cell was certain to fail)",
+            "  {} cells: screened in {:.3} s; {simulated} simulated ({} runs at {} Hz, {:.0} s \
+             simulated, {} runs stopped once their cell was certain to fail)",
             self.cells.len(),
             self.screen_seconds,
             self.runs,
+            self.search_rate_hz,
             self.simulated_seconds,
             self.runs_stopped_early
         )

@@ -284,8 +284,73 @@ fn runs_stop_once_their_cell_fails_and_no_verdict_changes() {
             b.cells.iter().map(|c| c.seeds_run).sum::<usize>(),
             "every run counted once"
         );
+        // The search at a quarter of the controller's rate: the same verdicts (a property of
+        // this scenario, measured on the North Atlantic too), a quarter of the ticks.
+        let slow = quick.with_search_rate(Some(250.0)).unwrap();
+        assert_eq!(slow.search_rate(), 250.0);
+        let c = slow.run(&|_, _| {}, &stop).unwrap();
+        println!("{}", c.summary());
+        assert_eq!((c.search_rate_hz, a.search_rate_hz), (250.0, 1000.0));
+        assert_eq!(a.limit_hs, c.limit_hs);
+        assert_eq!(a.percent_operable, c.percent_operable);
+        for (x, z) in a.cells.iter().zip(&c.cells) {
+            assert_eq!((x.operable, x.source), (z.operable, z.source));
+        }
+        // --exhaustive is the reference: the scenario's own rate.
+        let reference = Study {
+            exhaustive: true,
+            ..slow
+        };
+        assert_eq!(reference.search_rate(), 1000.0);
+        assert_eq!(
+            reference
+                .scenario(tac_operability::Probe { cell: 0, seed: 1 })
+                .control
+                .rate_hz,
+            1000.0
+        );
     }
     // A criterion with no bound never stops a run, however far over its limit.
     let p95 = [C::new(Quantity::EcP95, 1e-9).unwrap()];
     assert!(!tac_operability::fails_already(&p95, 1, &full, 1.0));
+}
+
+/// Issue 34: a search rate the scenario cannot run at the same sampling is refused, naming the
+/// field and the bound, before anything runs.
+#[test]
+fn a_search_rate_off_the_scenario_s_sampling_is_refused() {
+    let refused = |study: Study, hz: f64, words: &str| {
+        let e = study.with_search_rate(Some(hz)).unwrap_err().to_string();
+        assert!(
+            e.contains("search_rate_hz") && e.contains(words),
+            "{hz} Hz: {e}"
+        );
+    };
+    for hz in [0.0, -250.0, f64::NAN, f64::INFINITY, 2000.0] {
+        refused(
+            small_study(false),
+            hz,
+            "at most the scenario's control.rate_hz, 1000 Hz",
+        );
+    }
+    let with = |mru_rate_hz: f64, delay: f64| {
+        let mut s = small_study(false);
+        (s.base.sensors.mru_rate_hz, s.base.sensors.delay) = (Some(mru_rate_hz), delay);
+        s
+    };
+    refused(with(100.0, 0.0), 250.0, "sensors.mru_rate_hz, 100 Hz");
+    refused(with(125.0, 0.01), 250.0, "sensors.delay, 0.01 s");
+    let mut sway = small_study(false);
+    sway.base.sensors.sway_delay = 0.002;
+    refused(sway, 250.0, "sensors.sway_delay");
+    for (mru, delay, hz) in [
+        (100.0, 0.01, 200.0),
+        (125.0, 0.008, 250.0),
+        (100.0, 0.01, 500.0),
+    ] {
+        let s = with(mru, delay).with_search_rate(Some(hz)).unwrap();
+        assert_eq!(s.search_rate(), hz);
+    }
+    let none = small_study(false).with_search_rate(None).unwrap();
+    assert_eq!(none.search_rate(), 1000.0);
 }

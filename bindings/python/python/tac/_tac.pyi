@@ -82,6 +82,7 @@ class OperabilityStudy:
         seeds: Sequence[int],
         band: float,
         exhaustive: bool,
+        search_rate_hz: Optional[float],
         screened: bool,
         records: Sequence[tuple[Sequence[tuple[int, int]], Sequence[str]]],
     ) -> OperabilityStudy: ...
@@ -98,6 +99,7 @@ class OperabilityStudy:
         seeds: Sequence[int],
         band: float = 0.25,
         exhaustive: bool = False,
+        search_rate_hz: Optional[float] = None,
     ) -> OperabilityStudy: ...
     @property
     def cells(self) -> int: ...

@@ -217,6 +217,7 @@ class Operability:
             "runs": self.runs,
             "runs_stopped_early": self.table["runs_stopped_early"],
             "simulated_seconds": self.table["simulated_seconds"],
+            "search_rate_hz": self.table["search_rate_hz"],
             "rao_extrapolation": self.scenario.to_dict()["vessel"]["rao_extrapolation"],
         }
         return xr.Dataset(data, coords=coords, attrs=attrs)
@@ -285,6 +286,7 @@ def run(
     progress: Optional[Callable[[int, int], None]] = None,
     *,
     exhaustive: bool = False,
+    search_rate_hz: Optional[float] = None,
     headings_deg: Optional[Sequence[float]] = None,
 ) -> Operability:
     """The operability of ``scenario`` (default the paper's) at the site ``scatter`` (default
@@ -300,7 +302,11 @@ def run(
     ``progress(finished, submitted)`` is called as each comes back. A run stops as soon as its
     cell is certain to fail (a criterion's lower bound from the run so far is over its limit:
     the verdicts are those of full runs, the failed cells' figures those of the ticks run);
-    ``exhaustive=True`` runs every one to its end. ``headings_deg``
+    ``exhaustive=True`` runs every one to its end, at the scenario's control rate.
+    ``search_rate_hz``: the control rate of the search's runs (None: the scenario's); a run's
+    work is proportional to it, so a lower rate whose verdicts hold (the paper's TAC and the
+    crane in the loop at 250 Hz against 1 kHz: the same North Atlantic table) answers that much
+    sooner; check a new scenario once against ``exhaustive=True``. ``headings_deg``
     is the former name of ``relative_headings_deg`` (deprecated).
 
     Where the screen uses the scenario's RAO table beyond its data, the result says so
@@ -319,6 +325,7 @@ def run(
         [int(s) for s in seeds],
         float(band),
         exhaustive,
+        None if search_rate_hz is None else float(search_rate_hz),
     )
     if client is None:
         return Operability(json.loads(study.run_json(threads)))

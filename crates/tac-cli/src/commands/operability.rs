@@ -38,10 +38,18 @@ pub struct OperabilityArgs {
     /// simulated.
     #[arg(long, default_value_t = 0.25)]
     band: f64,
-    /// Run every simulation to its end (by default a run stops once its cell is certain to
-    /// fail, which changes no verdict, only the failed cells' figures, then of the ticks run).
+    /// Run every simulation to its end at the scenario's control rate: the reference study
+    /// (by default a run stops once its cell is certain to fail, and a cell's other seeds run
+    /// only if its first did not stop, which changes no verdict, only the failed cells'
+    /// figures, then of the ticks run).
     #[arg(long)]
     exhaustive: bool,
+    /// Control rate of the search's runs, Hz (default: the scenario's `control.rate_hz`). A
+    /// run's work is proportional to it: the paper's TAC and the crane in the loop give the
+    /// North Atlantic table of 1 kHz at 250 Hz, 3 times sooner. Check a new scenario once
+    /// against `--exhaustive` (scripts/compare-operability.py); ignored with `--exhaustive`.
+    #[arg(long)]
+    search_rate_hz: Option<f64>,
     /// Simulated time per run, s (the operation lasts this minus the scenario's settle).
     #[arg(long)]
     duration: Option<f64>,
@@ -94,6 +102,7 @@ pub fn operability_cmd(a: &OperabilityArgs) -> Res<()> {
             a.seeds.clone(),
             a.band,
         )?
+        .with_search_rate(a.search_rate_hz)?
     };
     let pool = thread_pool(a.threads)?;
     let pb = bar(0, a.quiet, "simulating the cells near a limit (this round)");
