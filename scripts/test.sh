@@ -60,8 +60,9 @@ cargo fmt --manifest-path bindings/python/Cargo.toml -- --check
 cargo clippy --locked --manifest-path bindings/python/Cargo.toml --all-targets -- -D warnings
 venv="$(mktemp -d)/venv"
 python3 -m venv "$venv"
-# The registry's downloads are retried: a connection cut mid-wheel (seen once on CI, a 63 MB
-# wheel stopped at 31 MB six times in a row) is waited out and tried again, three times at most.
+# The registry's downloads are retried: a connection cut mid-wheel is waited out and tried
+# again, three times at most. pip reports a full disk as the same interrupted download (CI's
+# run of stop 38: a 63 MB wheel stopped at 31 MB six times); `df` tells which it is.
 pip_install() {
     local attempt
     for attempt in 1 2 3; do
