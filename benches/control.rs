@@ -265,9 +265,11 @@ fn parts(_: &mut Criterion) {
     let sum: f64 = timed.iter().map(|(_, ns)| ns).sum();
     let list: Vec<String> = timed.iter().map(|(n, ns)| format!("{n} {ns:.1}")).collect();
     println!(
-        "control_step parts: step {step:.1} ns; {}; sum {sum:.1} ns ({:.0} % of the step)",
+        "control_step parts: step {step:.1} ns; {}; sum {sum:.1} ns ({:.0} % of the step); \
+         step / sum {:.2}x (target <= 1.6x)",
         list.join(", "),
-        100.0 * sum / step
+        100.0 * sum / step,
+        step / sum
     );
 }
 
