@@ -184,7 +184,8 @@ fn report_not_judged(test: &str, why: &str) {
 /// The runner against the rig, judged by what they report (issue 31: the verdict depended on
 /// how busy the machine was). Both ask for locked memory, SCHED_FIFO and a CPU each and wait
 /// on absolute deadlines; when they say they held them, e_c must be within 1.2x of the offline
-/// simulation; when they say they did not, the test says precisely why and does not judge.
+/// simulation; when they say they did not, the test says precisely why, and judges only that
+/// e_c stays within 2x while at most 3 % of the ticks were missed or left without a command.
 #[test]
 fn runner_against_rig_matches_the_offline_simulation() {
     let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
@@ -212,6 +213,24 @@ fn runner_against_rig_matches_the_offline_simulation() {
             "an MRU frame every 10 ms"
         );
         if let Some(why) = not_held(&run, &rig) {
+            // Deadlines missed now and then must cost little: a compensation that falls apart
+            // on them is a defect, not a busy host (regression: a KM Binary frame delayed to
+            // just before the next derailed the predictor, e_c 13-132x the offline run's with
+            // 0.9-3.7 % of the ticks missed; 0.98-1.22x since).
+            let share = |r: &serde_json::Value, k: &str, of: &str| {
+                r[k].as_f64().unwrap_or(f64::INFINITY) / r[of].as_f64().unwrap_or(0.0)
+            };
+            let missed = share(&run, "missed_ticks", "ticks");
+            let stale = share(&rig, "ticks_without_new_command", "ticks");
+            if missed <= 0.03 && stale <= 0.03 {
+                assert!(
+                    e_c <= 2.0 * offline,
+                    "{protocol}: {e_c} against {offline} with {:.1} % of the runner's ticks \
+                     missed and {:.1} % of the rig's without a new command",
+                    100.0 * missed,
+                    100.0 * stale
+                );
+            }
             report_not_judged(&format!("runner_against_rig ({protocol})"), &why);
             continue;
         }

@@ -45,6 +45,19 @@
 //! a new sample ([`Predictor::update`] returns false): the controller's staleness check then
 //! sees the stream as stopped and holds.
 //!
+//! Sample times: a sample is taken to be `latency` older than its arrival, and arrivals
+//! jitter (a link that queues, a scheduler that wakes the reader late). A measurement whose
+//! time is uncertain by sigma_t carries, on top of the sensor's own noise, the motion over
+//! sigma_t: variance (y_dot sigma_t)^2 for a position, (omega^2 xi sigma_t)^2 for a rate
+//! (`sigma_time`, default 1 ms). Without it a precise sensor (KM Binary: angles to 5e-8 rad)
+//! is believed to the rounding of its numbers, and a sample delayed so that it arrives just
+//! before the next one (10 ms of motion in 0.2 ms) gave the channel a rate of 0.3-0.4 rad/s;
+//! the gate then refused the sensor's true rate and every sample after it until
+//! re-acquisition, a second of prediction 0.2-0.5 rad off (regression in tests/predictor.rs;
+//! found by the live runner against the rig on a loaded host). The term weights the samples
+//! by how well their times are known; it costs nothing at the simulator's exact ticks beyond
+//! trusting a precise position a little less (the rates, measured or filtered, carry it).
+//!
 //! Fixed work: [`Predictor::update`] (at the sensor's rate) and [`Predictor::predict`] (every
 //! tick) run the same operations whatever the data; no allocation; no panics.
 
@@ -127,6 +140,9 @@ pub struct PredictorConfig<T> {
     /// After this long (s) with every measurement of a channel refused, the channel's state
     /// starts afresh at the next one (its fit and gate kept).
     pub reacquire_time: T,
+    /// Standard deviation of a sample's time as the predictor takes it (its arrival less
+    /// `latency`), s: the link's and the scheduler's jitter. See the module's "Sample times".
+    pub sigma_time: T,
 }
 
 impl<T: Real> PredictorConfig<T> {
@@ -134,7 +150,7 @@ impl<T: Real> PredictorConfig<T> {
     /// 0.2-3 rad/s (periods 2-30 s), positions to 3 mm and angles to 0.003 deg (the rounding
     /// error of TSS1's and EM3000's 1 cm and 0.01 deg, resolution / sqrt 12), rates to 1 cm/s
     /// and 0.05 deg/s; the outlier gate at 25 (five standard deviations), re-acquisition after
-    /// 1 s of refused measurements.
+    /// 1 s of refused measurements; sample times to 1 ms.
     pub fn new(latency: T) -> Self {
         let c = |x: f64| nalgebra::convert::<f64, T>(x);
         Self {
@@ -149,6 +165,7 @@ impl<T: Real> PredictorConfig<T> {
             sigma_rate: c(0.05f64.to_radians()),
             gate: c(25.0),
             reacquire_time: c(1.0),
+            sigma_time: c(1e-3),
         }
     }
 }
@@ -189,6 +206,10 @@ enum Outcome {
 fn phi<T: Real>(omega: T, tau: T) -> [[T; 2]; 2] {
     let (s, c) = (omega * tau).sin_cos_fast();
     [[c, s / omega], [-omega * s, c]]
+}
+
+fn square<T: Real>(a: T) -> T {
+    a * a
 }
 
 fn wrap_pi<T: Real>(a: T) -> T {
@@ -318,6 +339,14 @@ impl<T: Real> Channel<T> {
         }
         let dt = dt + self.lag;
         let (x, p) = self.time_update(dt, r.0);
+        // The motion over the sample time's uncertainty, added to each measurement's own
+        // variance: the rate (the sensor's where it sends one, if larger) for the position,
+        // omega^2 xi for the rate (module doc, "Sample times").
+        let speed = rate.map_or(x[1].abs(), |v| v.abs().max(x[1].abs()));
+        let r = (
+            r.0 + square(speed * cfg.sigma_time),
+            r.1 + square(self.omega * self.omega * x[0] * cfg.sigma_time),
+        );
         // The gate, before anything of the fit moves: the innovation of the position against
         // the predicted xi + mean (the running mean's shift below cancels out of it).
         let innovation = y - self.mean - x[0];

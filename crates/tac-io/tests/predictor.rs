@@ -180,3 +180,66 @@ fn an_f32_predictor_keeps_its_horizon_after_hours() {
         est.eta[2]
     );
 }
+
+/// Worst and RMS prediction error at 1 kHz ticks over [100, 400] s of a pitch-like channel
+/// (the irregular sea scaled to about 1 deg) from a precise sensor (KM Binary's resolution:
+/// angles to 5e-8 rad, rates to 1e-5 rad/s) at 100 Hz, 10 ms late, whose samples reach the
+/// predictor `late(k)` s after their nominal arrival.
+fn pitch_errors(late: impl Fn(u64) -> f64) -> (f64, f64) {
+    let cfg = PredictorConfig {
+        sigma_angle: 5e-8,
+        sigma_rate: 1e-5,
+        ..PredictorConfig::new(0.01)
+    };
+    let mut p = Predictor::new(cfg);
+    let (mut worst, mut sum, mut n) = (0.0f64, 0.0, 0.0);
+    let mut k = 0u64;
+    for tick in 0..400_000u64 {
+        let t = tick as f64 * 1e-3;
+        // Every sample whose arrival falls in this tick, in order.
+        while (k as f64) * 0.01 + 0.01 + late(k) <= t {
+            let (x, v) = sea(k as f64 * 0.01);
+            let arrival = k as f64 * 0.01 + 0.01 + late(k);
+            p.update(
+                arrival,
+                &[None, None, None, None, Some(0.02 * x), None],
+                &[None, None, None, None, Some(0.02 * v), None],
+            );
+            k += 1;
+        }
+        if t >= 100.0 {
+            let e = p.predict(t).eta[4] - 0.02 * sea(t).0;
+            worst = worst.max(e.abs());
+            sum += e * e;
+            n += 1.0;
+        }
+    }
+    (worst, (sum / n).sqrt())
+}
+
+#[test]
+fn a_precise_sensor_s_samples_bunched_by_the_link_do_not_derail_the_prediction() {
+    // Regression (the live runner against the rig on a loaded host, KM Binary): a sample
+    // delayed by the link arrives 0.2 ms before the next one; with the arrival taken as
+    // exact, the 10 ms of motion between the two looked like 0.2 ms of it, the position's
+    // gain turned it into a rate of 0.3-0.4 rad/s, the gate then refused the sensor's true
+    // rate and every sample after it for the second before re-acquisition, and the TAC,
+    // "compensating", followed a pitch 0.2 rad off: e_c RMS 0.13-1.3 m against 10 mm.
+    let on_time = pitch_errors(|_| 0.0);
+    // Every 37th sample 9.8 ms late, the others up to 1.5 ms late (the scheduler's jitter).
+    let bunched = pitch_errors(|k| {
+        if k % 37 == 0 {
+            0.0098
+        } else {
+            0.0015 * ((k as f64 * 0.618_034).fract())
+        }
+    });
+    assert!(on_time.0 < 2e-4, "on time: worst {} rad", on_time.0);
+    assert!(
+        bunched.0 < 1e-3 && bunched.1 < 2.0 * on_time.1 + 5e-5,
+        "bunched: worst {} rad, RMS {} (on time: RMS {})",
+        bunched.0,
+        bunched.1,
+        on_time.1
+    );
+}
