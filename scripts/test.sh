@@ -13,6 +13,71 @@ step() { printf '\n==> %s (at %d s)\n' "$*" "$SECONDS"; }
 # and a gigabyte of disk. A developer who wants it sets CARGO_INCREMENTAL=1.
 export CARGO_INCREMENTAL="${CARGO_INCREMENTAL:-0}"
 
+# Beside the Rust steps, from the start, and waited for where they are used: QEMU from
+# Debian's packages (the Cortex-M4F step), and a fresh venv with the Python module's test
+# dependencies, then the module's wheel (the Python step): downloads that would leave the cores
+# idle, and a release build that takes its share of them. Their logs are under $prep; a step
+# whose preparation failed prints the log and does the work itself (with its retries), so
+# nothing is skipped.
+prep="$(mktemp -d)"
+venv="$prep/venv"
+# The registry's downloads are retried: a connection cut mid-wheel is waited out and tried
+# again, three times at most. pip reports a full disk as the same interrupted download (CI's
+# run of stop 38: a 63 MB wheel stopped at 31 MB six times); `df` tells which it is.
+pip_install() {
+    local attempt
+    for attempt in 1 2 3; do
+        if "$venv/bin/python" -m pip install --quiet --retries 10 --timeout 60 "$@"; then
+            return 0
+        fi
+        echo "NOTE: pip install failed (attempt $attempt of 3)"
+        [ "$attempt" -lt 3 ] && sleep $((attempt * 30))
+    done
+    return 1
+}
+declare -A prepared_pid
+prepare() { # name, command...: runs the command in the background, its log in $prep/name.log
+    local name="$1"
+    shift
+    "$@" >"$prep/$name.log" 2>&1 &
+    prepared_pid[$name]=$!
+}
+prepared() { # name: waits for it; true if it succeeded, else prints its log
+    local rc=0
+    wait "${prepared_pid[$1]}" || rc=$?
+    [ "$rc" = 0 ] && return 0
+    echo "NOTE: preparing $1 in the background failed (exit $rc); its log:"
+    cat "$prep/$1.log" || true
+    return 1
+}
+# A failing step ends the run; what was started beside it ends with it, children and all.
+kill_tree() {
+    local child
+    for child in $(pgrep -P "$1"); do kill_tree "$child"; done
+    kill "$1" 2>/dev/null || true
+}
+trap 'for job in $(jobs -p); do kill_tree "$job"; done' EXIT
+# (Called where errexit does not apply: each command's failure is returned explicitly.)
+install_qemu() {
+    command -v qemu-system-arm >/dev/null 2>&1 && return 0
+    local sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo="sudo"
+    $sudo apt-get update -qq || return 1
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
+        qemu-system-arm
+}
+python_env() {
+    python3 -m venv "$venv" || return 1
+    pip_install --upgrade pip || return 1
+    # The module's requirements and its [test] extra's, read from pyproject.toml.
+    "$venv/bin/python" -c 'import tomllib; p = tomllib.load(open("bindings/python/pyproject.toml", "rb"))["project"]; print("\n".join(p.get("dependencies", []) + p["optional-dependencies"]["test"]))' \
+        >"$prep/requirements.txt" || return 1
+    pip_install -r "$prep/requirements.txt" || return 1
+    "$venv/bin/python" -m pip wheel --quiet --no-deps --wheel-dir "$prep/wheel" ./bindings/python
+}
+prepare qemu install_qemu
+prepare python python_env
+
 step "cargo fmt --check"
 cargo fmt --all -- --check
 
@@ -53,29 +118,22 @@ else
 fi
 
 step "Cortex-M4F under QEMU: the f32 and f64 controller on a recorded input, against the host"
+prepared qemu || true # cortex-m4f.sh installs QEMU itself when it is missing
 bash scripts/cortex-m4f.sh
 
 step "Python module: fmt, clippy, build and install into a fresh venv, pytest (+ stubtest)"
 cargo fmt --manifest-path bindings/python/Cargo.toml -- --check
 cargo clippy --locked --manifest-path bindings/python/Cargo.toml --all-targets -- -D warnings
-venv="$(mktemp -d)/venv"
-python3 -m venv "$venv"
-# The registry's downloads are retried: a connection cut mid-wheel is waited out and tried
-# again, three times at most. pip reports a full disk as the same interrupted download (CI's
-# run of stop 38: a 63 MB wheel stopped at 31 MB six times); `df` tells which it is.
-pip_install() {
-    local attempt
-    for attempt in 1 2 3; do
-        if "$venv/bin/python" -m pip install --quiet --retries 10 --timeout 60 "$@"; then
-            return 0
-        fi
-        echo "NOTE: pip install failed (attempt $attempt of 3)"
-        [ "$attempt" -lt 3 ] && sleep $((attempt * 30))
-    done
-    return 1
-}
-pip_install --upgrade pip
-pip_install ./bindings/python'[test]'
+if prepared python; then
+    # The dependencies are in; the wheel built beside the Rust steps, with its [test] extra.
+    pip_install "$(ls "$prep"/wheel/*.whl)[test]"
+else
+    rm -rf "$venv"
+    python3 -m venv "$venv"
+    pip_install --upgrade pip
+    pip_install ./bindings/python'[test]'
+fi
 (cd bindings/python && "$venv/bin/python" -m pytest -q tests)
+rm -rf "$prep" # the venv and the wheel (a gigabyte); kept when a step fails, for its logs
 
 step "all tests passed"
