@@ -11,10 +11,14 @@
 
 mod criteria;
 mod linear;
+mod screen;
+mod search;
 mod study;
 mod table;
 
 pub use criteria::{Criterion, CriterionError, Predicted, Quantity};
 pub use linear::{LinearModel, Prediction, Transfer, log_grid};
-pub use study::{Probe, Screen, Search, Study, StudyError, fails_already, simulate_probe};
+pub use screen::Screen;
+pub use search::Search;
+pub use study::{Probe, Study, StudyError, fails_already, simulate_probe};
 pub use table::{CellResult, Operability, SeedStats, Source};

@@ -5,20 +5,18 @@
 //! screen cannot predict, are settled by time-domain simulation with several seeds, searched
 //! by bisection over the column's H_s bins (the criteria are taken to worsen with H_s).
 //!
-//! The search is a plain state machine ([`Search`]): it names the runs it needs next
-//! ([`Search::pending`]), takes their metrics back ([`Search::record`]) and is done when it
-//! needs none; [`Study::run`] drives it on this machine's cores, and any other executor (the
-//! Python module's Dask client) can drive it the same way and gets the same table for the same
-//! seeds.
+//! The screen is [`crate::Screen`] (`screen.rs`), the search [`crate::Search`] (`search.rs`),
+//! a state machine: [`Study::run`] drives it on this machine's cores, and any other executor
+//! (the Python module's Dask client) can drive it the same way and gets the same table for the
+//! same seeds.
 
-use crate::criteria::{Criterion, Predicted};
-use crate::linear::{LinearModel, Prediction, log_grid};
-use crate::table::{CellResult, Operability, SeedStats, Source, cell_indices};
+use crate::criteria::Criterion;
+use crate::linear::LinearModel;
+use crate::table::{Operability, SeedStats, cell_indices};
 use rayon::prelude::*;
-use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use tac_sea::{RaoNotice, ScatterDiagram, Spectrum};
-use tac_sim::{Metrics, Scenario, ScenarioError, SimError, simulate_decided, simulate_until};
+use tac_sea::ScatterDiagram;
+use tac_sim::{Metrics, Scenario, SimError, simulate_decided, simulate_until};
 
 /// What to study.
 #[derive(Debug, Clone, PartialEq)]
@@ -40,17 +38,18 @@ pub struct Study {
     pub band: f64,
     /// Run every seed of every simulated cell to its end; false (the default): a run stops
     /// as soon as its cell is certain to fail ([`Study::fails_already`]) and a cell's other
-    /// seeds run only if its first did not stop ([`Search::pending`]), which changes no
-    /// verdict.
+    /// seeds run only if its first did not stop ([`crate::Search::pending`]), which changes
+    /// no verdict.
     pub exhaustive: bool,
     /// The control rate of the search's runs, Hz; `None` (the default), or an exhaustive
     /// study: the scenario's own `control.rate_hz`. A run's work is proportional to its rate,
     /// so a study whose verdicts hold at a lower rate runs that much faster: the paper's TAC
     /// and the crane in the loop at 250 Hz instead of 1 kHz give the North Atlantic table of
     /// the 1 kHz study exactly (`docs/src/operability.md`); at 200 Hz the paper's scenario
-    /// clips its commands most of the time. Whether the verdicts hold is the scenario's matter: compare once with
-    /// the exhaustive study (`scripts/compare-operability.py`). Set it by
-    /// [`Study::with_search_rate`], which checks it; the screen keeps the scenario's rate.
+    /// clips its commands most of the time. Whether the verdicts hold is the scenario's
+    /// matter: compare once with the exhaustive study (`scripts/compare-operability.py`). Set
+    /// it by [`Study::with_search_rate`], which checks it; the screen keeps the scenario's
+    /// rate.
     pub search_rate_hz: Option<f64>,
 }
 
@@ -61,34 +60,6 @@ pub struct Probe {
     pub cell: usize,
     /// Seed.
     pub seed: u64,
-}
-
-/// The screen: every cell's linear prediction.
-#[derive(Debug, Clone)]
-pub struct Screen {
-    /// Per cell (same index as [`Probe::cell`]).
-    pub predictions: Vec<Prediction>,
-    /// Per cell, the peak period used, s.
-    pub tp: Vec<f64>,
-    /// Per heading: where the screen's queries went beyond the RAO table's data (shares of
-    /// the waves' variance weighted by the sea states' probabilities), and the policy.
-    pub rao_notices: Vec<Option<RaoNotice>>,
-    /// Screen time, s (wall clock).
-    pub seconds: f64,
-}
-
-/// The bisection over each column's H_s bins.
-#[derive(Debug, Clone)]
-pub struct Search {
-    /// Per column (heading * period.len() + period): highest bin known to pass (-1: none)
-    /// and lowest known to fail (hs.len(): none).
-    bracket: Vec<(isize, isize)>,
-    /// Per column, the screen's pass and fail bounds of H_s, m, and its limiting H_s (`None`:
-    /// no criterion predicted; infinite: none limits it).
-    bounds: Vec<(f64, f64)>,
-    screen_limit_hs: Vec<Option<f64>>,
-    /// The metrics of every simulated cell, one per seed.
-    runs: BTreeMap<usize, Vec<Metrics>>,
 }
 
 /// Why a study was refused or could not finish.
@@ -133,7 +104,7 @@ pub fn simulate_probe(
     simulate_decided(sc, &|m, done| fails_already(criteria, seeds, m, done), stop).map(|(m, _)| m)
 }
 
-fn invalid(field: &'static str, message: String) -> StudyError {
+pub(crate) fn invalid(field: &'static str, message: String) -> StudyError {
     StudyError::Invalid { field, message }
 }
 
@@ -225,8 +196,8 @@ impl Study {
     /// The study with its search's runs at `rate_hz` (`None`: the scenario's rate), checked:
     /// positive and at most the scenario's `control.rate_hz`, the MRU's samples
     /// (`sensors.mru_rate_hz`) and the sensors' delays (`sensors.delay`, `sensors.sway_delay`)
-    /// on whole ticks of it, as they are of the scenario's rate (else the search would sample or delay differently), and the
-    /// scenario valid at that rate.
+    /// on whole ticks of it, as they are of the scenario's rate (else the search would sample
+    /// or delay differently), and the scenario valid at that rate.
     pub fn with_search_rate(self, rate_hz: Option<f64>) -> Result<Self, StudyError> {
         if let Some(hz) = rate_hz {
             check_search_rate(&self.base, hz)?;
@@ -255,7 +226,7 @@ impl Study {
         cell_indices(cell, self.scatter.hs.len(), self.scatter.period.len())
     }
 
-    fn cell_index(&self, k: usize, i: usize, j: usize) -> usize {
+    pub(crate) fn cell_index(&self, k: usize, i: usize, j: usize) -> usize {
         (k * self.scatter.hs.len() + i) * self.scatter.period.len() + j
     }
 
@@ -277,168 +248,11 @@ impl Study {
     /// The peak factor that turns a T_z table into T_p: 1 for Pierson-Moskowitz, the
     /// scenario's JONSWAP gamma, or `None` (the DNV rule per cell; also for Torsethaugen,
     /// whose wind-sea peak that rule approximates).
-    fn conversion_gamma(&self) -> Option<f64> {
+    pub(crate) fn conversion_gamma(&self) -> Option<f64> {
         match self.base.sea.spectrum {
             tac_sim::SpectrumKind::PiersonMoskowitz => Some(1.0),
             tac_sim::SpectrumKind::Jonswap => self.base.sea.gamma,
             _ => None,
-        }
-    }
-
-    /// The frequency-domain screen of every cell (headings in parallel on the current rayon
-    /// pool).
-    pub fn screen(&self) -> Result<Screen, StudyError> {
-        let start = std::time::Instant::now();
-        let model = LinearModel::new(&self.base)?;
-        let (nh, np) = (self.scatter.hs.len(), self.scatter.period.len());
-        let tp: Vec<f64> = (0..self.cells())
-            .map(|c| {
-                let (_, i, j) = self.cell_indices(c);
-                self.scatter.tp(i, j, self.conversion_gamma())
-            })
-            .collect();
-        // Each cell's spectrum (the same at every heading), and the band they span.
-        let spectra: Vec<Spectrum> = (0..nh * np)
-            .map(|c| {
-                let (_, i, _) = self.cell_indices(c);
-                let mut sea = self.base.sea.clone();
-                (sea.hs, sea.tp) = (self.scatter.hs[i], tp[c]);
-                let (state, _) = sea
-                    .build()
-                    .map_err(|e| SimError::from(ScenarioError::from(e)))?;
-                Ok(state.spectrum)
-            })
-            .collect::<Result<_, SimError>>()?;
-        let (lo, hi) = spectra.iter().fold((f64::INFINITY, 0.0f64), |(a, b), sp| {
-            let (l, h) = sp.band(0.5, 4.0);
-            (a.min(l), b.max(h))
-        });
-        let grid = log_grid(lo, hi, 0.004);
-        let rao_notices = self.rao_notices(&model, &spectra, &grid)?;
-        let per_heading: Vec<Vec<Prediction>> = self
-            .headings_deg
-            .par_iter()
-            .map(|h| {
-                let transfer = model.transfer(h.to_radians(), &grid);
-                spectra
-                    .iter()
-                    .map(|sp| model.predict(&transfer, sp.band(0.5, 4.0), |w| sp.density(w)))
-                    .collect()
-            })
-            .collect();
-        Ok(Screen {
-            predictions: per_heading.into_iter().flatten().collect(),
-            tp,
-            rao_notices,
-            seconds: start.elapsed().as_secs_f64(),
-        })
-    }
-
-    /// Per heading, where the screen's RAO queries on `grid` go beyond the table: each
-    /// frequency weighted by the sea states' spectra, each normalised to unit variance and
-    /// weighted by its probability (so the shares are of the site's waves).
-    fn rao_notices(
-        &self,
-        model: &LinearModel,
-        spectra: &[Spectrum],
-        grid: &[f64],
-    ) -> Result<Vec<Option<RaoNotice>>, StudyError> {
-        let probability = self.scatter.probabilities();
-        let n = grid.len();
-        let weight: Vec<f64> = (0..n)
-            .map(|g| {
-                let d_omega = 0.5 * (grid[(g + 1).min(n - 1)] - grid[g.saturating_sub(1)]);
-                let density: f64 = spectra
-                    .iter()
-                    .zip(&probability)
-                    .filter(|(sp, _)| sp.hs() > 0.0)
-                    .map(|(sp, p)| p * sp.density(grid[g]) * 16.0 / (sp.hs() * sp.hs()))
-                    .sum();
-                density * d_omega
-            })
-            .collect();
-        self.headings_deg
-            .iter()
-            .map(|h| {
-                model
-                    .rao_coverage(h.to_radians(), grid, &weight)
-                    .map_err(|notice| {
-                        StudyError::Sim(SimError::Scenario(ScenarioError::new(
-                            "vessel.rao_extrapolation",
-                            format!("at relative heading {h} deg: {notice}"),
-                        )))
-                    })
-            })
-            .collect()
-    }
-
-    /// The screen's limiting H_s of one criterion in one column: where the utilisation
-    /// crosses 1, interpolated between bins; beyond the bins, by proportion for the error
-    /// figures (they scale with H_s), else 0 (fails at every bin) or infinity (passes).
-    fn screen_limit(&self, screen: &Screen, k: usize, j: usize, c: &Criterion) -> f64 {
-        let hs = &self.scatter.hs;
-        let u: Vec<f64> = (0..hs.len())
-            .map(|i| {
-                let p = &screen.predictions[self.cell_index(k, i, j)];
-                c.quantity
-                    .of_prediction(p)
-                    .map_or(f64::INFINITY, |v| c.utilisation(v))
-            })
-            .collect();
-        let proportional = c.quantity.scales_with_hs();
-        if u[0] > 1.0 {
-            return if proportional { hs[0] / u[0] } else { 0.0 };
-        }
-        for i in 1..hs.len() {
-            if u[i] > 1.0 {
-                let t = (1.0 - u[i - 1]) / (u[i] - u[i - 1]);
-                return hs[i - 1] + t * (hs[i] - hs[i - 1]);
-            }
-        }
-        let last = hs.len() - 1;
-        if proportional && u[last] > 0.0 {
-            hs[last] / u[last]
-        } else {
-            f64::INFINITY
-        }
-    }
-
-    /// The search, started from the screen: per column, the bins the screen settles and the
-    /// bracket left to simulate.
-    pub fn search(&self, screen: &Screen) -> Search {
-        let (nh, np) = (self.scatter.hs.len(), self.scatter.period.len());
-        let (mut bracket, mut bounds, mut screen_limit_hs) = (Vec::new(), Vec::new(), Vec::new());
-        for k in 0..self.headings_deg.len() {
-            for j in 0..np {
-                let (mut pass, mut fail, mut limit) = (f64::INFINITY, f64::INFINITY, None);
-                for c in &self.criteria {
-                    let lim = self.screen_limit(screen, k, j, c);
-                    match c.quantity.predicted(&self.base) {
-                        Predicted::Yes => {
-                            pass = pass.min(lim / (1.0 + self.band));
-                            fail = fail.min(lim * (1.0 + self.band));
-                            limit = Some(limit.map_or(lim, |l: f64| l.min(lim)));
-                        }
-                        Predicted::PassOnly => {
-                            pass = pass.min(lim / (1.0 + self.band));
-                            limit = Some(limit.map_or(lim, |l: f64| l.min(lim)));
-                        }
-                        Predicted::No => pass = 0.0,
-                    }
-                }
-                let hs = &self.scatter.hs;
-                let lo = hs.iter().filter(|&&h| h <= pass).count() as isize - 1;
-                let hi = hs.iter().position(|&h| h >= fail).unwrap_or(nh) as isize;
-                bracket.push((lo, hi.max(lo + 1)));
-                bounds.push((pass, fail));
-                screen_limit_hs.push(limit);
-            }
-        }
-        Search {
-            bracket,
-            bounds,
-            screen_limit_hs,
-            runs: BTreeMap::new(),
         }
     }
 
@@ -473,7 +287,7 @@ impl Study {
 
     /// Whether a simulated cell meets every criterion (seed means); a cell with a run stopped
     /// early does not (it stopped because it could not).
-    fn passes(&self, runs: &[Metrics]) -> bool {
+    pub(crate) fn passes(&self, runs: &[Metrics]) -> bool {
         if runs.iter().any(|m| self.stopped_early(m)) {
             return false;
         }
@@ -511,143 +325,5 @@ impl Study {
             search.record(self, &probes, metrics);
         }
         search.finish(self, &screen)
-    }
-}
-
-impl Search {
-    /// The runs needed next (empty when the search is done): the middle bin of every open
-    /// column bracket, in a fixed order, with its seeds not yet run. Unless the study is
-    /// exhaustive, a cell's first seed goes alone and the others follow only if it did not
-    /// stop early: a stopped run fails its cell whatever the other seeds would do, so they
-    /// are not run (the same verdict, fewer runs).
-    pub fn pending(&self, study: &Study) -> Vec<Probe> {
-        let np = study.scatter.period.len();
-        let mut out = Vec::new();
-        for (col, &(lo, hi)) in self.bracket.iter().enumerate() {
-            if hi - lo > 1 {
-                let (k, j) = (col / np, col % np);
-                let mid = ((lo + hi) / 2) as usize;
-                let cell = study.cell_index(k, mid, j);
-                let done = self.runs.get(&cell).map_or(0, Vec::len);
-                let next = if done == 0 && !study.exhaustive {
-                    &study.seeds[..1]
-                } else {
-                    &study.seeds[done.min(study.seeds.len())..]
-                };
-                out.extend(next.iter().map(|&seed| Probe { cell, seed }));
-            }
-        }
-        out
-    }
-
-    /// Takes the metrics of `probes` (same order) and narrows their columns' brackets: a
-    /// cell is judged once all its seeds are in or one of its runs stopped early.
-    pub fn record(&mut self, study: &Study, probes: &[Probe], metrics: Vec<Metrics>) {
-        for (p, m) in probes.iter().zip(metrics) {
-            self.runs.entry(p.cell).or_default().push(m);
-        }
-        let np = study.scatter.period.len();
-        let mut cells: Vec<usize> = probes.iter().map(|p| p.cell).collect();
-        cells.dedup();
-        for cell in cells {
-            let (k, i, j) = study.cell_indices(cell);
-            let Some(runs) = self.runs.get(&cell) else {
-                continue;
-            };
-            let stopped = runs.iter().any(|m| study.stopped_early(m));
-            if runs.len() < study.seeds.len() && !stopped {
-                continue;
-            }
-            let b = &mut self.bracket[k * np + j];
-            let i = i as isize;
-            if i > b.0 && i < b.1 {
-                if study.passes(runs) {
-                    b.0 = i;
-                } else {
-                    b.1 = i;
-                }
-            }
-        }
-    }
-
-    /// The table: every cell's verdict, where it came from, its governing criterion, and the
-    /// figures of the screen and (where run) of the simulations.
-    /// Refused while some column is still open ([`Self::pending`] not empty).
-    pub fn finish(&self, study: &Study, screen: &Screen) -> Result<Operability, StudyError> {
-        let open = self.bracket.iter().filter(|(lo, hi)| hi - lo > 1).count();
-        if open > 0 {
-            return Err(invalid(
-                "search",
-                format!("{open} columns are still open: run the pending probes first"),
-            ));
-        }
-        let np = study.scatter.period.len();
-        let probability = study.scatter.probabilities();
-        let mut cells = Vec::with_capacity(study.cells());
-        for c in 0..study.cells() {
-            let (k, i, j) = study.cell_indices(c);
-            let col = k * np + j;
-            let lo = self.bracket[col].0;
-            let runs = self.runs.get(&c);
-            let screen_values: Vec<Option<f64>> = study
-                .criteria
-                .iter()
-                .map(|cr| cr.quantity.of_prediction(&screen.predictions[c]))
-                .collect();
-            let simulated: Option<Vec<SeedStats>> = runs.map(|r| {
-                study
-                    .criteria
-                    .iter()
-                    .map(|cr| SeedStats::of(r.iter().map(|m| cr.quantity.of_run(m))))
-                    .collect()
-            });
-            let ii = i as isize;
-            let operable = ii <= lo;
-            let (pass, fail) = self.bounds[col];
-            let h = study.scatter.hs[i];
-            let source = if runs.is_some() {
-                Source::Simulated
-            } else if h <= pass || h >= fail {
-                Source::Screen
-            } else {
-                Source::Inferred
-            };
-            // Governing: the criterion nearest its limit, by the best figure at hand.
-            let governing = study
-                .criteria
-                .iter()
-                .enumerate()
-                .filter_map(|(n, cr)| {
-                    let v = simulated.as_ref().map(|s| s[n].mean).or(screen_values[n])?;
-                    Some((n, cr.utilisation(v)))
-                })
-                .max_by(|a, b| a.1.total_cmp(&b.1))
-                .map(|(n, _)| n);
-            cells.push(CellResult {
-                operable,
-                source,
-                governing,
-                stopped_early: runs.is_some_and(|r| r.iter().any(|m| study.stopped_early(m))),
-                seeds_run: runs.map_or(0, Vec::len),
-                screen_e_s_rms: screen.predictions[c].e_s_rms,
-                screen: screen_values,
-                simulated,
-            });
-        }
-        let limit_hs = (0..study.headings_deg.len() * np)
-            .map(|col| {
-                let lo = self.bracket[col].0;
-                (lo >= 0).then(|| study.scatter.hs[lo as usize])
-            })
-            .collect();
-        Ok(Operability::new(
-            study,
-            screen,
-            probability,
-            cells,
-            limit_hs,
-            &self.screen_limit_hs,
-            &self.runs.values().flatten().collect::<Vec<_>>(),
-        ))
     }
 }

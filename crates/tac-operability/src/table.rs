@@ -3,7 +3,8 @@
 //! scatter diagram's probabilities. Written as long CSV tables and JSON.
 
 use crate::criteria::Criterion;
-use crate::study::{Screen, Study};
+use crate::screen::Screen;
+use crate::study::Study;
 use serde::Serialize;
 use std::fmt::Write as _;
 use tac_sim::Metrics;
