@@ -279,10 +279,10 @@ impl Study {
     }
 
     /// Whether a run stopped before the operation's end (decided by
-    /// [`Study::fails_already`]).
+    /// [`Study::fails_already`]): more than half a tick of the search's rate short of it.
     pub fn stopped_early(&self, m: &Metrics) -> bool {
         let full = self.base.duration - self.base.settle;
-        m.evaluated < full - 0.5 / self.base.control.rate_hz
+        m.evaluated < full - 0.5 / self.search_rate()
     }
 
     /// Whether a simulated cell meets every criterion (seed means); a cell with a run stopped
