@@ -9,12 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-if ! command -v qemu-system-arm >/dev/null 2>&1; then
-    echo "installing qemu-system-arm (Debian package)"
-    if [ "$(id -u)" -eq 0 ]; then sudo=""; else sudo="sudo"; fi
-    $sudo apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends qemu-system-arm >/dev/null
-fi
+bash scripts/install-qemu.sh
 target=thumbv7em-none-eabihf
 rustup target list --installed | grep -qx "$target" || rustup target add "$target"
 

@@ -58,24 +58,19 @@ kill_tree() {
 }
 trap 'for job in $(jobs -p); do kill_tree "$job"; done' EXIT
 # (Called where errexit does not apply: each command's failure is returned explicitly.)
-install_qemu() {
-    command -v qemu-system-arm >/dev/null 2>&1 && return 0
-    local sudo=""
-    [ "$(id -u)" -eq 0 ] || sudo="sudo"
-    $sudo apt-get update -qq || return 1
-    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
-        qemu-system-arm
+new_venv() {
+    rm -rf "$venv"
+    python3 -m venv "$venv" && pip_install --upgrade pip
 }
 python_env() {
-    python3 -m venv "$venv" || return 1
-    pip_install --upgrade pip || return 1
+    new_venv || return 1
     # The module's requirements and its [test] extra's, read from pyproject.toml.
     "$venv/bin/python" -c 'import tomllib; p = tomllib.load(open("bindings/python/pyproject.toml", "rb"))["project"]; print("\n".join(p.get("dependencies", []) + p["optional-dependencies"]["test"]))' \
         >"$prep/requirements.txt" || return 1
     pip_install -r "$prep/requirements.txt" || return 1
     "$venv/bin/python" -m pip wheel --quiet --no-deps --wheel-dir "$prep/wheel" ./bindings/python
 }
-prepare qemu install_qemu
+prepare qemu bash scripts/install-qemu.sh
 prepare python python_env
 
 step "cargo fmt --check"
@@ -118,7 +113,7 @@ else
 fi
 
 step "Cortex-M4F under QEMU: the f32 and f64 controller on a recorded input, against the host"
-prepared qemu || true # cortex-m4f.sh installs QEMU itself when it is missing
+prepared qemu || true # cortex-m4f.sh runs scripts/install-qemu.sh again, in the foreground
 bash scripts/cortex-m4f.sh
 
 step "Python module: fmt, clippy, build and install into a fresh venv, pytest (+ stubtest)"
@@ -128,9 +123,7 @@ if prepared python; then
     # The dependencies are in; the wheel built beside the Rust steps, with its [test] extra.
     pip_install "$(ls "$prep"/wheel/*.whl)[test]"
 else
-    rm -rf "$venv"
-    python3 -m venv "$venv"
-    pip_install --upgrade pip
+    new_venv
     pip_install ./bindings/python'[test]'
 fi
 (cd bindings/python && "$venv/bin/python" -m pytest -q tests)
