@@ -40,7 +40,7 @@ def main() -> None:
     df = result.to_pandas()
     try:
         df.to_parquet(a.out / "run.parquet")
-    except ImportError:  # no pyarrow: CSV, with the units in the header's names
+    except ImportError:  # no Parquet engine: CSV, with the units in the header's names
         df.to_csv(a.out / "run.csv")
     # The metrics as one labelled row, with their units.
     flat = tac.flat_metrics(m)

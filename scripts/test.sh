@@ -22,8 +22,9 @@ export CARGO_INCREMENTAL="${CARGO_INCREMENTAL:-0}"
 prep="$(mktemp -d)"
 venv="$prep/venv"
 # The registry's downloads are retried: a connection cut mid-wheel is waited out and tried
-# again, three times at most. pip reports a full disk as the same interrupted download (CI's
-# run of stop 38: a 63 MB wheel stopped at 31 MB six times); `df` tells which it is.
+# again, three times at most. pip reports a full disk as the same interrupted download; `df`
+# tells which it is. (CI's run of stop 38 failed so: pyarrow's 63 MB wheel stopped at 31 MB six
+# times. The tests' Parquet engine is now fastparquet, 2 MB with cramjam.)
 pip_install() {
     local attempt
     for attempt in 1 2 3; do
