@@ -13,7 +13,7 @@ mod guide_support;
 use guide_support::{Snippet, blocks, generated, replace_generated, repo, run_sh};
 use std::collections::BTreeSet;
 use std::path::Path;
-use std::process::Command;
+use std::process::{Child, Command, Stdio};
 
 /// The guide's chapters and the README.
 fn pages() -> Vec<std::path::PathBuf> {
@@ -63,6 +63,28 @@ fn shown_in(shown: &str, real: &str, page: &Path) {
 
 #[test]
 fn shell_snippets_run_and_the_paper_output_shown_is_real() {
+    // The main job runs beside the snippets (they are one process at a time; it is the longest
+    // of them) and its output is compared once they are done.
+    let out = repo().join("target/tmp/guide/paper");
+    let _ = std::fs::remove_dir_all(&out);
+    let paper = Command::new(env!("CARGO_BIN_EXE_tac"))
+        .args(["paper", "-q", "--out"])
+        .arg(&out)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Ended if a snippet fails first (a test's panic must not leave it running).
+    struct Ends(Option<Child>);
+    impl Drop for Ends {
+        fn drop(&mut self) {
+            if let Some(c) = self.0.as_mut() {
+                let _ = c.kill();
+                let _ = c.wait();
+            }
+        }
+    }
+    let mut paper = Ends(Some(paper));
     let mut ran = 0;
     let mut paper_shown = Vec::new();
     for page in pages() {
@@ -95,13 +117,7 @@ fn shell_snippets_run_and_the_paper_output_shown_is_real() {
     }
     assert!(ran >= 4, "only {ran} shell snippets found");
     assert!(!paper_shown.is_empty());
-    let out = repo().join("target/tmp/guide/paper");
-    let _ = std::fs::remove_dir_all(&out);
-    let o = Command::new(env!("CARGO_BIN_EXE_tac"))
-        .args(["paper", "-q", "--out"])
-        .arg(&out)
-        .output()
-        .unwrap();
+    let o = paper.0.take().unwrap().wait_with_output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let real = String::from_utf8(o.stdout).unwrap();
     for (page, shown) in paper_shown {
