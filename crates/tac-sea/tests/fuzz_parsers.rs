@@ -2,9 +2,9 @@
 //! CSV, recorded-motion CSV, scatter-diagram CSV), 10^4 cases each: no input panics, and every refusal names the
 //! file and a line within it (or says the file is empty).
 //!
-//! The `.re1` and `.4` files are the MSS toolbox's (data/rao); the CSV files are made from
-//! them: the VERES table in the RAO CSV layout, and 60 s of the supply vessel's motion at
-//! Hs 3 m recorded at 10 Hz.
+//! The `.re1` and `.4` files are the MSS toolbox's (data/rao; the `.4` file's first ten
+//! periods); the CSV files are made from them: the VERES table's first ten frequencies in the
+//! RAO CSV layout, and 60 s of the supply vessel's motion at Hs 3 m recorded at 10 Hz.
 
 mod support;
 
@@ -26,16 +26,53 @@ fn re1() -> &'static [u8] {
     F.get_or_init(|| data("mss-supply/input.re1")).as_bytes()
 }
 
+/// The WAMIT file's first ten periods (1140 of its 6612 lines: every heading and DOF of each).
+/// A case's cost is its parse, in proportion to the file's length; the structure the mutations
+/// break is all there in the first periods.
 fn four() -> &'static [u8] {
     static F: OnceLock<String> = OnceLock::new();
-    F.get_or_init(|| data("mss-fpso/fpso.4")).as_bytes()
+    F.get_or_init(|| {
+        let text = data("mss-fpso/fpso.4");
+        let mut periods = 0;
+        let mut last = "";
+        let mut kept = String::new();
+        for line in text.lines() {
+            let period = line.split_whitespace().next().unwrap_or("");
+            if period != last {
+                periods += 1;
+                last = period;
+            }
+            if periods > 10 {
+                break;
+            }
+            kept.push_str(line);
+            kept.push('\n');
+        }
+        kept
+    })
+    .as_bytes()
 }
 
+/// The VERES table's first ten frequencies, every heading, in the RAO CSV layout (short for the
+/// reason `four` is).
 fn rao_csv() -> &'static [u8] {
     static F: OnceLock<String> = OnceLock::new();
     F.get_or_init(|| {
         let (_, tables) = parse_re1("input.re1", &data("mss-supply/input.re1")).unwrap();
-        rao_to_csv(&tables[0])
+        let t = &tables[0];
+        let nw = t.omega().len().min(10);
+        let values = (0..t.headings().len())
+            .flat_map(|h| (0..nw).map(move |w| t.at(h, w).unwrap()))
+            .collect();
+        let short = RaoTable::new(
+            t.omega()[..nw].to_vec(),
+            t.headings().to_vec(),
+            values,
+            t.speed,
+            t.description.clone(),
+        )
+        .unwrap();
+        rao_to_csv(&short)
     })
     .as_bytes()
 }
