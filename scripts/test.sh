@@ -127,7 +127,8 @@ else
     new_venv
     pip_install ./bindings/python'[test]'
 fi
-(cd bindings/python && "$venv/bin/python" -m pytest -q tests)
+# Two processes (pytest-xdist): the two mypy runs alone are 40 s of one core.
+(cd bindings/python && "$venv/bin/python" -m pytest -q -n 2 tests)
 rm -rf "$prep" # the venv and the wheel (a gigabyte); kept when a step fails, for its logs
 
 step "all tests passed"

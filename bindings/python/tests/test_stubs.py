@@ -32,10 +32,12 @@ def test_docstrings():
                     assert inspect.getdoc(member), f"{name}.{attr}"
 
 
-def test_package_type_checks_strictly():
+def test_package_type_checks_strictly(tmp_path):
+    """(Its cache in the test's folder: not in the source tree, and not shared with a run of
+    the suite beside it.)"""
     pytest.importorskip("mypy")
     r = subprocess.run(
-        [sys.executable, "-m", "mypy", "--strict", "-p", "tac"],
+        [sys.executable, "-m", "mypy", "--strict", "--cache-dir", str(tmp_path), "-p", "tac"],
         capture_output=True,
         text=True,
     )
