@@ -434,6 +434,7 @@ fn recorded_motion_replays() {
     long.duration = 100.0;
     let e = simulate(&long, &mut |_| {}).unwrap_err().to_string();
     assert!(e.contains("motion_file covers"), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 /// A WAMIT table needs its ULEN: refused naming `vessel.wamit_ulen` without it, read from the
