@@ -13,8 +13,8 @@ step() { printf '\n==> %s (at %d s)\n' "$*" "$SECONDS"; }
 # and a gigabyte of disk. A developer who wants it sets CARGO_INCREMENTAL=1.
 export CARGO_INCREMENTAL="${CARGO_INCREMENTAL:-0}"
 
-# Beside the Rust steps, from the start, and waited for where they are used: QEMU from
-# Debian's packages (the Cortex-M4F step), and a fresh venv with the Python module's test
+# Beside the Rust steps, from the start, and waited for where they are used: QEMU and chromium
+# from Debian's packages (the Cortex-M4F step; the Python step's browser test), and a fresh venv with the Python module's test
 # dependencies, then the module's wheel (the Python step): downloads that would leave the cores
 # idle, and a release build that takes its share of them. Their logs are under $prep; a step
 # whose preparation failed prints the log and does the work itself (with its retries), so
@@ -71,7 +71,8 @@ python_env() {
     pip_install -r "$prep/requirements.txt" || return 1
     "$venv/bin/python" -m pip wheel --quiet --no-deps --wheel-dir "$prep/wheel" ./bindings/python
 }
-prepare qemu bash scripts/install-qemu.sh
+# One apt at a time: QEMU's install, then chromium's.
+prepare debian bash -c 'bash scripts/install-qemu.sh && bash scripts/install-chromium.sh'
 prepare python python_env
 
 step "cargo fmt --check"
@@ -114,12 +115,13 @@ else
 fi
 
 step "Cortex-M4F under QEMU: the f32 and f64 controller on a recorded input, against the host"
-prepared qemu || true # cortex-m4f.sh runs scripts/install-qemu.sh again, in the foreground
+prepared debian || true # cortex-m4f.sh runs scripts/install-qemu.sh again, in the foreground
 bash scripts/cortex-m4f.sh
 
 step "Python module: fmt, clippy, build and install into a fresh venv, pytest (+ stubtest)"
 cargo fmt --manifest-path bindings/python/Cargo.toml -- --check
 cargo clippy --locked --manifest-path bindings/python/Cargo.toml --all-targets -- -D warnings
+bash scripts/install-chromium.sh # at once if the preparation installed it
 if prepared python; then
     # The dependencies are in; the wheel built beside the Rust steps, with its [test] extra.
     pip_install "$(ls "$prep"/wheel/*.whl)[test]"

@@ -20,6 +20,7 @@ chapters! {
     crane => "crane.md",
     load => "load.md",
     operability => "operability.md",
+    view => "view.md",
     live => "live.md",
     controller => "controller.md",
     sea => "sea.md",

@@ -120,6 +120,19 @@ impl SimResult {
         crate::python(slf.py(), "tac.labels", "sim_to_pandas", (slf,))
     }
 
+    /// The run in 3D as one self-contained HTML page (tac-view; `tac.view` writes or shows
+    /// it): `at` is where it opens (`"start"`, `"worst-e_c"`, `"first-saturation"` or a time
+    /// in seconds as text), `frame_hz` the frames per second of run time it keeps.
+    #[pyo3(signature = (at = "start", frame_hz = 25.0))]
+    fn view_html(&self, py: Python<'_>, at: &str, frame_hz: f64) -> PyResult<String> {
+        let at = at.parse::<tac_view::At>().map_err(err)?;
+        let opts = tac_view::ViewOptions { at, frame_hz };
+        py.detach(|| {
+            tac_view::html_of_series(&self.scenario, &self.series, Some(&self.metrics), &opts)
+        })
+        .map_err(err)
+    }
+
     /// Rebuilds a result from its pickled state.
     #[staticmethod]
     fn _from_state(

@@ -19,7 +19,7 @@ mod plot;
 mod write;
 
 use clap::{Parser, Subcommand};
-use commands::{operability, paper, rig, run, simulate, sweep, workspace};
+use commands::{operability, paper, rig, run, simulate, sweep, view, workspace};
 use std::process::ExitCode;
 
 /// Control software for a three-axis motion-compensated crane head (a Delta robot at a crane's
@@ -66,6 +66,11 @@ enum Command {
     /// MRU stream in a chosen protocol, readings out, commands in, over UDP on 127.0.0.1 by
     /// default; writes e_c and e_s in metrics.json.
     Rig(rig::RigArgs),
+    /// A run in 3D: writes view.html from an output folder of `tac simulate` (its
+    /// scenario.toml and series file): the vessel, crane, TAC arms and plate, wire and load,
+    /// workspace hull, target and trails, with a time slider, play, speed, a camera that can
+    /// follow the TCP, the readout at the cursor and plots of e_c and e_s. One file, offline.
+    View(view::ViewArgs),
 }
 
 /// The first error writing to stdout, if any.
@@ -85,6 +90,7 @@ fn main() -> ExitCode {
         Command::Operability(args) => ("operability", operability::operability_cmd(args)),
         Command::Run(args) => ("run", run::run_cmd(args)),
         Command::Rig(args) => ("rig", rig::rig_cmd(args)),
+        Command::View(args) => ("view", view::view_cmd(args)),
         Command::Preset => {
             commands::preset();
             ("preset", Ok(()))

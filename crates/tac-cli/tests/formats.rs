@@ -143,3 +143,92 @@ fn metrics_json_has_units_and_reads_as_metrics() {
     let m: tac_sim::Metrics = serde_json::from_str(&text).unwrap();
     assert_eq!(m.e_c.norm.rms, v["e_c"]["norm"]["rms"].as_f64().unwrap());
 }
+
+/// The JSON data of a view page.
+fn view_data(path: &Path) -> serde_json::Value {
+    let html = std::fs::read_to_string(path).unwrap();
+    let open = "<script type=\"application/json\" id=\"tac-data\">";
+    let start = html.find(open).unwrap() + open.len();
+    let end = start + html[start..].find("</script>").unwrap();
+    serde_json::from_str(&html[start..end]).unwrap()
+}
+
+#[test]
+fn tac_view_reads_each_format_back_to_the_same_view() {
+    let views: Vec<serde_json::Value> = ["csv", "parquet", "netcdf"]
+        .iter()
+        .map(|f| {
+            let dir = run(f, "view");
+            let ok = Command::new(env!("CARGO_BIN_EXE_tac"))
+                .args(["view", "--at", "worst-e_c"])
+                .arg(&dir)
+                .status()
+                .unwrap()
+                .success();
+            assert!(ok, "tac view of the {f} folder");
+            view_data(&dir.join("view.html"))
+        })
+        .collect();
+    // Parquet and netCDF keep every bit: the same page data; the CSV's, to its resolution
+    // (the frames' float32 of the same values, the moment asked for the same).
+    assert_eq!(views[1], views[2]);
+    for key in ["count", "start", "stride", "mode", "faults", "saturated"] {
+        assert_eq!(views[0][key], views[1][key], "{key}");
+    }
+    let times = |v: &serde_json::Value| -> Vec<f64> {
+        use base64::Engine as _;
+        let bytes = base64::engine::general_purpose::STANDARD
+            .decode(v["t"].as_str().unwrap())
+            .unwrap();
+        bytes
+            .chunks(8)
+            .map(|b| f64::from_le_bytes(b.try_into().unwrap()))
+            .collect()
+    };
+    let (t_csv, t_bits) = (times(&views[0]), times(&views[1]));
+    assert_eq!(t_csv.len(), t_bits.len());
+    assert!(
+        t_csv
+            .iter()
+            .zip(&t_bits)
+            .all(|(a, b)| (a - b).abs() <= 5e-7)
+    );
+    assert!(views[0]["count"].as_u64().unwrap() > 300);
+}
+
+#[test]
+fn tac_view_says_what_is_missing() {
+    let empty = Path::new(env!("CARGO_TARGET_TMPDIR")).join("view-empty");
+    let _ = std::fs::remove_dir_all(&empty);
+    std::fs::create_dir_all(&empty).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_tac"))
+        .arg("view")
+        .arg(&empty)
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("scenario.toml"), "{err}");
+    let out = Command::new(env!("CARGO_BIN_EXE_tac"))
+        .args(["view", "--at", "worst"])
+        .arg(&empty)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && err.contains("--at") && err.contains("worst-e_c"),
+        "{err}"
+    );
+    // A folder with its scenario but no series.
+    std::fs::write(empty.join("scenario.toml"), "name = \"none\"\n").unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_tac"))
+        .arg("view")
+        .arg(&empty)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && err.contains("no series.csv"),
+        "{err}"
+    );
+}

@@ -240,11 +240,13 @@ fn the_architecture_diagram_is_cargo_metadata() {
         "tac-sea",
         "tac-workspace",
     ] {
-        for high in ["tac-sim", "tac-operability", "tac-cli"] {
+        for high in ["tac-sim", "tac-operability", "tac-view", "tac-cli"] {
             assert!(!deps(low).contains(high), "{low} -> {high}");
         }
     }
     assert!(!deps("tac-sim").contains("tac-operability"));
+    assert!(!deps("tac-sim").contains("tac-view"));
+    assert!(!deps("tac-view").contains("tac-cli") && !deps("tac-view").contains("tac-operability"));
     assert!(!deps("tac-sea").contains("tac-workspace"));
     assert!(!deps("tac-workspace").contains("tac-sea"));
     for c in ["tac-sea", "tac-workspace", "tac-io"] {

@@ -18,6 +18,8 @@ name says ``_deg``; frames are part of the names (``p_c_t`` is the TCP in the TA
   every variable, the scenario and version in the attributes).
 - ``tac.operability.run``: operability at a site, on all cores or a Dask cluster.
 - ``tac.plot`` (needs matplotlib, ``pip install tac[plot]``): the paper's figures.
+- ``tac.view(result)``: the run in 3D in a browser (one offline HTML page; inline in
+  Jupyter).
 - ``tac.conventions``: the wave-heading conventions of VERES, Capytaine, WAMIT, OrcaFlex and
   wavespectra in one table, with converters.
 
@@ -30,12 +32,14 @@ Errors from the Rust side raise ``TacError`` (a ``ValueError``) with the Rust me
 from ._tac import *  # noqa: F403  (the names are listed once, in _tac's __all__)
 from ._tac import __all__ as __all__
 from . import control, conventions, kinematics, operability, sea, sim
+from ._view import View, view
 from .labels import flat_metrics, sweep_to_xarray
 from .operability import Operability
 
 __all__ = [
     *__all__,
     "Operability",
+    "View",
     "control",
     "conventions",
     "flat_metrics",
@@ -44,4 +48,5 @@ __all__ = [
     "sea",
     "sim",
     "sweep_to_xarray",
+    "view",
 ]

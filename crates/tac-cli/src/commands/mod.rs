@@ -8,6 +8,7 @@ pub mod rig;
 pub mod run;
 pub mod simulate;
 pub mod sweep;
+pub mod view;
 pub mod workspace;
 
 use indicatif::{ProgressBar, ProgressStyle};

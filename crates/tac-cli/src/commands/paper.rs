@@ -48,7 +48,19 @@ pub fn paper_cmd(a: &PaperArgs) -> Res<()> {
 fn scenario_and_sweeps(out: &Path, quiet: bool) -> Res<()> {
     let sc = Scenario::paper();
     say!("\n== the paper's scenario (section 10) ==");
-    run_one(&sc, &out.join("scenario"), true, Format::Csv, quiet)?;
+    // The run in 3D too, opening at its largest e_c.
+    let view = super::view::ViewOpts {
+        at: tac_view::At::WorstEc,
+        frame_hz: 25.0,
+    };
+    run_one(
+        &sc,
+        &out.join("scenario"),
+        true,
+        Format::Csv,
+        quiet,
+        Some(&view),
+    )?;
     let args = |dir: &str| SweepArgs {
         file: None,
         overrides: Overrides {

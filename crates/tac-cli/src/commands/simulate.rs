@@ -32,6 +32,11 @@ pub struct SimulateArgs {
     /// No progress bar.
     #[arg(long, short)]
     pub quiet: bool,
+    /// Also write view.html: the run in 3D in a browser (as `tac view OUT` would).
+    #[arg(long)]
+    pub view: bool,
+    #[command(flatten)]
+    pub view_opts: super::view::ViewOpts,
 }
 
 /// Samples of the figures' window kept in memory at most: a longer window is decimated
@@ -50,7 +55,11 @@ pub fn run_one(
     figures: bool,
     format: Format,
     quiet: bool,
+    view: Option<&super::view::ViewOpts>,
 ) -> Res<Metrics> {
+    if view.is_some() && !(sc.output.series_hz > 0.0) {
+        return Err("--view needs the run's series: output.series_hz is 0".into());
+    }
     let mut sim = sc.resolve()?;
     warn_steep(sc);
     let dir = RunDir::begin(out)?;
@@ -121,9 +130,20 @@ pub fn run_one(
         )
         .map_err(|e| format!("{}: {e}", dir.staging().display()))?;
     }
+    if let Some(opts) = view {
+        // Read back from the series file just written: the same view as `tac view OUT`.
+        let html = super::view::view_html(dir.staging(), sc, Some(&m), opts)?;
+        dir.write("view.html", html)?;
+    }
     let manifest = dir.commit("simulate", Some((&toml, sc.seed)))?;
     for f in manifest.files.iter().filter(|f| f.name.ends_with(".png")) {
         say!("figure: {}", out.join(&f.name).display());
+    }
+    if view.is_some() {
+        say!(
+            "view:   {} (the run in 3D: open it in a browser)",
+            out.join("view.html").display()
+        );
     }
     let names: Vec<&str> = manifest
         .files
@@ -144,5 +164,6 @@ pub fn simulate_cmd(a: &SimulateArgs) -> Res<()> {
     if let Some(hs) = a.hs {
         sc.sea.hs = hs;
     }
-    run_one(&sc, &a.out, !a.no_figures, a.format, a.quiet).map(|_| ())
+    let view = a.view.then_some(&a.view_opts);
+    run_one(&sc, &a.out, !a.no_figures, a.format, a.quiet, view).map(|_| ())
 }

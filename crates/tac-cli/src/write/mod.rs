@@ -5,4 +5,5 @@
 pub mod formats;
 pub mod netcdf;
 pub mod outdir;
+pub mod read_back;
 pub mod text;
