@@ -102,6 +102,14 @@ def test_the_view_moves_reads_out_the_series_and_logs_no_error(browser, run, tmp
         assert page.page.inner_text("#ro-mode") == str(run.series["mode"][i])
         # The drawn TCP and plate are where the simulator put p_c^n (float32 frames).
         np.testing.assert_allclose(page.js("tacView.tcp()"), run.series["p_c_n"][i], atol=1e-4)
+        # The drawn sea is tac-sea's sum of the page's components (cargo test -p tac-view
+        # checks those against the vessel's heave).
+        waves = np.array(page.js(
+            "JSON.parse(document.getElementById('tac-data').textContent).sea.components"))
+        a, w, kx, ky, ph = waves.T
+        for x, y in ((0.0, 0.0), (40.0, -25.0)):
+            expected = float(np.sum(a * np.cos(w * t - kx * x - ky * y + ph)))
+            assert page.js(f"tacView.seaHeight({x}, {y})") == pytest.approx(expected, abs=1e-9)
 
     for img in shots:
         # Not blank: many colours, real contrast.

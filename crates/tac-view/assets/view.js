@@ -45,6 +45,28 @@
   var sea = new THREE.Mesh(new THREE.PlaneBufferGeometry(1200, 1200),
     new THREE.MeshLambertMaterial({ color: 0x1f5f8b, transparent: true, opacity: 0.55, side: THREE.DoubleSide, depthWrite: false }));
   scene.add(sea);
+  // The wave surface from the run's components (zeta up, so z = -zeta in {n}).
+  var waves = null, SEA = D.sea ? D.sea.components : [];
+  if (D.sea) {
+    waves = new THREE.Mesh(new THREE.PlaneBufferGeometry(300, 300, 48, 48),
+      new THREE.MeshLambertMaterial({ color: 0x2a77a8, transparent: true, opacity: 0.7, side: THREE.DoubleSide }));
+    waves.frustumCulled = false;
+    scene.add(waves);
+  }
+  function zeta(x, y, t) {
+    var z = 0;
+    for (var c = 0; c < SEA.length; c++) {
+      var w = SEA[c];
+      z += w[0] * Math.cos(w[1] * t - w[2] * x - w[3] * y + w[4]);
+    }
+    return z;
+  }
+  function placeWaves(t) {
+    var a = waves.geometry.attributes.position;
+    for (var k = 0; k < a.count; k++) a.setZ(k, -zeta(a.getX(k), a.getY(k), t));
+    a.needsUpdate = true;
+    waves.geometry.computeVertexNormals();
+  }
   var grid = new THREE.GridHelper(400, 40, 0x4f7fa3, 0x2f5573);
   grid.rotation.x = Math.PI / 2; // GridHelper lies in x-z; {n}'s surface is x-y.
   scene.add(grid);
@@ -180,7 +202,9 @@
     return '<span class="fig">' + f[0] + ' <b>' + f[1] + '</b></span>';
   }).join(' ');
   el('frames-info').textContent = N + ' frames, every ' + D.stride + ' series row(s) (' +
-    (1 / dtFrame).toFixed(1) + ' Hz) of ' + D.duration + ' s; settle ' + D.settle + ' s. Hull: ' + D.hull.source + '.';
+    (1 / dtFrame).toFixed(1) + ' Hz) of ' + D.duration + ' s; settle ' + D.settle + ' s. Hull: ' + D.hull.source + '. Sea: ' +
+    (D.sea ? 'the ' + SEA.length + ' largest of the run\'s ' + D.sea.of + ' wave components (' +
+      (100 * D.sea.variance_share).toFixed(1) + ' % of the variance).' : 'a recorded motion, no waves drawn.');
   el('notes').textContent = D.notes.join('\n');
   function faultNames(bits) {
     if (!bits) return 'none';
@@ -333,6 +357,7 @@
       camera.position.add(d); controls.target.add(d); controls.update();
     }
     lastTcp = pcn;
+    if (waves && waves.visible) placeWaves(T[i]);
     setRo('ro-t', T[i].toFixed(3) + ' s', T[i]);
     setRo('ro-mode', D.mode_names[MODE[i]], D.mode_names[MODE[i]]);
     setRo('ro-faults', faultNames(FAULTS[i]), FAULTS[i]);
@@ -381,6 +406,17 @@
   slider.addEventListener('input', function () { setPlaying(false); show(+slider.value); });
   el('workspace').addEventListener('change', function () { ws.visible = el('workspace').checked; render(); });
   el('trail').addEventListener('change', function () { trailC.visible = trailS.visible = el('trail').checked; render(); });
+  function showWaves() {
+    var on = !!waves && el('waves').checked;
+    if (waves) waves.visible = on;
+    sea.visible = !on;
+    if (on) placeWaves(T[current]);
+    render();
+  }
+  el('waves').disabled = !waves;
+  el('waves').checked = !!waves;
+  el('waves').addEventListener('change', showWaves);
+  if (waves) sea.visible = false;
   window.addEventListener('keydown', function (ev) {
     if (ev.target.tagName === 'SELECT') return;
     if (ev.key === ' ') { ev.preventDefault(); setPlaying(!playing); }
@@ -410,6 +446,8 @@
     index: function () { return current; },
     show: show,
     showTime: function (t) { show(indexAt(t)); },
+    // The drawn sea's elevation zeta (m, up) at (x, y) in {n} at the cursor's time.
+    seaHeight: function (x, y) { return zeta(x, y, T[current]); },
     // The drawn TCP (the plate mark's centre) in {n}, m.
     tcp: function () { var p = worldOf(tcpMark, new THREE.Vector3()); return [p.x, p.y, p.z]; },
     // The drawn knees in {n}, m (the arms' ends away from the pivots).

@@ -86,6 +86,9 @@ fn data(scene: &Scene, metrics: Option<&Metrics>) -> Value {
         },
         "workspace_t": { "vertices": f.workspace_t.0, "triangles": f.workspace_t.1 },
         "load": f.load,
+        "sea": f.sea.as_ref().map(|s| json!({
+            "components": s.components, "variance_share": s.variance_share, "of": s.of,
+        })),
         "figures": metrics.map(key_figures).unwrap_or_default(),
         "version": env!("CARGO_PKG_VERSION"),
     })

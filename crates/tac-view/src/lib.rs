@@ -28,7 +28,8 @@ pub use html::html;
 pub use sample::Sample;
 pub use scene::{
     F_CRANE_B, F_KNEES_T, F_LOAD_N, F_O_B_N, F_O_T_N, F_P_C_N, F_P_C_T, F_P_D_N, F_P_S_N, F_Q_B_N,
-    F_Q_T_N, FRAME, Fixed, HullShape, LAYOUT, MAX_FRAMES, Scene, SceneBuilder,
+    F_Q_T_N, FRAME, Fixed, HullShape, LAYOUT, MAX_FRAMES, SEA_COMPONENTS, Scene, SceneBuilder,
+    SeaSurface,
 };
 
 use tac_sim::{Metrics, Scenario, Series};

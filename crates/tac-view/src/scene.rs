@@ -71,6 +71,24 @@ pub struct HullShape {
     pub source: String,
 }
 
+/// Wave components drawn for the sea surface at most (the largest by amplitude; the page
+/// sums them at each of its grid's 2 401 points every frame).
+pub const SEA_COMPONENTS: usize = 200;
+
+/// The sea surface as the page draws it, in {n} (the vessel's mean path's frame at forward
+/// speed): zeta(x, y, t) = sum a cos(omega_e t - k_x x - k_y y + phase), with the same
+/// components and phases as the run's vessel motion (tac-sea: deep water, k = omega^2 / g, met at the
+/// encounter frequency omega_e = omega - k U cos(chi - psi_0)).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SeaSurface {
+    /// Per component: amplitude a (m), omega_e (rad/s), k_x, k_y (rad/m), phase (rad).
+    pub components: Vec<[f64; 5]>,
+    /// The share of the sea's variance (sum of a^2 / 2) the drawn components carry.
+    pub variance_share: f64,
+    /// Components of the run.
+    pub of: usize,
+}
+
 /// The parts that do not move in their own frame.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Fixed {
@@ -92,6 +110,8 @@ pub struct Fixed {
     pub workspace_t: (Vec<[f64; 3]>, Vec<[u32; 3]>),
     /// Whether a load hangs from the TCP.
     pub load: bool,
+    /// The sea surface, when the vessel's motion is synthesised from waves (not a record).
+    pub sea: Option<SeaSurface>,
 }
 
 /// A run made ready to draw.
@@ -202,6 +222,7 @@ impl SceneBuilder {
             l_r: geometry.l_r(),
             workspace_t: (vertices, triangles),
             load: sc.load.is_some(),
+            sea: sea_surface(sc)?,
         };
         Ok(Self {
             geometry,
@@ -364,6 +385,44 @@ impl SceneBuilder {
             notes,
         })
     }
+}
+
+/// The run's wave components as the page sums them (none for a recorded motion).
+fn sea_surface(sc: &Scenario) -> Result<Option<SeaSurface>, ViewError> {
+    if sc.vessel.motion_file.is_some() {
+        return Ok(None);
+    }
+    let (sea, d) = sc
+        .sea
+        .build()
+        .map_err(|e| ViewError::Scenario(e.to_string()))?;
+    let all =
+        tac_sea::components(&sea, &d, sc.seed).map_err(|e| ViewError::Scenario(e.to_string()))?;
+    let psi_0 = sc.vessel.heading_deg.to_radians();
+    let total: f64 = all.iter().map(|c| c.amplitude * c.amplitude).sum();
+    let mut by_size: Vec<_> = all.iter().collect();
+    by_size.sort_by(|a, b| b.amplitude.total_cmp(&a.amplitude));
+    by_size.truncate(SEA_COMPONENTS);
+    let kept: f64 = by_size.iter().map(|c| c.amplitude * c.amplitude).sum();
+    let components = by_size
+        .iter()
+        .map(|c| {
+            let k = c.omega * c.omega / tac_kinematics::vessel::G;
+            let omega_e = c.omega - k * sc.vessel.speed * (c.heading - psi_0).cos();
+            [
+                c.amplitude,
+                omega_e,
+                k * c.heading.cos(),
+                k * c.heading.sin(),
+                c.phase,
+            ]
+        })
+        .collect();
+    Ok(Some(SeaSurface {
+        components,
+        variance_share: if total > 0.0 { kept / total } else { 1.0 },
+        of: all.len(),
+    }))
 }
 
 /// The hull's main dimensions: the built-in supply vessel's particulars, or, for a vessel from

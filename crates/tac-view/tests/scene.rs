@@ -233,3 +233,45 @@ proptest! {
         prop_assert_eq!(t.to_string().parse::<At>().unwrap(), At::Time(t));
     }
 }
+
+/// zeta(x, y, t) of the drawn sea.
+fn zeta(sea: &SeaSurface, x: f64, y: f64, t: f64) -> f64 {
+    sea.components
+        .iter()
+        .map(|[a, w, kx, ky, ph]| a * (w * t - kx * x - ky * y + ph).cos())
+        .sum()
+}
+
+#[test]
+fn the_drawn_sea_is_the_one_the_vessel_rides() {
+    // A long swell: the vessel's heave follows the surface at its origin (heave RAO near 1,
+    // in phase), so the drawn sea and the run's motion must agree in sign, phase and place.
+    for speed in [0.0, 3.0] {
+        let (sc, r) = run(200.0, 10.0, |sc| {
+            sc.sea.hs = 2.0;
+            sc.sea.tp = 16.0;
+            sc.vessel.speed = speed;
+        });
+        let scene = scene_of_series(&sc, &r.series, &ViewOptions::default()).unwrap();
+        let sea = scene.fixed.sea.as_ref().expect("a synthesised sea");
+        assert!(sea.variance_share > 0.99, "{}", sea.variance_share);
+        let (mut up, mut z) = (Vec::new(), Vec::new());
+        for s in &scene.samples {
+            up.push(-s.eta[2]);
+            z.push(zeta(sea, s.eta[0], s.eta[1], s.t));
+        }
+        let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+        let corr = dot(&up, &z) / (dot(&up, &up) * dot(&z, &z)).sqrt();
+        let ratio = (dot(&up, &up) / dot(&z, &z)).sqrt();
+        // 0.976 at rest and 0.947 at 3 m/s here; the wrong sign of the encounter shift gives
+        // -0.21, a sea drawn at the wave frequency at speed no better.
+        assert!(
+            corr > 0.9,
+            "speed {speed}: heave against the drawn sea: correlation {corr}"
+        );
+        assert!(
+            (0.8..1.2).contains(&ratio),
+            "speed {speed}: heave / zeta RMS {ratio}"
+        );
+    }
+}
