@@ -39,6 +39,25 @@ pub struct Sample {
 }
 
 impl Sample {
+    /// The first column holding a number that is not finite, if any.
+    pub fn non_finite(&self) -> Option<&'static str> {
+        let vectors: [(&'static str, &[f64]); 9] = [
+            ("eta", &self.eta),
+            ("alpha", &self.alpha),
+            ("beta", &self.beta),
+            ("p_c_t", &self.p_c_t),
+            ("p_c_n", &self.p_c_n),
+            ("p_s_n", &self.p_s_n),
+            ("p_d_n", &self.p_d_n),
+            ("load_n", &self.load_n),
+            ("t, e_c, e_s", &[self.t, self.e_c, self.e_s]),
+        ];
+        vectors
+            .into_iter()
+            .find(|(_, v)| v.iter().any(|x| !x.is_finite()))
+            .map(|(name, _)| name)
+    }
+
     /// Row `i` of `s`, if it has one.
     pub fn from_series(s: &Series, i: usize) -> Option<Self> {
         Some(Self {

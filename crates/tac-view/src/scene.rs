@@ -245,6 +245,12 @@ impl SceneBuilder {
 
     /// Takes the next sample of the series (in time order).
     pub fn push(&mut self, s: &Sample) -> Result<(), ViewError> {
+        if let Some(column) = s.non_finite() {
+            return Err(ViewError::Series {
+                row: self.row,
+                message: format!("{column}: a value is not finite"),
+            });
+        }
         if !(s.t > self.last_t) {
             return Err(ViewError::Series {
                 row: self.row,
@@ -275,13 +281,13 @@ impl SceneBuilder {
         Ok(())
     }
 
-    /// The bodies of one sample.
-    pub fn frame(&self, s: &Sample) -> Result<([f32; FRAME], bool), ViewError> {
+    /// The bodies of the sample of series row `row`, and whether its FPK failed.
+    fn frame(&self, row: usize, s: &Sample) -> Result<([f32; FRAME], bool), ViewError> {
         let r = r_b_n(s.eta[3], s.eta[4], s.eta[5]);
         let o_b_n = Vector3::new(s.eta[0], s.eta[1], s.eta[2]);
         let beta = Vector3::from(s.beta);
         let crane_error = |e: tac_kinematics::crane::CraneError| ViewError::Series {
-            row: self.row,
+            row,
             message: format!("crane joints at t = {} s: {e}", s.t),
         };
         let joints = self.crane.chain().frames(&beta).map_err(crane_error)?;
@@ -361,8 +367,8 @@ impl SceneBuilder {
         };
         let mut frames = Vec::with_capacity(self.samples.len());
         let mut fallbacks = 0usize;
-        for s in &self.samples {
-            let (f, fell_back) = self.frame(s)?;
+        for (s, &row) in self.samples.iter().zip(&self.rows) {
+            let (f, fell_back) = self.frame(row, s)?;
             fallbacks += usize::from(fell_back);
             frames.push(f);
         }

@@ -219,6 +219,10 @@ fn bad_options_and_series_are_refused_by_name() {
     back.t.swap(3, 4);
     let e = scene_of_series(&sc, &back, &ViewOptions::default()).unwrap_err();
     assert!(matches!(e, ViewError::Series { row: 4, .. }), "{e}");
+    let mut nan = r.series.clone();
+    nan.alpha[7][1] = f64::NAN;
+    let e = scene_of_series(&sc, &nan, &ViewOptions::default()).unwrap_err();
+    assert_eq!(e.to_string(), "series row 7: alpha: a value is not finite");
     sc.output.series_hz = 0.0;
     let e = scene_of_series(&sc, &r.series, &ViewOptions::default()).unwrap_err();
     assert_eq!(e, ViewError::NoSeries);
