@@ -219,6 +219,13 @@ fn tac_view_says_what_is_missing() {
         !out.status.success() && err.contains("--at") && err.contains("worst-e_c"),
         "{err}"
     );
+    let out = Command::new(env!("CARGO_BIN_EXE_tac"))
+        .args(["simulate", "--duration", "12", "--at", "3", "--quiet", "--out"])
+        .arg(empty.join("never"))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && err.contains("add --view"), "{err}");
     // A folder with its scenario but no series.
     std::fs::write(empty.join("scenario.toml"), "name = \"none\"\n").unwrap();
     let out = Command::new(env!("CARGO_BIN_EXE_tac"))

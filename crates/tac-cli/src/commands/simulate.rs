@@ -164,6 +164,10 @@ pub fn simulate_cmd(a: &SimulateArgs) -> Res<()> {
     if let Some(hs) = a.hs {
         sc.sea.hs = hs;
     }
+    let shaped = a.view_opts.at != tac_view::At::Start || a.view_opts.frame_hz != 25.0;
+    if shaped && !a.view {
+        return Err("--at and --frame-hz shape the view: add --view".into());
+    }
     let view = a.view.then_some(&a.view_opts);
     run_one(&sc, &a.out, !a.no_figures, a.format, a.quiet, view).map(|_| ())
 }
