@@ -63,7 +63,7 @@ def main() -> None:
         headings, seeds = [90.0, 135.0, 180.0], [1, 2]
     with warnings.catch_warnings(record=True) as said, \
             LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                         dashboard_address=None) as cluster, Client(cluster) as client:
+                         dashboard_address="127.0.0.1:0") as cluster, Client(cluster) as client:
         warnings.simplefilter("always", tac.TacWarning)
         study = tac.operability.run(scenario, site, relative_headings_deg=headings,
                                     criteria={"e_c_max": 0.05, "exit_probability": 0.05},

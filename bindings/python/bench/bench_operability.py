@@ -52,7 +52,7 @@ def timed_on(workers: int, rounds: bool = False) -> tuple[float, dict]:
     times = []
     table: dict = {}
     with LocalCluster(
-        n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None
+        n_workers=workers, threads_per_worker=1, processes=True, dashboard_address="127.0.0.1:0"
     ) as cluster, Client(cluster) as client:
         client.run(lambda: __import__("tac"))  # import on every worker before timing
         for _ in range(args.repeats):

@@ -103,8 +103,10 @@ def test_dask_local_cluster_gives_the_local_table():
     distributed = pytest.importorskip("dask.distributed")
     local = tac.operability.run(**small_study_args(), threads=2)
     assert local.runs > 0, "the study must simulate something"
+    # The dashboard on a free port (dashboard_address=None still takes 8787, and a second
+    # cluster beside this one, as pytest-xdist runs them, would warn that it is taken).
     with distributed.LocalCluster(
-        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address="127.0.0.1:0"
     ) as cluster, distributed.Client(cluster) as client:
         seen = []
         remote = tac.operability.run(

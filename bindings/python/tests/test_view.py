@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import io
 import os
+import pickle
 import shutil
 from pathlib import Path
 from typing import Any, Iterator
@@ -130,6 +131,7 @@ def test_the_view_opens_at_the_worst_moment_and_at_an_address_time(browser, run,
     path = tmp_path / "worst.html"
     v = tac.view(run, path, at="worst-e_c")
     assert v.path == path and "srcdoc" in v._repr_html_()
+    assert pickle.loads(pickle.dumps(v)) == v and v != tac.View(v.html)
     page = Page(browser, path)
     settled = run.series["t"] >= run.settle
     assert page.readout("ec") == run.series["e_c"][settled].max()

@@ -39,6 +39,9 @@ class View:
         self.path = p
         return p
 
+    def __eq__(self, other: object) -> bool:  # (so not hashable: `save` changes `path`)
+        return isinstance(other, View) and (self.html, self.path) == (other.html, other.path)
+
     def _repr_html_(self) -> str:
         return ('<iframe srcdoc="' + html.escape(self.html, quote=True) +
                 '" style="width: 100%; height: 720px; border: 0"></iframe>')
