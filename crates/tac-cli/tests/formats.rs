@@ -239,3 +239,33 @@ fn tac_view_says_what_is_missing() {
         "{err}"
     );
 }
+
+#[test]
+fn simulate_view_and_tac_view_write_the_same_page() {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("view-same");
+    let _ = std::fs::remove_dir_all(&dir);
+    let ok = Command::new(env!("CARGO_BIN_EXE_tac"))
+        .args(["simulate", "--duration", "14", "--quiet", "--no-figures"])
+        .args(["--view", "--at", "worst-e_c", "--format", "parquet", "--out"])
+        .arg(&dir)
+        .status()
+        .unwrap()
+        .success();
+    assert!(ok);
+    let again = dir.join("again.html");
+    let ok = Command::new(env!("CARGO_BIN_EXE_tac"))
+        .args(["view", "--at", "worst-e_c", "--out"])
+        .arg(&again)
+        .arg(&dir)
+        .status()
+        .unwrap()
+        .success();
+    assert!(ok);
+    let (a, b) = (
+        std::fs::read(dir.join("view.html")).unwrap(),
+        std::fs::read(&again).unwrap(),
+    );
+    assert!(a == b, "tac view of the folder differs from tac simulate --view's page");
+    let manifest = std::fs::read_to_string(dir.join("manifest.json")).unwrap();
+    assert!(manifest.contains("view.html"), "the page is in the run's manifest");
+}
