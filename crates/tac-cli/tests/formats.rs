@@ -220,7 +220,15 @@ fn tac_view_says_what_is_missing() {
         "{err}"
     );
     let out = Command::new(env!("CARGO_BIN_EXE_tac"))
-        .args(["simulate", "--duration", "12", "--at", "3", "--quiet", "--out"])
+        .args([
+            "simulate",
+            "--duration",
+            "12",
+            "--at",
+            "3",
+            "--quiet",
+            "--out",
+        ])
         .arg(empty.join("never"))
         .output()
         .unwrap();
@@ -246,7 +254,14 @@ fn simulate_view_and_tac_view_write_the_same_page() {
     let _ = std::fs::remove_dir_all(&dir);
     let ok = Command::new(env!("CARGO_BIN_EXE_tac"))
         .args(["simulate", "--duration", "14", "--quiet", "--no-figures"])
-        .args(["--view", "--at", "worst-e_c", "--format", "parquet", "--out"])
+        .args([
+            "--view",
+            "--at",
+            "worst-e_c",
+            "--format",
+            "parquet",
+            "--out",
+        ])
         .arg(&dir)
         .status()
         .unwrap()
@@ -265,7 +280,13 @@ fn simulate_view_and_tac_view_write_the_same_page() {
         std::fs::read(dir.join("view.html")).unwrap(),
         std::fs::read(&again).unwrap(),
     );
-    assert!(a == b, "tac view of the folder differs from tac simulate --view's page");
+    assert!(
+        a == b,
+        "tac view of the folder differs from tac simulate --view's page"
+    );
     let manifest = std::fs::read_to_string(dir.join("manifest.json")).unwrap();
-    assert!(manifest.contains("view.html"), "the page is in the run's manifest");
+    assert!(
+        manifest.contains("view.html"),
+        "the page is in the run's manifest"
+    );
 }
