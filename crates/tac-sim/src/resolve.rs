@@ -189,7 +189,6 @@ impl Scenario {
         // Inside, the plane distance is minus the distance to the nearest plane.
         let home_ball = (-cfg.hull.plane_distance(&home_t)).max(0.0);
         let s = &self.sensors;
-        let o = &self.output;
         Ok(Simulation {
             duration: self.duration,
             p_d_n: r_calm * t_t_b.apply(&home_t),
@@ -209,8 +208,7 @@ impl Scenario {
             }),
             load: None,
             metrics,
-            series_every: (o.series_hz > 0.0)
-                .then(|| ((self.control.rate_hz / o.series_hz).round() as u64).max(1)),
+            series_every: self.series_every(),
             home_t,
             home_ball,
             r_calm,

@@ -184,18 +184,14 @@ impl SceneBuilder {
             .map_err(|e| ViewError::Scenario(e.to_string()))?;
         let cfg = prepared.config();
         let (geometry, crane) = (cfg.geometry, cfg.crane);
-        if !(sc.output.series_hz > 0.0) {
-            return Err(ViewError::NoSeries);
-        }
+        let every = sc.series_every().ok_or(ViewError::NoSeries)?;
         if !(opts.frame_hz > 0.0 && opts.frame_hz <= 1000.0) {
             return Err(ViewError::Option {
                 field: "frame_hz",
                 message: format!("{} is not in (0, 1000] Hz", opts.frame_hz),
             });
         }
-        // The series' interval: the recorder keeps every round(rate / series_hz)-th tick.
-        let every = (sc.control.rate_hz / sc.output.series_hz).round().max(1.0);
-        let dt = every / sc.control.rate_hz;
+        let dt = every as f64 / sc.control.rate_hz;
         let rows = (sc.duration / dt).ceil() + 1.0;
         let stride = ((1.0 / opts.frame_hz / dt).round().max(1.0))
             .max((rows / MAX_FRAMES as f64).ceil()) as usize;

@@ -51,7 +51,7 @@ fn scenario_and_sweeps(out: &Path, quiet: bool) -> Res<()> {
     // The run in 3D too, opening at its largest e_c.
     let view = super::view::ViewOpts {
         at: tac_view::At::WorstEc,
-        frame_hz: 25.0,
+        frame_hz: tac_view::ViewOptions::default().frame_hz,
     };
     run_one(
         &sc,

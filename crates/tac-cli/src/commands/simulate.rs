@@ -71,8 +71,7 @@ pub fn run_one(
         .output
         .plot_window
         .unwrap_or([sc.settle, (sc.settle + 120.0).min(sc.duration)]);
-    let every = (sc.output.series_hz > 0.0)
-        .then(|| ((sc.control.rate_hz / sc.output.series_hz).round() as u64).max(1));
+    let every = sc.series_every();
     let window_ticks = ((t1 - t0).max(0.0) * sc.control.rate_hz) as u64;
     let mut window =
         SeriesRecorder::new(every.map(|e| e.max(window_ticks.div_ceil(FIGURE_SAMPLES))));
@@ -164,7 +163,8 @@ pub fn simulate_cmd(a: &SimulateArgs) -> Res<()> {
     if let Some(hs) = a.hs {
         sc.sea.hs = hs;
     }
-    let shaped = a.view_opts.at != tac_view::At::Start || a.view_opts.frame_hz != 25.0;
+    let d = tac_view::ViewOptions::default();
+    let shaped = a.view_opts.at != d.at || a.view_opts.frame_hz != d.frame_hz;
     if shaped && !a.view {
         return Err("--at and --frame-hz shape the view: add --view".into());
     }

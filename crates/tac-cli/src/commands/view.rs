@@ -16,7 +16,7 @@ pub struct ViewOpts {
     pub at: At,
     /// Frames per second of run time kept for the 3D view, Hz (a run longer than 36 000
     /// frames at this rate is kept at a lower one).
-    #[arg(long, default_value_t = 25.0)]
+    #[arg(long, default_value_t = ViewOptions::default().frame_hz)]
     pub frame_hz: f64,
 }
 

@@ -160,6 +160,13 @@ impl Scenario {
             .map_or(1, |r| ((self.control.rate_hz / r).round() as u64).max(1))
     }
 
+    /// The series' sample interval in control ticks (`None` at `output.series_hz = 0`: no
+    /// series).
+    pub fn series_every(&self) -> Option<u64> {
+        let hz = self.output.series_hz;
+        (hz > 0.0).then(|| ((self.control.rate_hz / hz).round() as u64).max(1))
+    }
+
     /// The MRU's wire (`sensors.protocol`), the sensor's mounting and the predictor's set-up,
     /// as `tac run` reads them; `None` for the ideal MRU.
     pub fn mru_wire(
