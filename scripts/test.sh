@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every test of the project: formatting, lints, docs, the Rust test suites, the firmware link
-# check (host no_std binary + thumbv7em-none-eabihf build), the Cortex-M4F firmware under QEMU
-# and the Python module (built and
+# check (host no_std binary + thumbv7em-none-eabihf build), the Cortex-M4F firmware under QEMU,
+# the C library (host program and C firmware under QEMU) and the Python module (built and
 # installed into a fresh venv, then its pytest suite with the stub check). Run from anywhere;
 # exits non-zero on the first failure.
 set -euo pipefail
@@ -13,8 +13,9 @@ step() { printf '\n==> %s (at %d s)\n' "$*" "$SECONDS"; }
 # and a gigabyte of disk. A developer who wants it sets CARGO_INCREMENTAL=1.
 export CARGO_INCREMENTAL="${CARGO_INCREMENTAL:-0}"
 
-# Beside the Rust steps, from the start, and waited for where they are used: QEMU and chromium
-# from Debian's packages (the Cortex-M4F step; the Python step's browser test), and a fresh venv with the Python module's test
+# Beside the Rust steps, from the start, and waited for where they are used: QEMU,
+# arm-none-eabi-gcc and chromium from Debian's packages (the Cortex-M4F and C library steps;
+# the Python step's browser test), and a fresh venv with the Python module's test
 # dependencies, then the module's wheel (the Python step): downloads that would leave the cores
 # idle, and a release build that takes its share of them. Their logs are under $prep; a step
 # whose preparation failed prints the log and does the work itself (with its retries), so
@@ -71,8 +72,8 @@ python_env() {
     pip_install -r "$prep/requirements.txt" || return 1
     "$venv/bin/python" -m pip wheel --quiet --no-deps --wheel-dir "$prep/wheel" ./bindings/python
 }
-# One apt at a time: QEMU's install, then chromium's.
-prepare debian bash -c 'bash scripts/install-qemu.sh && bash scripts/install-chromium.sh'
+# One apt at a time: QEMU's install, then arm-none-eabi-gcc's, then chromium's.
+prepare debian bash -c 'bash scripts/install-qemu.sh && bash scripts/install-arm-gcc.sh && bash scripts/install-chromium.sh'
 prepare python python_env
 
 step "cargo fmt --check"
@@ -117,6 +118,9 @@ fi
 step "Cortex-M4F under QEMU: the f32 and f64 controller on a recorded input, against the host"
 prepared debian || true # cortex-m4f.sh runs scripts/install-qemu.sh again, in the foreground
 bash scripts/cortex-m4f.sh
+
+step "C library: header, C host program and C firmware under QEMU, against the Rust controller"
+bash scripts/c-library.sh
 
 step "Python module: fmt, clippy, build and install into a fresh venv, pytest (+ stubtest)"
 cargo fmt --manifest-path bindings/python/Cargo.toml -- --check

@@ -22,6 +22,7 @@ chapters! {
     operability => "operability.md",
     view => "view.md",
     live => "live.md",
+    c => "c.md",
     controller => "controller.md",
     sea => "sea.md",
     kinematics => "kinematics.md",

@@ -36,6 +36,7 @@ pub mod nmea;
 mod number;
 pub mod predict;
 mod sample;
+mod setting;
 pub mod tss1;
 mod wire;
 
@@ -46,6 +47,7 @@ pub use mounting::{MotionChannels, Mounting, euler_zyx, tait_bryan_roll};
 pub use nmea::{Nmea, NmeaSettings};
 pub use predict::{PredictedMotion, Predictor, PredictorConfig};
 pub use sample::{Counters, Decoder, HeaveSign, MotionSample, Quality, RollConvention, envelope};
+pub use setting::SettingError;
 pub use tss1::Tss1;
 pub use wire::{MAX_FRAME, SensorView, Wire};
 

@@ -98,6 +98,35 @@ fn wrap_pi(a: f64) -> f64 {
 }
 
 impl Mounting {
+    /// Checks the placement: the lever arm within 1000 m of the vessel's origin per axis, the
+    /// mounting angles and the heading fallback within +-2 pi rad, the reference latitude within
+    /// +-pi/2 and longitude within +-pi rad.
+    pub fn validate(&self) -> Result<(), crate::SettingError> {
+        use crate::setting::within;
+        use core::f64::consts::{FRAC_PI_2, PI};
+        const ARM: [&str; 3] = ["lever_arm_b[0]", "lever_arm_b[1]", "lever_arm_b[2]"];
+        const ANGLE: [&str; 3] = ["angles_b[0]", "angles_b[1]", "angles_b[2]"];
+        for (field, &arm) in ARM.into_iter().zip(&self.lever_arm_b) {
+            within(field, arm, -1e3, 1e3)?;
+        }
+        for (field, &angle) in ANGLE.into_iter().zip(&self.angles_b) {
+            within(field, angle, -2.0 * PI, 2.0 * PI)?;
+        }
+        within(
+            "heading_fallback",
+            self.heading_fallback,
+            -2.0 * PI,
+            2.0 * PI,
+        )?;
+        within(
+            "reference_lat_lon[0]",
+            self.reference_lat_lon[0],
+            -FRAC_PI_2,
+            FRAC_PI_2,
+        )?;
+        within("reference_lat_lon[1]", self.reference_lat_lon[1], -PI, PI)
+    }
+
     /// R_s^b.
     pub(crate) fn r_s_b<T: Real>(&self) -> Matrix3<T> {
         let [a, b, c] = self.angles_b.map(nalgebra::convert::<f64, T>);

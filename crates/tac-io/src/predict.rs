@@ -168,6 +168,37 @@ impl<T: Real> PredictorConfig<T> {
             sigma_time: c(1e-3),
         }
     }
+
+    /// Checks every setting: latency and horizon in [0, 10] s, memory in [1, 10^5] s, the
+    /// frequency band within [10^-3, 100] rad/s with `omega_min` < `omega_max`, the standard
+    /// deviations in [10^-9, 10^3] (m, rad, m/s, rad/s; `sigma_time` in [0, 1] s), the gate in
+    /// [1, 10^6] and the re-acquisition time in [10^-3, 10^4] s. The predictor itself stays finite
+    /// on any settings; these are the ones for which it predicts.
+    pub fn validate(&self) -> Result<(), crate::SettingError> {
+        use crate::setting::within;
+        let f = |x: T| x.to_subset().unwrap_or(f64::NAN);
+        within("latency", f(self.latency), 0.0, 10.0)?;
+        within("max_horizon", f(self.max_horizon), 0.0, 10.0)?;
+        within("memory", f(self.memory), 1.0, 1e5)?;
+        within("omega_min", f(self.omega_min), 1e-3, 100.0)?;
+        within(
+            "omega_max",
+            f(self.omega_max),
+            f(self.omega_min) * (1.0 + 1e-6),
+            100.0,
+        )?;
+        for (field, v) in [
+            ("sigma_position", self.sigma_position),
+            ("sigma_angle", self.sigma_angle),
+            ("sigma_velocity", self.sigma_velocity),
+            ("sigma_rate", self.sigma_rate),
+        ] {
+            within(field, f(v), 1e-9, 1e3)?;
+        }
+        within("gate", f(self.gate), 1.0, 1e6)?;
+        within("reacquire_time", f(self.reacquire_time), 1e-3, 1e4)?;
+        within("sigma_time", f(self.sigma_time), 0.0, 1.0)
+    }
 }
 
 /// One degree of freedom.
