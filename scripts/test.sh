@@ -91,6 +91,9 @@ step "cargo test (workspace)"
 not_judged=target/tmp/live-not-judged.txt
 rm -f "$not_judged"
 cargo test --workspace --locked
+# The FMUs' shared library (a cdylib: no test builds it) beside target/debug/tac, for the
+# Python step's FMPy and libcosim tests and the guide's FMU snippets.
+cargo build --locked -p tac-fmu
 if [ -s "$not_judged" ]; then
     echo "NOTE: live tests not judged on this host (they passed without comparing e_c):"
     cat "$not_judged"

@@ -23,6 +23,7 @@ chapters! {
     view => "view.md",
     live => "live.md",
     c => "c.md",
+    fmu => "fmu.md",
     controller => "controller.md",
     sea => "sea.md",
     kinematics => "kinematics.md",

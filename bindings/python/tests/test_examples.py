@@ -15,6 +15,7 @@ CASES = {
     "capytaine_hull.py": ["barge.nc", "barge_rao.csv", "run.nc"],
     "barge_operability.py": ["barge_operability.nc", "cells.csv"],
     "measured_sea.py": ["scenario.toml", "run.csv"],
+    "fmu_cosimulation.py": ["cosimulation.csv", "tac-controller.fmu", "tac-plant.fmu", "OspSystemStructure.xml"],
 }
 
 

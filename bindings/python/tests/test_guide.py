@@ -47,6 +47,8 @@ def test_snippet_runs(page: str, line: int, code: str, tmp_path: pathlib.Path) -
         os.symlink(REPO / d, tmp_path / d)
     script = tmp_path / "snippet.py"
     script.write_text(code, encoding="utf-8")
+    # The reader has `tac` installed: this repository's build (with libtac_fmu.so beside it).
+    env = dict(os.environ, PATH=f"{REPO / 'target' / 'debug'}{os.pathsep}{os.environ.get('PATH', '')}")
     r = subprocess.run([sys.executable, str(script)], cwd=tmp_path, capture_output=True,
-                       text=True, timeout=600)
+                       text=True, timeout=600, env=env)
     assert r.returncode == 0, f"{page}:{line}: the snippet failed:\n{code}\n{r.stdout}\n{r.stderr}"

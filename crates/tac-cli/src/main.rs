@@ -19,7 +19,7 @@ mod plot;
 mod write;
 
 use clap::{Parser, Subcommand};
-use commands::{operability, paper, rig, run, simulate, sweep, view, workspace};
+use commands::{fmu, operability, paper, rig, run, simulate, sweep, view, workspace};
 use std::process::ExitCode;
 
 /// Control software for a three-axis motion-compensated crane head (a Delta robot at a crane's
@@ -71,6 +71,10 @@ enum Command {
     /// workspace hull, target and trails, with a time slider, play, speed, a camera that can
     /// follow the TCP, the readout at the cursor and plots of e_c and e_s. One file, offline.
     View(view::ViewArgs),
+    /// The scenario's controller or plant as an FMI co-simulation FMU (FMI 3.0, or 2.0 with
+    /// --fmi 2): model description, this platform's shared library, the scenario and
+    /// documentation in one .fmu, for FMPy, libcosim and the other FMI tools.
+    Fmu(fmu::FmuArgs),
 }
 
 /// The first error writing to stdout, if any.
@@ -91,6 +95,7 @@ fn main() -> ExitCode {
         Command::Run(args) => ("run", run::run_cmd(args)),
         Command::Rig(args) => ("rig", rig::rig_cmd(args)),
         Command::View(args) => ("view", view::view_cmd(args)),
+        Command::Fmu(args) => ("fmu", fmu::fmu_cmd(args)),
         Command::Preset => {
             commands::preset();
             ("preset", Ok(()))

@@ -156,3 +156,94 @@ fn a_full_stdout_exits_non_zero() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("standard output"), "{err}");
 }
+
+/// `tac fmu`: a whole FMU or none. Without its shared library it says how to build it and
+/// writes nothing; with one, the zip holds the description of the version asked for, the
+/// library under that version's platform folder, the scenario with the RAO file it names
+/// copied beside it (the key rewritten to the copy), and the documentation.
+#[test]
+fn tac_fmu_writes_a_whole_fmu_or_none() {
+    let dir = scratch("fmu");
+    std::fs::create_dir_all(&dir).unwrap();
+    let missing = dir.join("none.fmu");
+    let out = tac()
+        .args([
+            "fmu",
+            "controller",
+            "--library",
+            "/nonexistent/libtac_fmu.so",
+            "--out",
+        ])
+        .arg(&missing)
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("cargo build --release -p tac-fmu"), "{err}");
+    assert!(!missing.exists() && std::fs::read_dir(&dir).unwrap().next().is_none());
+    let bad = tac()
+        .args(["fmu", "plant", "--fmi", "4", "--out"])
+        .arg(&missing)
+        .output()
+        .unwrap();
+    assert!(!bad.status.success() && !missing.exists());
+
+    let repo = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let library = Path::new(env!("CARGO_BIN_EXE_tac"));
+    let fmu = dir.join("plant.fmu");
+    let ok = tac()
+        .args([
+            "fmu",
+            "plant",
+            "--fmi",
+            "2",
+            "--duration",
+            "30",
+            "--library",
+        ])
+        .arg(library)
+        .arg(repo.join("scenarios/short-crested-beam.toml"))
+        .arg("--out")
+        .arg(&fmu)
+        .output()
+        .unwrap();
+    assert!(
+        ok.status.success(),
+        "{}",
+        String::from_utf8_lossy(&ok.stderr)
+    );
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(&fmu).unwrap()).unwrap();
+    let mut read = |name: &str| {
+        let mut f = zip
+            .by_name(name)
+            .unwrap_or_else(|_| panic!("{name} not in the FMU"));
+        let mut bytes = Vec::new();
+        std::io::Read::read_to_end(&mut f, &mut bytes).unwrap();
+        bytes
+    };
+    let description = String::from_utf8(read("modelDescription.xml")).unwrap();
+    assert!(
+        description.contains("fmiVersion=\"2.0\"") && description.contains("guid=\"{tac-plant-")
+    );
+    assert_eq!(
+        read("binaries/linux64/tac_plant.so"),
+        std::fs::read(library).unwrap()
+    );
+    let scenario: toml::Table =
+        toml::from_str(&String::from_utf8(read("resources/scenario.toml")).unwrap()).unwrap();
+    assert_eq!(scenario["vessel"]["rao_file"].as_str(), Some("input.re1"));
+    assert_eq!(
+        read("resources/input.re1"),
+        std::fs::read(repo.join("data/rao/mss-supply/input.re1")).unwrap()
+    );
+    assert!(
+        String::from_utf8(read("documentation/index.html"))
+            .unwrap()
+            .contains("e_c")
+    );
+    let names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(names, ["plant.fmu"], "no partial file left");
+}

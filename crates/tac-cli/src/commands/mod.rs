@@ -2,6 +2,7 @@
 //! scenario a command starts from with its overrides, the progress bar, and lists and ranges
 //! of values on the command line.
 
+pub mod fmu;
 pub mod operability;
 pub mod paper;
 pub mod rig;
