@@ -21,10 +21,12 @@ warn=(-std=c99 -Wall -Wextra -Werror -pedantic)
 echo "header: $header compiles alone (${warn[*]})"
 cc "${warn[@]}" -fsyntax-only -x c "$header"
 
-[ -s "$recording" ] || cargo run --locked -q -p tac-firmware-recorder -- "$recording" 2000
+# The test command has built the library and the recorder (TAC_PREBUILT) with the workspace's
+# features.
+[ -n "${TAC_PREBUILT:-}" ] || cargo build --locked -q -p tac-ffi -p tac-firmware-recorder
+[ -s "$recording" ] || target/debug/tac-firmware-recorder "$recording" 2000
 
 echo "host: examples/c/replay.c against libtac_ffi.a ($(cc --version | head -1))"
-cargo build --locked -q -p tac-ffi
 cc "${warn[@]}" -O2 -I crates/tac-ffi/include -I examples/c examples/c/replay.c \
     target/debug/libtac_ffi.a -lpthread -ldl -lm -o "$out/tac-replay"
 "$out/tac-replay" "$recording"

@@ -15,7 +15,9 @@ rustup target list --installed | grep -qx "$target" || rustup target add "$targe
 
 input="$(pwd)/target/cortex-m4f-recording.bin"
 mkdir -p target
-cargo run --locked -q -p tac-firmware-recorder -- "$input" 2000
+# The test command has built the recorder (TAC_PREBUILT) with the workspace's features.
+[ -n "${TAC_PREBUILT:-}" ] || cargo build --locked -q -p tac-firmware-recorder
+target/debug/tac-firmware-recorder "$input" 2000
 cd examples/cortex-m4f/firmware
 cargo fmt -- --check
 TAC_FIRMWARE_INPUT="$input" cargo build --release --locked -q

@@ -91,9 +91,15 @@ step "cargo test (workspace)"
 not_judged=target/tmp/live-not-judged.txt
 rm -f "$not_judged"
 cargo test --workspace --locked
-# The FMUs' shared library (a cdylib: no test builds it) beside target/debug/tac, for the
-# Python step's FMPy and libcosim tests and the guide's FMU snippets.
-cargo build --locked -p tac-fmu
+# What the later steps run, built once in the tests' own unit graph (`--tests`: the same
+# features, dev-dependencies included, so nothing built above is built again; a `-p` build
+# resolves features for its package alone and rebuilt the dependencies: 1 min 45 s for tac-fmu
+# on a fresh clone): the FMUs' shared library (a cdylib, which no test builds) beside
+# target/debug/tac for the Python step's FMPy and libcosim tests and the guide's FMU snippets,
+# the C library for scripts/c-library.sh, the firmware recorder for scripts/cortex-m4f.sh
+# (TAC_PREBUILT tells them).
+cargo build --workspace --locked --lib --bins --tests
+export TAC_PREBUILT=1
 if [ -s "$not_judged" ]; then
     echo "NOTE: live tests not judged on this host (they passed without comparing e_c):"
     cat "$not_judged"
