@@ -18,6 +18,62 @@
 #define TAC_ABI_VERSION 1
 
 /**
+ * Words of a double-precision controller handle (2192 bytes used: room to grow within the
+ * ABI, checked when the library compiles).
+ */
+#define TAC_CONTROLLER_WORDS 320
+
+/**
+ * Words of a single-precision controller handle (1200 bytes used).
+ */
+#define TAC_CONTROLLER_F32_WORDS 192
+
+/**
+ * Longest field name in `TacError.field`, with its terminating NUL.
+ */
+#define TAC_FIELD_LEN 48
+
+/**
+ * `protocol`: TSS1 (heave, roll from the horizontal, pitch; no heading).
+ */
+#define TAC_PROTOCOL_TSS1 0
+
+/**
+ * `protocol`: Kongsberg EM Attitude 3000.
+ */
+#define TAC_PROTOCOL_EM3000 1
+
+/**
+ * `protocol`: Kongsberg KM Binary.
+ */
+#define TAC_PROTOCOL_KM_BINARY 2
+
+/**
+ * `protocol`: NMEA 0183 (`$PASHR`, `$PSXN,23`, `$--HDT`), heave signs as tac-io's defaults.
+ */
+#define TAC_PROTOCOL_NMEA 3
+
+/**
+ * `roll_convention`: Tait-Bryan (zyx Euler) roll.
+ */
+#define TAC_ROLL_TAIT_BRYAN 0
+
+/**
+ * `roll_convention`: roll measured from the horizontal plane.
+ */
+#define TAC_ROLL_HORIZONTAL 1
+
+/**
+ * Words of a double-precision motion input handle (1328 bytes used).
+ */
+#define TAC_MOTION_INPUT_WORDS 192
+
+/**
+ * Words of a single-precision motion input handle (800 bytes used).
+ */
+#define TAC_MOTION_INPUT_F32_WORDS 128
+
+/**
  * `TacInputs.command`: no compensation, the joints held.
  */
 #define TAC_COMMAND_OFF 0
@@ -122,62 +178,6 @@
  * A joint not following its reference (tracking supervision; compensation goes on).
  */
 #define TAC_FAULT_TRACKING (1 << 10)
-
-/**
- * Words of a double-precision controller handle (2192 bytes used: room to grow within the
- * ABI, checked when the library compiles).
- */
-#define TAC_CONTROLLER_WORDS 320
-
-/**
- * Words of a single-precision controller handle (1200 bytes used).
- */
-#define TAC_CONTROLLER_F32_WORDS 192
-
-/**
- * Longest field name in `TacError.field`, with its terminating NUL.
- */
-#define TAC_FIELD_LEN 48
-
-/**
- * `protocol`: TSS1 (heave, roll from the horizontal, pitch; no heading).
- */
-#define TAC_PROTOCOL_TSS1 0
-
-/**
- * `protocol`: Kongsberg EM Attitude 3000.
- */
-#define TAC_PROTOCOL_EM3000 1
-
-/**
- * `protocol`: Kongsberg KM Binary.
- */
-#define TAC_PROTOCOL_KM_BINARY 2
-
-/**
- * `protocol`: NMEA 0183 (`$PASHR`, `$PSXN,23`, `$--HDT`), heave signs as tac-io's defaults.
- */
-#define TAC_PROTOCOL_NMEA 3
-
-/**
- * `roll_convention`: Tait-Bryan (zyx Euler) roll.
- */
-#define TAC_ROLL_TAIT_BRYAN 0
-
-/**
- * `roll_convention`: roll measured from the horizontal plane.
- */
-#define TAC_ROLL_HORIZONTAL 1
-
-/**
- * Words of a double-precision motion input handle (1328 bytes used).
- */
-#define TAC_MOTION_INPUT_WORDS 192
-
-/**
- * Words of a single-precision motion input handle (800 bytes used).
- */
-#define TAC_MOTION_INPUT_F32_WORDS 128
 
 /**
  * What a call did. `TAC_STATUS_OK` is 0; every other value means the call wrote none of its

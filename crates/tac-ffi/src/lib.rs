@@ -41,12 +41,14 @@ mod controller;
 mod error;
 mod kinematics;
 mod motion;
+mod signals;
 mod slot;
 
 pub use controller::*;
 pub use error::{TAC_FIELD_LEN, TacError, TacStatus, tac_status_name};
 pub use kinematics::*;
 pub use motion::*;
+pub use signals::*;
 
 /// The C ABI's version: changes whenever a struct, a handle's size or a function changes.
 pub const TAC_ABI_VERSION: u32 = 1;

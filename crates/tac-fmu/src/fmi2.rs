@@ -53,16 +53,13 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     _n_categories: usize,
     _categories: *const *const c_char,
 ) -> i32 {
-    guard(FATAL, || {
-        // SAFETY: the caller's contract.
-        match unsafe { instance::get(c) } {
-            Some(i) => {
-                i.logging = logging_on != 0;
-                OK
-            }
-            None => ERROR,
-        }
-    })
+    // SAFETY: the caller's contract.
+    unsafe {
+        instance::with(c, |i| {
+            i.logging = logging_on != 0;
+            OK
+        })
+    }
 }
 
 /// `fmi2Instantiate` (co-simulation only): NULL, and a message through the logger, if the
@@ -138,18 +135,17 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stop_time_defined: i32,
     stop_time: f64,
 ) -> i32 {
-    guard(FATAL, || {
-        // SAFETY: the caller's contract.
-        let Some(i) = (unsafe { instance::get(c) }) else {
-            return ERROR;
-        };
-        if i.model.phase() != Phase::Instantiated {
-            i.log(ERROR, "fmi2SetupExperiment after initialisation");
-            return ERROR;
-        }
-        i.experiment = (start_time, (stop_time_defined != 0).then_some(stop_time));
-        OK
-    })
+    // SAFETY: the caller's contract.
+    unsafe {
+        instance::with(c, |i| {
+            if i.model.phase() != Phase::Instantiated {
+                i.log(ERROR, "fmi2SetupExperiment after initialisation");
+                return ERROR;
+            }
+            i.experiment = (start_time, (stop_time_defined != 0).then_some(stop_time));
+            OK
+        })
+    }
 }
 
 /// `fmi2EnterInitializationMode`.
@@ -158,15 +154,14 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 /// `c` NULL or this library's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: *mut c_void) -> i32 {
-    guard(FATAL, || {
-        // SAFETY: the caller's contract.
-        let Some(i) = (unsafe { instance::get(c) }) else {
-            return ERROR;
-        };
-        let (start, stop) = i.experiment;
-        let r = i.model.enter_initialization(start, stop);
-        i.status(r)
-    })
+    // SAFETY: the caller's contract.
+    unsafe {
+        instance::with(c, |i| {
+            let (start, stop) = i.experiment;
+            let r = i.model.enter_initialization(start, stop);
+            i.status(r)
+        })
+    }
 }
 
 /// `fmi2ExitInitializationMode`: the model is built from the scenario and its parameters.
@@ -175,14 +170,13 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: *mut c_void) -> i32 {
 /// `c` NULL or this library's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: *mut c_void) -> i32 {
-    guard(FATAL, || {
-        // SAFETY: the caller's contract.
-        let Some(i) = (unsafe { instance::get(c) }) else {
-            return ERROR;
-        };
-        let r = i.model.exit_initialization();
-        i.status(r)
-    })
+    // SAFETY: the caller's contract.
+    unsafe {
+        instance::with(c, |i| {
+            let r = i.model.exit_initialization();
+            i.status(r)
+        })
+    }
 }
 
 /// `fmi2Terminate`.
@@ -191,14 +185,13 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: *mut c_void) -> i32 {
 /// `c` NULL or this library's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Terminate(c: *mut c_void) -> i32 {
-    guard(FATAL, || {
-        // SAFETY: the caller's contract.
-        let Some(i) = (unsafe { instance::get(c) }) else {
-            return ERROR;
-        };
-        let r = i.model.terminate();
-        i.status(r)
-    })
+    // SAFETY: the caller's contract.
+    unsafe {
+        instance::with(c, |i| {
+            let r = i.model.terminate();
+            i.status(r)
+        })
+    }
 }
 
 /// `fmi2Reset`.
@@ -207,17 +200,14 @@ pub unsafe extern "C" fn fmi2Terminate(c: *mut c_void) -> i32 {
 /// `c` NULL or this library's.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Reset(c: *mut c_void) -> i32 {
-    guard(FATAL, || {
-        // SAFETY: the caller's contract.
-        match unsafe { instance::get(c) } {
-            Some(i) => {
-                i.model.reset();
-                i.experiment = (0.0, None);
-                OK
-            }
-            None => ERROR,
-        }
-    })
+    // SAFETY: the caller's contract.
+    unsafe {
+        instance::with(c, |i| {
+            i.model.reset();
+            i.experiment = (0.0, None);
+            OK
+        })
+    }
 }
 
 /// `fmi2DoStep`: one communication step; past the plant's scenario fmi2Discard (and
@@ -232,26 +222,25 @@ pub unsafe extern "C" fn fmi2DoStep(
     communication_step_size: f64,
     _no_set_fmu_state_prior: i32,
 ) -> i32 {
-    guard(FATAL, || {
-        // SAFETY: the caller's contract.
-        let Some(i) = (unsafe { instance::get(c) }) else {
-            return ERROR;
-        };
-        match i
-            .model
-            .step(current_communication_point, communication_step_size)
-        {
-            Ok(Stepped::Done) => OK,
-            Ok(Stepped::Ended) => {
-                i.log(DISCARD, "the scenario's duration ended within this step");
-                DISCARD
+    // SAFETY: the caller's contract.
+    unsafe {
+        instance::with(c, |i| {
+            match i
+                .model
+                .step(current_communication_point, communication_step_size)
+            {
+                Ok(Stepped::Done) => OK,
+                Ok(Stepped::Ended) => {
+                    i.log(DISCARD, "the scenario's duration ended within this step");
+                    DISCARD
+                }
+                Err(e) => {
+                    i.log(ERROR, &e);
+                    ERROR
+                }
             }
-            Err(e) => {
-                i.log(ERROR, &e);
-                ERROR
-            }
-        }
-    })
+        })
+    }
 }
 
 /// `fmi2GetReal`.

@@ -4,7 +4,7 @@
 //! and return fmi3Error. Booleans arrive as bytes (C `bool`), so no bit pattern is undefined
 //! behaviour; every entry point runs under the panic guard.
 
-use crate::instance::{self, DISCARD, ERROR, FATAL, Instance, Log, Logger3, OK, guard, text};
+use crate::instance::{self, DISCARD, ERROR, Instance, Log, Logger3, OK, guard, text};
 use crate::model::Stepped;
 use crate::vars::Ty;
 use std::ffi::{c_char, c_void};
@@ -26,16 +26,13 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
     _n_categories: usize,
     _categories: *const *const c_char,
 ) -> i32 {
-    guard(FATAL, || {
-        // SAFETY: the caller's contract.
-        match unsafe { instance::get(instance) } {
-            Some(i) => {
-                i.logging = logging_on != 0;
-                OK
-            }
-            None => ERROR,
-        }
-    })
+    // SAFETY: the caller's contract.
+    unsafe {
+        instance::with(instance, |i| {
+            i.logging = logging_on != 0;
+            OK
+        })
+    }
 }
 
 /// `fmi3InstantiateCoSimulation`: NULL (and a message through `log_message`) if the token is
@@ -142,15 +139,14 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
     stop_time_defined: u8,
     stop_time: f64,
 ) -> i32 {
-    guard(FATAL, || {
-        // SAFETY: the caller's contract.
-        let Some(i) = (unsafe { instance::get(instance) }) else {
-            return ERROR;
-        };
-        let stop = (stop_time_defined != 0).then_some(stop_time);
-        let r = i.model.enter_initialization(start_time, stop);
-        i.status(r)
-    })
+    // SAFETY: the caller's contract.
+    unsafe {
+        instance::with(instance, |i| {
+            let stop = (stop_time_defined != 0).then_some(stop_time);
+            let r = i.model.enter_initialization(start_time, stop);
+            i.status(r)
+        })
+    }
 }
 
 /// `fmi3ExitInitializationMode`: the model is built from the scenario and its parameters.
@@ -159,14 +155,13 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
 /// `instance` NULL or this library's, not used elsewhere meanwhile.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: *mut c_void) -> i32 {
-    guard(FATAL, || {
-        // SAFETY: the caller's contract.
-        let Some(i) = (unsafe { instance::get(instance) }) else {
-            return ERROR;
-        };
-        let r = i.model.exit_initialization();
-        i.status(r)
-    })
+    // SAFETY: the caller's contract.
+    unsafe {
+        instance::with(instance, |i| {
+            let r = i.model.exit_initialization();
+            i.status(r)
+        })
+    }
 }
 
 /// `fmi3Terminate`.
@@ -175,14 +170,13 @@ pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: *mut c_void) -> i3
 /// `instance` NULL or this library's, not used elsewhere meanwhile.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3Terminate(instance: *mut c_void) -> i32 {
-    guard(FATAL, || {
-        // SAFETY: the caller's contract.
-        let Some(i) = (unsafe { instance::get(instance) }) else {
-            return ERROR;
-        };
-        let r = i.model.terminate();
-        i.status(r)
-    })
+    // SAFETY: the caller's contract.
+    unsafe {
+        instance::with(instance, |i| {
+            let r = i.model.terminate();
+            i.status(r)
+        })
+    }
 }
 
 /// `fmi3Reset`: back to the instantiated state.
@@ -191,16 +185,13 @@ pub unsafe extern "C" fn fmi3Terminate(instance: *mut c_void) -> i32 {
 /// `instance` NULL or this library's, not used elsewhere meanwhile.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3Reset(instance: *mut c_void) -> i32 {
-    guard(FATAL, || {
-        // SAFETY: the caller's contract.
-        match unsafe { instance::get(instance) } {
-            Some(i) => {
-                i.model.reset();
-                OK
-            }
-            None => ERROR,
-        }
-    })
+    // SAFETY: the caller's contract.
+    unsafe {
+        instance::with(instance, |i| {
+            i.model.reset();
+            OK
+        })
+    }
 }
 
 /// `fmi3DoStep`: one communication step (the controller: its control period; the plant: a
@@ -219,11 +210,7 @@ pub unsafe extern "C" fn fmi3DoStep(
     early_return: *mut u8,
     last_successful_time: *mut f64,
 ) -> i32 {
-    guard(FATAL, || {
-        // SAFETY: the caller's contract.
-        let Some(i) = (unsafe { instance::get(instance) }) else {
-            return ERROR;
-        };
+    let step = |i: &mut Instance| {
         let r = i
             .model
             .step(current_communication_point, communication_step_size);
@@ -258,256 +245,73 @@ pub unsafe extern "C" fn fmi3DoStep(
             }
         }
         status
-    })
+    };
+    // SAFETY: the caller's contract.
+    unsafe { instance::with(instance, step) }
 }
 
-/// `fmi3GetFloat64`.
-///
-/// # Safety
-/// `instance` NULL or this library's; `value_references` and `values` readable / writable for
-/// `n_value_references` (`n_values` must equal it: no arrays).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetFloat64(
-    instance: *mut c_void,
-    value_references: *const u32,
-    n_value_references: usize,
-    values: *mut f64,
-    n_values: usize,
-) -> i32 {
-    if n_values != n_value_references {
-        // SAFETY: the caller's contract.
-        return unsafe {
-            instance::unsupported(instance, "an array value (nValues != nValueReferences)")
-        };
-    }
-    // SAFETY: the caller's contract.
-    unsafe {
-        instance::get_values(
-            instance,
-            value_references,
-            n_value_references,
-            values,
-            Ty::Real,
-            |x| x,
-        )
-    }
+/// The getters and setters of the types these FMUs have variables of: one value per value
+/// reference (no arrays), converted to and from the stored f64.
+macro_rules! values_of {
+    ($($get:ident, $set:ident, $t:ty, $ty:expr, $to:expr, $from:expr, $what:literal;)*) => {$(
+        #[doc = concat!("`", stringify!($get), "`: ", $what, ".")]
+        ///
+        /// # Safety
+        /// `instance` NULL or this library's; `value_references` and `values` readable and
+        /// writable for `n_value_references` (`n_values` must equal it).
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $get(
+            instance: *mut c_void,
+            value_references: *const u32,
+            n_value_references: usize,
+            values: *mut $t,
+            n_values: usize,
+        ) -> i32 {
+            if n_values != n_value_references {
+                // SAFETY: the caller's contract.
+                return unsafe { instance::unsupported(instance, ARRAYS) };
+            }
+            // SAFETY: the caller's contract.
+            unsafe {
+                instance::get_values(instance, value_references, n_value_references, values, $ty, $to)
+            }
+        }
+
+        #[doc = concat!("`", stringify!($set), "`: ", $what, ".")]
+        ///
+        /// # Safety
+        /// As the getter, `values` readable.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $set(
+            instance: *mut c_void,
+            value_references: *const u32,
+            n_value_references: usize,
+            values: *const $t,
+            n_values: usize,
+        ) -> i32 {
+            if n_values != n_value_references {
+                // SAFETY: the caller's contract.
+                return unsafe { instance::unsupported(instance, ARRAYS) };
+            }
+            // SAFETY: the caller's contract.
+            unsafe {
+                instance::set_values(instance, value_references, n_value_references, values, $ty, $from)
+            }
+        }
+    )*};
 }
 
-/// `fmi3SetFloat64` (inputs may be NaN: the controller's fault checks see them).
-///
-/// # Safety
-/// As `fmi3GetFloat64`, `values` readable.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SetFloat64(
-    instance: *mut c_void,
-    value_references: *const u32,
-    n_value_references: usize,
-    values: *const f64,
-    n_values: usize,
-) -> i32 {
-    if n_values != n_value_references {
-        // SAFETY: the caller's contract.
-        return unsafe {
-            instance::unsupported(instance, "an array value (nValues != nValueReferences)")
-        };
-    }
-    // SAFETY: the caller's contract.
-    unsafe {
-        instance::set_values(
-            instance,
-            value_references,
-            n_value_references,
-            values,
-            Ty::Real,
-            |x| x,
-        )
-    }
-}
+/// Why a call with `nValues != nValueReferences` is refused.
+const ARRAYS: &str = "an array value (nValues != nValueReferences): these FMUs have scalars only";
 
-/// `fmi3GetInt32` (mode, faults, command).
-///
-/// # Safety
-/// As `fmi3GetFloat64`.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetInt32(
-    instance: *mut c_void,
-    value_references: *const u32,
-    n_value_references: usize,
-    values: *mut i32,
-    n_values: usize,
-) -> i32 {
-    if n_values != n_value_references {
-        // SAFETY: the caller's contract.
-        return unsafe {
-            instance::unsupported(instance, "an array value (nValues != nValueReferences)")
-        };
-    }
-    // SAFETY: the caller's contract.
-    unsafe {
-        instance::get_values(
-            instance,
-            value_references,
-            n_value_references,
-            values,
-            Ty::Int,
-            |x| x as i32,
-        )
-    }
-}
-
-/// `fmi3SetInt32`.
-///
-/// # Safety
-/// As `fmi3SetFloat64`.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SetInt32(
-    instance: *mut c_void,
-    value_references: *const u32,
-    n_value_references: usize,
-    values: *const i32,
-    n_values: usize,
-) -> i32 {
-    if n_values != n_value_references {
-        // SAFETY: the caller's contract.
-        return unsafe {
-            instance::unsupported(instance, "an array value (nValues != nValueReferences)")
-        };
-    }
-    // SAFETY: the caller's contract.
-    unsafe {
-        instance::set_values(
-            instance,
-            value_references,
-            n_value_references,
-            values,
-            Ty::Int,
-            f64::from,
-        )
-    }
-}
-
-/// `fmi3GetUInt32` (the sequence counters).
-///
-/// # Safety
-/// As `fmi3GetFloat64`.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetUInt32(
-    instance: *mut c_void,
-    value_references: *const u32,
-    n_value_references: usize,
-    values: *mut u32,
-    n_values: usize,
-) -> i32 {
-    if n_values != n_value_references {
-        // SAFETY: the caller's contract.
-        return unsafe {
-            instance::unsupported(instance, "an array value (nValues != nValueReferences)")
-        };
-    }
-    // SAFETY: the caller's contract.
-    unsafe {
-        instance::get_values(
-            instance,
-            value_references,
-            n_value_references,
-            values,
-            Ty::Counter,
-            |x| x as u32,
-        )
-    }
-}
-
-/// `fmi3SetUInt32`.
-///
-/// # Safety
-/// As `fmi3SetFloat64`.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SetUInt32(
-    instance: *mut c_void,
-    value_references: *const u32,
-    n_value_references: usize,
-    values: *const u32,
-    n_values: usize,
-) -> i32 {
-    if n_values != n_value_references {
-        // SAFETY: the caller's contract.
-        return unsafe {
-            instance::unsupported(instance, "an array value (nValues != nValueReferences)")
-        };
-    }
-    // SAFETY: the caller's contract.
-    unsafe {
-        instance::set_values(
-            instance,
-            value_references,
-            n_value_references,
-            values,
-            Ty::Counter,
-            f64::from,
-        )
-    }
-}
-
-/// `fmi3GetBoolean`.
-///
-/// # Safety
-/// As `fmi3GetFloat64`, `values` bytes (C `bool`).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetBoolean(
-    instance: *mut c_void,
-    value_references: *const u32,
-    n_value_references: usize,
-    values: *mut u8,
-    n_values: usize,
-) -> i32 {
-    if n_values != n_value_references {
-        // SAFETY: the caller's contract.
-        return unsafe {
-            instance::unsupported(instance, "an array value (nValues != nValueReferences)")
-        };
-    }
-    // SAFETY: the caller's contract.
-    unsafe {
-        instance::get_values(
-            instance,
-            value_references,
-            n_value_references,
-            values,
-            Ty::Bool,
-            |x| u8::from(x != 0.0),
-        )
-    }
-}
-
-/// `fmi3SetBoolean` (any non-zero byte is true).
-///
-/// # Safety
-/// As `fmi3SetFloat64`, `values` bytes (C `bool`).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SetBoolean(
-    instance: *mut c_void,
-    value_references: *const u32,
-    n_value_references: usize,
-    values: *const u8,
-    n_values: usize,
-) -> i32 {
-    if n_values != n_value_references {
-        // SAFETY: the caller's contract.
-        return unsafe {
-            instance::unsupported(instance, "an array value (nValues != nValueReferences)")
-        };
-    }
-    // SAFETY: the caller's contract.
-    unsafe {
-        instance::set_values(
-            instance,
-            value_references,
-            n_value_references,
-            values,
-            Ty::Bool,
-            |b| f64::from(u8::from(b != 0)),
-        )
-    }
+values_of! {
+    fmi3GetFloat64, fmi3SetFloat64, f64, Ty::Real, |x| x, |x| x,
+        "Float64 (inputs may be NaN: the controller's fault checks see them)";
+    fmi3GetInt32, fmi3SetInt32, i32, Ty::Int, |x| x as i32, f64::from, "Int32 (mode, faults, command)";
+    fmi3GetUInt32, fmi3SetUInt32, u32, Ty::Counter, |x| x as u32, f64::from,
+        "UInt32 (the sequence counters)";
+    fmi3GetBoolean, fmi3SetBoolean, u8, Ty::Bool, |x| u8::from(x != 0.0), |b| f64::from(u8::from(b != 0)),
+        "Boolean as C `bool` bytes (any non-zero byte is true)";
 }
 
 /// Getters and setters of types these FMUs have no variables of: fmi3OK for none, else

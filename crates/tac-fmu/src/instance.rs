@@ -193,6 +193,21 @@ pub(crate) unsafe fn free(p: *mut c_void) {
     }
 }
 
+/// Runs `f` on the instance behind `p` under the panic guard; Error for NULL or a pointer that
+/// is not one of this library's instances.
+///
+/// # Safety
+/// As [`get`].
+pub(crate) unsafe fn with(p: *mut c_void, f: impl FnOnce(&mut Instance) -> i32) -> i32 {
+    guard(FATAL, || {
+        // SAFETY: the caller's contract.
+        match unsafe { get(p) } {
+            Some(i) => f(i),
+            None => ERROR,
+        }
+    })
+}
+
 /// Reads `n` value references.
 ///
 /// # Safety
