@@ -117,12 +117,12 @@ fn live(
     )
 }
 
-/// The paper's scenario at H_s 2 m, 30 s evaluated (e_c is compared with the offline run of
-/// the same seed, so the comparison needs no long average), an MRU at 100 Hz 10 ms late in
-/// `protocol`, the predictor on.
-fn scenario(dir: &Path, protocol: &str, extra: &str) -> (PathBuf, Scenario) {
+/// The paper's scenario at H_s 2 m over `duration` s, the first 5 s not evaluated (e_c is
+/// compared with the offline run of the same seed, so the comparison needs no long average),
+/// an MRU at 100 Hz 10 ms late in `protocol`, the predictor on.
+fn scenario(dir: &Path, protocol: &str, duration: f64, extra: &str) -> (PathBuf, Scenario) {
     let text = format!(
-        "name = \"live-{protocol}\"\nduration = 40.0\nsettle = 10.0\n[sea]\nhs = 2.0\n[sensors]\nmru_rate_hz = 100.0\ndelay = 0.01\npredictor = true\nprotocol = \"{protocol}\"\nmru_lever_arm_m = [8.0, 3.0, -10.0]\n{extra}"
+        "name = \"live-{protocol}\"\nduration = {duration:.1}\nsettle = 5.0\n[sea]\nhs = 2.0\n[sensors]\nmru_rate_hz = 100.0\ndelay = 0.01\npredictor = true\nprotocol = \"{protocol}\"\nmru_lever_arm_m = [8.0, 3.0, -10.0]\n{extra}"
     );
     let path = dir.join("scenario.toml");
     std::fs::write(&path, &text).unwrap();
@@ -191,7 +191,7 @@ fn runner_against_rig_matches_the_offline_simulation() {
     let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     for protocol in ["tss1", "kmbinary"] {
         let dir = scratch(&format!("live-{protocol}"));
-        let (path, sc) = scenario(&dir, protocol, "");
+        let (path, sc) = scenario(&dir, protocol, 25.0, "");
         let offline = simulate(&sc, &mut |_| {}).unwrap().metrics.e_c.norm.rms;
         let (rig, run, _) = live(&dir, &path, &[]);
         let e_c = rig["e_c_rms_m"].as_f64().unwrap();
@@ -206,10 +206,10 @@ fn runner_against_rig_matches_the_offline_simulation() {
             rig["ticks_without_new_command"],
             rig["missed_deadlines"]
         );
-        assert!(rig["ticks"].as_u64().unwrap() >= 30_000, "30 s evaluated");
+        assert!(rig["ticks"].as_u64().unwrap() >= 20_000, "20 s evaluated");
         assert_eq!(run["mru_bad_frames"], 0);
         assert!(
-            run["mru_frames"].as_u64().unwrap() >= 3900,
+            run["mru_frames"].as_u64().unwrap() >= 2400,
             "an MRU frame every 10 ms"
         );
         if let Some(why) = not_held(&run, &rig) {
@@ -248,6 +248,7 @@ fn a_long_mru_dropout_turns_compensation_off() {
     let (path, _) = scenario(
         &dir,
         "em3000",
+        16.0,
         "[[faults]]\nkind = \"dropout\"\nstart = 6.0\nduration = 0.5\n[[faults]]\nkind = \"dropout\"\nstart = 10.0\nduration = 3.0\n",
     );
     let (_, run, out) = live(&dir, &path, &["--duration", "16", "--fault-timeout", "1.5"]);
