@@ -124,6 +124,15 @@ else
     echo "      the cross build was NOT run (the host no_std link check above did run)."
 fi
 
+# The Python bindings' lints beside the two QEMU steps, which keep one core busy and leave the
+# other mostly idle (their instruction counts are QEMU's, -icount, whatever else runs). A
+# failure is reported, and the lints run again in the foreground, at the Python step.
+bindings_lint() {
+    cargo fmt --manifest-path bindings/python/Cargo.toml -- --check &&
+        cargo clippy --locked --manifest-path bindings/python/Cargo.toml --all-targets -- -D warnings
+}
+prepare bindings_lint bindings_lint
+
 step "Cortex-M4F under QEMU: the f32 and f64 controller on a recorded input, against the host"
 prepared debian || true # cortex-m4f.sh runs scripts/install-qemu.sh again, in the foreground
 bash scripts/cortex-m4f.sh
@@ -132,8 +141,7 @@ step "C library: header, C host program and C firmware under QEMU, against the R
 bash scripts/c-library.sh
 
 step "Python module: fmt, clippy, build and install into a fresh venv, pytest (+ stubtest)"
-cargo fmt --manifest-path bindings/python/Cargo.toml -- --check
-cargo clippy --locked --manifest-path bindings/python/Cargo.toml --all-targets -- -D warnings
+prepared bindings_lint || bindings_lint
 bash scripts/install-chromium.sh # at once if the preparation installed it
 if prepared python; then
     # The dependencies are in; the wheel built beside the Rust steps, with its [test] extra.

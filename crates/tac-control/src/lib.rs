@@ -28,7 +28,8 @@
 //! `faults.recover_ticks` consecutive ticks are clear, through a `ramp_time` blend from the held
 //! reference (the PID re-initialised bumplessly: the command does not step), so the way back
 //! from a fault is at most `reacquire_ticks + recover_ticks` ticks plus `ramp_time` once the
-//! data are consistent (tests/reacquire.rs and tests/robustness.rs check this bound).
+//! data are consistent (tests/suite/reacquire.rs and tests/suite/robustness.rs check this
+//! bound).
 //!
 //! | bit | cause | controller | firmware must | resumes by itself when |
 //! |---|---|---|---|---|

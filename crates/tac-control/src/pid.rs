@@ -8,10 +8,10 @@
 //! rate window) in the direction the error pushes it, and is bounded in any case. Judging the
 //! command *with* the increment froze the integrator for good whenever K_i e dt alone exceeded
 //! the rate window (|e| above about 0.05 rad with Table 4's gains), leaving a joint off its
-//! reference while the mode said "compensating" (regression tests in tests/controller.rs and
-//! tac-sim's `encoder_faults_leave_compensation_as_it_was`); judging against u_min/u_max only
-//! let sensor noise that keeps the rate window busy wind the integral (rough-sensors.toml:
-//! e_c RMS 45.1 -> 53.2 mm).
+//! reference while the mode said "compensating" (regression tests in
+//! tests/suite/controller.rs and tac-sim's `encoder_faults_leave_compensation_as_it_was`);
+//! judging against u_min/u_max only let sensor noise that keeps the rate window busy wind the
+//! integral (rough-sensors.toml: e_c RMS 45.1 -> 53.2 mm).
 
 use crate::signals::PidTerms;
 use tac_kinematics::Real;

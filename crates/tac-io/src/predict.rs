@@ -53,10 +53,11 @@
 //! is believed to the rounding of its numbers, and a sample delayed so that it arrives just
 //! before the next one (10 ms of motion in 0.2 ms) gave the channel a rate of 0.3-0.4 rad/s;
 //! the gate then refused the sensor's true rate and every sample after it until
-//! re-acquisition, a second of prediction 0.2-0.5 rad off (regression in tests/predictor.rs;
-//! found by the live runner against the rig on a loaded host). The term weights the samples
-//! by how well their times are known; it costs nothing at the simulator's exact ticks beyond
-//! trusting a precise position a little less (the rates, measured or filtered, carry it).
+//! re-acquisition, a second of prediction 0.2-0.5 rad off (regression in
+//! tests/suite/predictor.rs; found by the live runner against the rig on a loaded host). The
+//! term weights the samples by how well their times are known; it costs nothing at the
+//! simulator's exact ticks beyond trusting a precise position a little less (the rates,
+//! measured or filtered, carry it).
 //!
 //! Fixed work: [`Predictor::update`] (at the sensor's rate) and [`Predictor::predict`] (every
 //! tick) run the same operations whatever the data; no allocation; no panics.
@@ -67,7 +68,7 @@ use tac_kinematics::frames::{euler_rate_matrix, euler_rate_matrix_inverse, r_b_n
 
 /// q = Q_SCALE omega^3 var(xi): the white-acceleration intensity relative to the oscillator's
 /// own (omega^4 var(xi) over a correlation time 1 / omega). Chosen on irregular JONSWAP heave
-/// (tests/predictor.rs) between 0.5 and 500: 5 halves the prediction error of 0.5 with
+/// (tests/suite/predictor.rs) between 0.5 and 500: 5 halves the prediction error of 0.5 with
 /// TSS1's resolution; larger values gain little and pass more measurement noise to the rates.
 const Q_SCALE: f64 = 5.0;
 

@@ -1,7 +1,7 @@
 //! The simulator under faults and limits: encoder faults flagged and left behind, the memory
 //! budget of an in-memory series, and runs that stop when asked.
 
-mod common;
+use crate::common;
 
 use common::{run, short};
 use std::path::Path;

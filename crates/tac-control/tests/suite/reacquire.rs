@@ -5,7 +5,7 @@
 //! reading after them a "jump" from the last accepted one, and the controller stayed in fault
 //! hold for good.
 
-mod common;
+use crate::common;
 
 use common::*;
 use nalgebra::Vector3;

@@ -2,7 +2,7 @@
 //! unwinds after a large error, commands that arrive on a faulty tick, and the tracking
 //! supervision that reports a loop which does not follow.
 
-mod common;
+use crate::common;
 
 use common::*;
 use nalgebra::Vector3;

@@ -6,7 +6,7 @@
 //! periods); the CSV files are made from them: the VERES table's first ten frequencies in the
 //! RAO CSV layout, and 60 s of the supply vessel's motion at Hs 3 m recorded at 10 Hz.
 
-mod support;
+use crate::support;
 
 use proptest::prelude::*;
 use std::path::PathBuf;

@@ -1,7 +1,7 @@
 //! Named cases: the printed FPK's singular pose, the reach and joint-limit edges, the eq. (15)
 //! degeneracy, all eight branches, and the typed errors.
 
-mod common;
+use crate::common;
 
 use common::*;
 use nalgebra::Vector3;

@@ -1,6 +1,6 @@
 //! The crane: following a path with the TAC alone, and sharing the compensation in the loop.
 
-mod common;
+use crate::common;
 
 use common::{run, short};
 use nalgebra::Vector3;

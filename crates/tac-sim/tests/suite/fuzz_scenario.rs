@@ -2,8 +2,7 @@
 //! `tac preset` prints it), 10^4 cases each: reading never panics, and every refusal names the
 //! file, and the line and column of the offending key whenever that key is set in the file.
 
-#[path = "../../tac-sea/tests/support/mod.rs"]
-mod support;
+use crate::support;
 
 use proptest::prelude::*;
 use std::path::Path;

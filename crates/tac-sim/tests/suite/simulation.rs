@@ -13,7 +13,7 @@ use tac_sea::{
 };
 use tac_sim::*;
 
-mod common;
+use crate::common;
 
 use common::{run, short};
 

@@ -1,6 +1,6 @@
 //! The controller against independent computations and a simulated plant.
 
-mod common;
+use crate::common;
 
 use common::*;
 use nalgebra::{Vector3, Vector6};

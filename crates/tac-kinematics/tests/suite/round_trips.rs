@@ -1,6 +1,6 @@
 //! Property tests of IPK, FPK and the Jacobian over the whole joint-limit box (Table 4).
 
-mod common;
+use crate::common;
 
 use common::*;
 use nalgebra::{Matrix3, Vector3};

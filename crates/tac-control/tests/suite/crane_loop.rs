@@ -2,7 +2,7 @@
 //! forward kinematics, the limiter's guarantees under random commands, a still TCP in calm
 //! water, and the crane stopping within its limits when the data fail.
 
-mod common;
+use crate::common;
 
 use common::*;
 use nalgebra::{Matrix3, Vector3};

@@ -1,7 +1,7 @@
 //! The controller under hostile inputs: any bit pattern in every input, sensor faults, and the
 //! way back to compensation.
 
-mod common;
+use crate::common;
 
 use common::*;
 use nalgebra::Vector3;
